@@ -1,0 +1,47 @@
+//! Counts the frames the app draws and where its sliders are, for the
+//! browser tests: on the web it publishes them as `window.__gimbal`.
+
+/// What the browser tests read.
+#[derive(Clone, Debug)]
+pub struct FrameProbe {
+    /// Frames drawn since start.
+    pub frames: u64,
+    /// The wgpu backend in use, if any.
+    pub backend: Option<wgpu::Backend>,
+    /// The rails of the x, y and z sliders, in points.
+    pub slider_rects: [egui::Rect; 3],
+}
+
+impl FrameProbe {
+    /// Nothing drawn yet.
+    #[must_use]
+    pub fn new(backend: Option<wgpu::Backend>) -> Self {
+        Self {
+            frames: 0,
+            backend,
+            slider_rects: [egui::Rect::NOTHING; 3],
+        }
+    }
+
+    /// Call at the start of every frame.
+    pub fn begin_frame(&mut self) {
+        self.frames += 1;
+    }
+
+    /// Call at the end of every frame: publishes the probe on the web.
+    pub fn end_frame(&self) {
+        #[cfg(target_arch = "wasm32")]
+        crate::web::publish_probe(self);
+    }
+
+    /// `"WebGPU"`, `"WebGL2"`, a native backend's name, or `"none"`.
+    #[must_use]
+    pub fn backend_name(&self) -> &'static str {
+        match self.backend {
+            Some(wgpu::Backend::BrowserWebGpu) => "WebGPU",
+            Some(wgpu::Backend::Gl) if cfg!(target_arch = "wasm32") => "WebGL2",
+            Some(backend) => backend.to_str(),
+            None => "none",
+        }
+    }
+}

@@ -1,0 +1,42 @@
+//! The mathematics of Gimbal: 3D affine transforms and rotations in `f64`.
+//!
+//! Every number Gimbal shows comes from this crate. It is built on glam's
+//! `f64` types ([`DVec3`], [`DMat3`], [`DMat4`], [`DQuat`]) and has no GPU or
+//! UI code.
+//!
+//! # Conventions
+//! Stated once, followed everywhere:
+//! - **Column vectors.** A matrix acts on the vector to its right, so
+//!   `a * b * p` applies `b` first. A rotation matrix's columns are the images
+//!   of the basis vectors.
+//! - **Column-major storage**, as glam stores matrices: `m.col(0)` is the
+//!   first column. Text output is written row by row, as on a slide.
+//! - **Radians inside, degrees outside.** Functions here take radians; the UI
+//!   and the text format speak degrees and convert at the edge.
+//! - **Right-handed, z up.** The world's ground plane is `z = 0`; a positive
+//!   angle turns counter-clockwise when its axis points at the viewer.
+//! - **Names say the spaces**: `world_from_local * p_local` is `p_world`.
+//!
+//! ```
+//! use gimbal_math::affine::{rotation_x, translation};
+//! use glam::DVec3;
+//!
+//! // Rotate a quarter turn about x, then move up by 2: the translation is
+//! // written first because it is applied last.
+//! let world_from_local = translation(DVec3::new(0.0, 0.0, 2.0))
+//!     * rotation_x(std::f64::consts::FRAC_PI_2);
+//! let p = world_from_local.transform_point3(DVec3::Y);
+//! assert!((p - DVec3::new(0.0, 0.0, 3.0)).length() < 1e-15);
+//! ```
+
+pub mod affine;
+pub mod euler;
+mod euler_recover;
+pub mod format;
+pub mod interpolate;
+pub mod matrix_check;
+pub mod rotation;
+
+pub use euler_recover::{EulerAngles, GIMBAL_LOCK_THRESHOLD_RAD};
+
+pub use glam::{DMat3, DMat4, DQuat, DVec3, DVec4};

@@ -1,0 +1,149 @@
+//! Rendering without a window: for golden-image tests, the parity test and
+//! figures. Native only.
+
+use crate::camera::OrbitCamera;
+use crate::renderer::SceneRenderer;
+use crate::scene::Scene;
+use crate::target::SceneTarget;
+
+/// A device and queue with no surface.
+#[derive(Debug)]
+pub struct HeadlessGpu {
+    /// The device.
+    pub device: wgpu::Device,
+    /// Its queue.
+    pub queue: wgpu::Queue,
+    /// What it runs on, for messages (e.g. "llvmpipe" for lavapipe).
+    pub adapter_info: wgpu::AdapterInfo,
+}
+
+/// Why no headless device could be made.
+#[derive(Debug)]
+pub enum HeadlessError {
+    /// No adapter at all: on Linux without a GPU, install Mesa's lavapipe.
+    NoAdapter(wgpu::RequestAdapterError),
+    /// The adapter refused a device with WebGL2's limits.
+    NoDevice(wgpu::RequestDeviceError),
+}
+
+impl std::fmt::Display for HeadlessError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::NoAdapter(err) => write!(
+                f,
+                "no GPU adapter ({err}); without a GPU install a software one, \
+                 e.g. `apt-get install mesa-vulkan-drivers libvulkan1`"
+            ),
+            Self::NoDevice(err) => write!(f, "the GPU adapter refused a device: {err}"),
+        }
+    }
+}
+
+impl std::error::Error for HeadlessError {}
+
+impl HeadlessGpu {
+    /// A device on the first adapter wgpu finds (`WGPU_BACKEND` may choose),
+    /// limited to WebGL2's limits so that whatever works here works on the web.
+    pub fn new() -> Result<Self, HeadlessError> {
+        pollster::block_on(async {
+            let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+                backends: wgpu::Backends::from_env()
+                    .unwrap_or(wgpu::Backends::PRIMARY | wgpu::Backends::GL),
+                ..wgpu::InstanceDescriptor::new_without_display_handle()
+            });
+            let adapter = instance
+                .request_adapter(&wgpu::RequestAdapterOptions::default())
+                .await
+                .map_err(HeadlessError::NoAdapter)?;
+            let (device, queue) = adapter
+                .request_device(&wgpu::DeviceDescriptor {
+                    label: Some("gimbal headless"),
+                    required_limits: wgpu::Limits::downlevel_webgl2_defaults()
+                        .using_resolution(adapter.limits()),
+                    ..Default::default()
+                })
+                .await
+                .map_err(HeadlessError::NoDevice)?;
+            Ok(Self {
+                device,
+                queue,
+                adapter_info: adapter.get_info(),
+            })
+        })
+    }
+
+    /// Copies `texture` (RGBA8, one layer) back to the CPU, rows tightly packed.
+    #[must_use]
+    pub fn read_rgba8(&self, texture: &wgpu::Texture) -> Vec<u8> {
+        self.read_texture(texture, 4)
+    }
+
+    /// Copies `texture` (one layer, `bytes_per_texel` wide texels) back to the
+    /// CPU, rows tightly packed.
+    #[must_use]
+    pub fn read_texture(&self, texture: &wgpu::Texture, bytes_per_texel: u32) -> Vec<u8> {
+        let (width, height) = (texture.width(), texture.height());
+        let row_bytes = width * bytes_per_texel;
+        let padded_row_bytes = row_bytes.next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+        let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: u64::from(padded_row_bytes * height),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder = self.device.create_command_encoder(&Default::default());
+        encoder.copy_texture_to_buffer(
+            texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded_row_bytes),
+                    rows_per_image: Some(height),
+                },
+            },
+            texture.size(),
+        );
+        self.queue.submit([encoder.finish()]);
+        buffer.map_async(wgpu::MapMode::Read, .., |result| {
+            result.expect("mapping a readback buffer");
+        });
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .expect("waiting for the GPU");
+        let mapped = buffer
+            .get_mapped_range(..)
+            .expect("the buffer was just mapped");
+        let mut pixels = Vec::with_capacity((row_bytes * height) as usize);
+        for row in mapped.chunks_exact(padded_row_bytes as usize) {
+            pixels.extend_from_slice(&row[..row_bytes as usize]);
+        }
+        pixels
+    }
+
+    /// Renders `scene` seen by `camera` at `width × height` and returns the
+    /// RGBA8 image.
+    #[must_use]
+    pub fn render_scene(
+        &self,
+        renderer: &mut SceneRenderer,
+        scene: &Scene,
+        camera: &OrbitCamera,
+        [width, height]: [u32; 2],
+    ) -> image::RgbaImage {
+        let target = SceneTarget::new(&self.device, [width, height]);
+        let mut encoder = self.device.create_command_encoder(&Default::default());
+        renderer.render(
+            &self.device,
+            &self.queue,
+            &mut encoder,
+            &target,
+            scene,
+            camera,
+        );
+        self.queue.submit([encoder.finish()]);
+        let [w, h] = target.size();
+        image::RgbaImage::from_raw(w, h, self.read_rgba8(target.resolved_texture()))
+            .expect("readback has width × height × 4 bytes")
+    }
+}

@@ -1,0 +1,39 @@
+//! Gimbal's renderer: wgpu pipelines for the 3D viewport, its meshes and
+//! gizmos, and headless rendering for tests and figures.
+//!
+//! # Spaces
+//! - **local**: an object's own frame, the one its mesh is modelled in.
+//! - **world**: the scene's frame, right-handed, z up, ground at `z = 0`.
+//! - **view**: the camera at the origin looking down −z, y up.
+//! - **clip**: what the vertex shader outputs; depth 0..1 as in WebGPU.
+//!
+//! Transforms are named `b_from_a` and map points in space `a` to space `b`,
+//! so `clip_from_world * world_from_local * p_local` reads right to left.
+//! Everything is `f64` until it is written to a GPU buffer, where it becomes
+//! `f32` ([`vertex::MeshInstance::new`] is that one place for objects).
+//!
+//! # Frame flow
+//! A [`Scene`] (plain data) becomes a [`scene::DrawList`] of instances; a
+//! [`SceneRenderer`] draws it into a [`SceneTarget`] (multisampled, with
+//! depth); the app shows the resolved texture with a [`BlitPipeline`], tests
+//! read it back with [`headless::HeadlessGpu`].
+
+pub mod blit;
+pub mod camera;
+pub mod figure;
+pub mod gizmo;
+pub mod grid;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod headless;
+pub mod mesh;
+pub mod renderer;
+pub mod scene;
+pub mod shaders;
+pub mod target;
+pub mod vertex;
+
+pub use blit::BlitPipeline;
+pub use camera::OrbitCamera;
+pub use renderer::SceneRenderer;
+pub use scene::{Scene, SceneStyle};
+pub use target::SceneTarget;

@@ -1,0 +1,286 @@
+//! Draws a [`Scene`] into a [`SceneTarget`]: the pipelines, the static meshes
+//! and the per-frame buffers.
+
+use crate::camera::OrbitCamera;
+use crate::figure::letter_f;
+use crate::grid::ground_grid;
+use crate::mesh::Mesh;
+use crate::scene::{DrawList, Scene, SceneStyle};
+use crate::shaders;
+use crate::target::{COLOR_FORMAT, DEPTH_FORMAT, SAMPLE_COUNT, SceneTarget};
+use crate::vertex::{LineVertex, MeshInstance, MeshVertex};
+use bytemuck::{Pod, Zeroable};
+use wgpu::util::DeviceExt as _;
+
+/// `transform.wgsl`'s `Camera` uniform.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+struct CameraUniform {
+    clip_from_world: [[f32; 4]; 4],
+    light_dir_world: [f32; 4],
+}
+
+/// A mesh uploaded once.
+#[derive(Debug)]
+struct GpuMesh {
+    vertices: wgpu::Buffer,
+    indices: wgpu::Buffer,
+    index_count: u32,
+}
+
+impl GpuMesh {
+    fn new(device: &wgpu::Device, label: &str, mesh: &Mesh) -> Self {
+        let init = |contents: &[u8], usage| {
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents,
+                usage,
+            })
+        };
+        Self {
+            vertices: init(
+                bytemuck::cast_slice(&mesh.vertices),
+                wgpu::BufferUsages::VERTEX,
+            ),
+            indices: init(
+                bytemuck::cast_slice(&mesh.indices),
+                wgpu::BufferUsages::INDEX,
+            ),
+            index_count: u32::try_from(mesh.indices.len()).expect("small meshes"),
+        }
+    }
+}
+
+/// The ground grid's line vertices, rebuilt when the theme changes.
+#[derive(Debug)]
+struct GridBuffer {
+    style: SceneStyle,
+    vertices: wgpu::Buffer,
+    vertex_count: u32,
+}
+
+/// Everything needed to draw scenes on one device; one per device, any
+/// number of targets.
+#[derive(Debug)]
+pub struct SceneRenderer {
+    mesh_pipeline: wgpu::RenderPipeline,
+    line_pipeline: wgpu::RenderPipeline,
+    camera_buffer: wgpu::Buffer,
+    camera_bind_group: wgpu::BindGroup,
+    figure: GpuMesh,
+    cylinder: GpuMesh,
+    cone: GpuMesh,
+    grid: Option<GridBuffer>,
+    instances: wgpu::Buffer,
+    instance_capacity: usize,
+}
+
+const ARROW_SEGMENTS: u32 = 24;
+
+impl SceneRenderer {
+    /// Builds the pipelines and meshes on `device`.
+    #[must_use]
+    pub fn new(device: &wgpu::Device) -> Self {
+        let camera_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("camera"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: wgpu::BufferSize::new(size_of::<CameraUniform>() as u64),
+                },
+                count: None,
+            }],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("scene"),
+            bind_group_layouts: &[Some(&camera_layout)],
+            immediate_size: 0,
+        });
+        let mesh_pipeline = scene_pipeline(
+            device,
+            &layout,
+            &shaders::MESH.create_module(device),
+            &[Some(MeshVertex::LAYOUT), Some(MeshInstance::LAYOUT)],
+            wgpu::PrimitiveTopology::TriangleList,
+        );
+        let line_pipeline = scene_pipeline(
+            device,
+            &layout,
+            &shaders::LINE.create_module(device),
+            &[Some(LineVertex::LAYOUT)],
+            wgpu::PrimitiveTopology::LineList,
+        );
+        let camera_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("camera"),
+            size: size_of::<CameraUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let camera_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("camera"),
+            layout: &camera_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: camera_buffer.as_entire_binding(),
+            }],
+        });
+        let white = [1.0; 4];
+        let instance_capacity = 64;
+        Self {
+            mesh_pipeline,
+            line_pipeline,
+            camera_buffer,
+            camera_bind_group,
+            figure: GpuMesh::new(device, "letter F", &letter_f()),
+            cylinder: GpuMesh::new(
+                device,
+                "unit cylinder",
+                &Mesh::cylinder(ARROW_SEGMENTS, white),
+            ),
+            cone: GpuMesh::new(device, "unit cone", &Mesh::cone(ARROW_SEGMENTS, white)),
+            grid: None,
+            instances: instance_buffer(device, instance_capacity),
+            instance_capacity,
+        }
+    }
+
+    /// Records the drawing of `scene`, seen by `camera`, into `target`.
+    pub fn render(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &SceneTarget,
+        scene: &Scene,
+        camera: &OrbitCamera,
+    ) {
+        let [width, height] = target.size();
+        let aspect = f64::from(width) / f64::from(height);
+        let uniform = CameraUniform {
+            clip_from_world: camera.clip_from_world(aspect).as_mat4().to_cols_array_2d(),
+            light_dir_world: camera.light_dir_world().extend(0.0).as_vec4().to_array(),
+        };
+        queue.write_buffer(&self.camera_buffer, 0, bytemuck::bytes_of(&uniform));
+
+        let DrawList {
+            figure,
+            cylinders,
+            cones,
+        } = scene.draw_list();
+        let all: Vec<MeshInstance> = [figure.as_slice(), &cylinders, &cones].concat();
+        if all.len() > self.instance_capacity {
+            self.instance_capacity = all.len().next_power_of_two();
+            self.instances = instance_buffer(device, self.instance_capacity);
+        }
+        queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(&all));
+        self.update_grid(device, &scene.style);
+
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("scene"),
+            color_attachments: &[Some(target.color_attachment(scene.style.background))],
+            depth_stencil_attachment: Some(target.depth_attachment()),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_bind_group(0, &self.camera_bind_group, &[]);
+        if let Some(grid) = self.grid.as_ref().filter(|_| scene.show_grid) {
+            pass.set_pipeline(&self.line_pipeline);
+            pass.set_vertex_buffer(0, grid.vertices.slice(..));
+            pass.draw(0..grid.vertex_count, 0..1);
+        }
+        pass.set_pipeline(&self.mesh_pipeline);
+        let mut first = 0_u32;
+        for (mesh, count) in [
+            (&self.figure, figure.len()),
+            (&self.cylinder, cylinders.len()),
+            (&self.cone, cones.len()),
+        ] {
+            let count = u32::try_from(count).expect("few instances");
+            if count > 0 {
+                pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+                pass.set_vertex_buffer(1, self.instances.slice(..));
+                pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..mesh.index_count, 0, first..first + count);
+            }
+            first += count;
+        }
+    }
+
+    fn update_grid(&mut self, device: &wgpu::Device, style: &SceneStyle) {
+        if self.grid.as_ref().is_some_and(|grid| grid.style == *style) {
+            return;
+        }
+        let lines = ground_grid(4.0, 0.5, 2, style.grid_minor, style.grid_major);
+        self.grid = Some(GridBuffer {
+            style: *style,
+            vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("ground grid"),
+                contents: bytemuck::cast_slice(&lines),
+                usage: wgpu::BufferUsages::VERTEX,
+            }),
+            vertex_count: u32::try_from(lines.len()).expect("small grid"),
+        });
+    }
+}
+
+fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("mesh instances"),
+        size: (capacity * size_of::<MeshInstance>()) as u64,
+        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+/// A depth-tested, multisampled pipeline into [`SceneTarget`]'s formats.
+fn scene_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    module: &wgpu::ShaderModule,
+    buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
+    topology: wgpu::PrimitiveTopology,
+) -> wgpu::RenderPipeline {
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("scene"),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module,
+            entry_point: Some("vs_main"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            buffers,
+        },
+        primitive: wgpu::PrimitiveState {
+            topology,
+            // No culling: a reflecting transform flips the winding.
+            cull_mode: None,
+            ..wgpu::PrimitiveState::default()
+        },
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(wgpu::CompareFunction::Less),
+            stencil: wgpu::StencilState::default(),
+            bias: wgpu::DepthBiasState::default(),
+        }),
+        multisample: wgpu::MultisampleState {
+            count: SAMPLE_COUNT,
+            ..Default::default()
+        },
+        fragment: Some(wgpu::FragmentState {
+            module,
+            entry_point: Some("fs_main"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format: COLOR_FORMAT,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}

@@ -1,0 +1,244 @@
+// End-to-end tests of the built web page (dist/) in Debian's Chromium, in
+// both graphics paths: WebGPU (SwiftShader, --enable-unsafe-webgpu) and WebGL2
+// (WebGPU removed from the page, so wgpu must fall back).
+//
+// Run by `cargo xtask test`, which builds the bundle and sets GIMBAL_DIST
+// (the bundle) and GIMBAL_ARTIFACTS (where screenshots go).
+
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+import { serveDirectory } from './static_server.mjs';
+
+const dist = process.env.GIMBAL_DIST ?? new URL('../../dist', import.meta.url).pathname;
+const artifacts = process.env.GIMBAL_ARTIFACTS ?? new URL('../artifacts/browser', import.meta.url).pathname;
+const chromiumPath = process.env.GIMBAL_CHROMIUM ?? '/usr/bin/chromium';
+mkdirSync(artifacts, { recursive: true });
+
+const BASE_FLAGS = [
+  '--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--use-angle=swiftshader',
+];
+const MODES = {
+  webgpu: {
+    backend: 'WebGPU',
+    // These make SwiftShader's WebGPU canvas show up in screenshots too.
+    flags: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader'],
+    initScript: null,
+  },
+  webgl2: {
+    backend: 'WebGL2',
+    flags: [],
+    // Force the fallback: a browser without WebGPU.
+    initScript: () => { delete Navigator.prototype.gpu; },
+  },
+};
+
+/// A page on a fresh browser profile, with its console errors collected.
+async function openPage(mode, path, viewport) {
+  const profile = mkdtempSync(join(tmpdir(), 'gimbal-chromium-'));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: chromiumPath,
+    headless: true,
+    args: [...BASE_FLAGS, ...MODES[mode].flags],
+    viewport,
+  });
+  const page = context.pages()[0] ?? await context.newPage();
+  if (MODES[mode].initScript) await page.addInitScript(MODES[mode].initScript);
+  const errors = [];
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(`${message.text()} (${message.location().url})`);
+  });
+  page.on('pageerror', (error) => errors.push(String(error)));
+  page.on('response', (response) => {
+    if (response.status() >= 400) errors.push(`HTTP ${response.status()} for ${response.url()}`);
+  });
+  const navigationStart = Date.now();
+  await page.goto(`${server.url}${path}`);
+  const close = async () => {
+    await context.close();
+    rmSync(profile, { recursive: true, force: true });
+  };
+  return { page, errors, navigationStart, close };
+}
+
+/// Waits for the app's first frame; fails with the page's own error message if it shows one.
+async function waitForFirstFrame(page) {
+  await page.waitForFunction(
+    () => (window.__gimbal?.frames ?? 0) > 0 || window.__gimbalError !== undefined,
+    null,
+    { timeout: 90_000 },
+  );
+  const error = await page.evaluate(() => window.__gimbalError);
+  assert.equal(error, undefined, `the page reported: ${error}`);
+  return page.evaluate(() => window.__gimbal);
+}
+
+async function screenshot(page, name) {
+  const buffer = await page.screenshot();
+  writeFileSync(join(artifacts, `${name}.png`), buffer);
+  return PNG.sync.read(buffer);
+}
+
+/// Fraction of pixels in `region` (default: all) for which `predicate(r, g, b)` holds.
+function share(png, predicate, region = { x: 0, y: 0, width: png.width, height: png.height }) {
+  let hits = 0;
+  for (let y = region.y; y < region.y + region.height; y++) {
+    for (let x = region.x; x < region.x + region.width; x++) {
+      const i = (y * png.width + x) * 4;
+      if (predicate(png.data[i], png.data[i + 1], png.data[i + 2])) hits++;
+    }
+  }
+  return hits / (region.width * region.height);
+}
+
+/// Mean position of the pixels for which `predicate(r, g, b)` holds.
+function centroid(png, predicate) {
+  let [sx, sy, n] = [0, 0, 0];
+  for (let y = 0; y < png.height; y++) {
+    for (let x = 0; x < png.width; x++) {
+      const i = (y * png.width + x) * 4;
+      if (predicate(png.data[i], png.data[i + 1], png.data[i + 2])) {
+        sx += x;
+        sy += y;
+        n++;
+      }
+    }
+  }
+  return { x: sx / n, y: sy / n };
+}
+
+// The lit amber front of the F, and the red of the x axes.
+const isAmber = (r, g, b) => r > 120 && g > 70 && b < 90 && r > g && g > b + 40;
+const isRed = (r, g, b) => r > 150 && g < 90 && b < 90;
+
+function differingShare(a, b) {
+  let differing = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    const d = Math.max(
+      Math.abs(a.data[i] - b.data[i]),
+      Math.abs(a.data[i + 1] - b.data[i + 1]),
+      Math.abs(a.data[i + 2] - b.data[i + 2]),
+    );
+    if (d > 24) differing++;
+  }
+  return differing / (a.width * a.height);
+}
+
+/// Frames the app draws in `ms` of doing nothing.
+async function framesWhileIdle(page, ms) {
+  const start = await page.evaluate(() => window.__gimbal.frames);
+  await page.waitForTimeout(ms);
+  const end = await page.evaluate(() => window.__gimbal.frames);
+  return end - start;
+}
+
+/// Waits until the app has stopped drawing (animations and hover settle).
+async function settle(page) {
+  for (let i = 0; i < 20; i++) {
+    if (await framesWhileIdle(page, 300) === 0) return;
+  }
+}
+
+let server;
+before(async () => {
+  server = await serveDirectory(dist);
+});
+after(async () => {
+  await server.close();
+});
+
+for (const mode of Object.keys(MODES)) {
+  describe(`main page, ${mode}`, () => {
+    let session;
+    let info;
+    before(async () => {
+      session = await openPage(mode, '/', { width: 1000, height: 640 });
+      info = await waitForFirstFrame(session.page);
+      const firstFrameS = (info.firstFrameMs / 1000).toFixed(2);
+      console.log(`# ${mode}: backend ${info.backend}, first frame ${firstFrameS} s after navigation`);
+    });
+    after(async () => {
+      await session?.close();
+    });
+
+    test('uses the expected graphics backend', () => {
+      assert.equal(info.backend, MODES[mode].backend);
+    });
+
+    test('shows the object and the axes', async () => {
+      await settle(session.page);
+      const png = await screenshot(session.page, `${mode}-main`);
+      // The viewport is right of the side panel.
+      const viewport = { x: 400, y: 0, width: png.width - 400, height: png.height };
+      const amber = share(png, isAmber, viewport);
+      const red = share(png, isRed, viewport);
+      assert.ok(amber > 0.01, `the F covers only ${(100 * amber).toFixed(2)}% of the viewport`);
+      assert.ok(red > 0.001, `the x axes cover only ${(100 * red).toFixed(3)}% of the viewport`);
+    });
+
+    test('moving a slider changes the picture', async () => {
+      const { page } = session;
+      await settle(page);
+      const before = await screenshot(page, `${mode}-before-slider`);
+      const framesBefore = await page.evaluate(() => window.__gimbal.frames);
+      // Drag the z slider's handle from the middle of its rail (0°) to the left.
+      const [x, y, width, height] = (await page.evaluate(() => window.__gimbal.sliders))[2];
+      assert.ok(width > 0 && height > 0, 'the z slider is on screen');
+      const middle = { x: x + width / 2, y: y + height / 2 };
+      await page.mouse.move(middle.x, middle.y);
+      await page.mouse.down();
+      await page.mouse.move(middle.x - 60, middle.y, { steps: 8 });
+      await page.mouse.up();
+      await page.mouse.move(5, 620); // off the widgets, so hover effects end
+      await settle(page);
+      const after = await screenshot(page, `${mode}-after-slider`);
+      const framesAfter = await page.evaluate(() => window.__gimbal.frames);
+      assert.ok(framesAfter > framesBefore, 'the drag drew new frames');
+      const changed = differingShare(before, after);
+      assert.ok(changed > 0.01, `only ${(100 * changed).toFixed(2)}% of the picture changed`);
+    });
+
+    test('draws no frames while idle', async () => {
+      await settle(session.page);
+      assert.equal(await framesWhileIdle(session.page, 2000), 0);
+    });
+
+    test('logs no console errors', () => {
+      assert.deepEqual(session.errors, []);
+    });
+  });
+}
+
+describe('embed page at 400×300, webgpu', () => {
+  let session;
+  before(async () => {
+    session = await openPage('webgpu', '/embed.html', { width: 400, height: 300 });
+    await waitForFirstFrame(session.page);
+  });
+  after(async () => {
+    await session?.close();
+  });
+
+  test('fills the frame with the viewport and shows the object', async () => {
+    await settle(session.page);
+    const png = await screenshot(session.page, 'embed-400x300');
+    assert.equal(png.width, 400);
+    assert.equal(png.height, 300);
+    const amber = share(png, isAmber);
+    assert.ok(amber > 0.01, `the F covers only ${(100 * amber).toFixed(2)}% of the frame`);
+    // No side panel: the object sits in the middle of the frame.
+    const { x } = centroid(png, isAmber);
+    assert.ok(Math.abs(x - png.width / 2) < png.width * 0.15, `the F is off centre, at x = ${x.toFixed(0)}`);
+  });
+
+  test('draws no frames while idle and logs no errors', async () => {
+    await settle(session.page);
+    assert.equal(await framesWhileIdle(session.page, 2000), 0);
+    assert.deepEqual(session.errors, []);
+  });
+});

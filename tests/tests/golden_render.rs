@@ -1,0 +1,84 @@
+//! Offscreen renders of fixed scenes match the committed PNGs in
+//! `tests/golden/` within [`Tolerance::RENDER`]. Regenerate with
+//! `UPDATE_SNAPSHOTS=1 cargo test -p gimbal_tests --test golden_render`.
+
+#![cfg(not(target_arch = "wasm32"))]
+
+use gimbal_math::affine::{rotation_x, rotation_zyx};
+use gimbal_render::{OrbitCamera, Scene, SceneRenderer, SceneStyle};
+use gimbal_tests::golden::{Tolerance, assert_matches_golden};
+use glam::DMat4;
+
+const SIZE: [u32; 2] = [320, 240];
+
+fn render_golden(name: &str, world_from_object: DMat4, style: SceneStyle) {
+    let gpu = gimbal_tests::gpu();
+    let mut renderer = SceneRenderer::new(&gpu.device);
+    let scene = Scene {
+        world_from_object,
+        style,
+        ..Scene::default()
+    };
+    let image = gpu.render_scene(&mut renderer, &scene, &OrbitCamera::HOME, SIZE);
+    assert_matches_golden(name, &image, Tolerance::RENDER);
+}
+
+#[test]
+fn identity() {
+    render_golden("identity", DMat4::IDENTITY, SceneStyle::DARK);
+}
+
+#[test]
+fn quarter_turn_about_x() {
+    render_golden(
+        "rot_x_90",
+        rotation_x(90_f64.to_radians()),
+        SceneStyle::DARK,
+    );
+}
+
+#[test]
+fn composed_rotation_light_theme() {
+    let m = rotation_zyx(
+        30_f64.to_radians(),
+        (-20_f64).to_radians(),
+        60_f64.to_radians(),
+    );
+    render_golden("rot_zyx_30_-20_60_light", m, SceneStyle::LIGHT);
+}
+
+/// Two renders of the same scene are identical: the goldens can be strict.
+#[test]
+fn rendering_is_deterministic() {
+    let gpu = gimbal_tests::gpu();
+    let mut renderer = SceneRenderer::new(&gpu.device);
+    let scene = Scene {
+        world_from_object: rotation_x(0.3),
+        ..Scene::default()
+    };
+    let a = gpu.render_scene(&mut renderer, &scene, &OrbitCamera::HOME, SIZE);
+    let b = gpu.render_scene(&mut renderer, &scene, &OrbitCamera::HOME, SIZE);
+    assert!(a == b, "two renders of one scene differ");
+}
+
+/// A rotated object really changes the picture (the goldens are not blank).
+#[test]
+fn rotation_changes_the_picture() {
+    let gpu = gimbal_tests::gpu();
+    let mut renderer = SceneRenderer::new(&gpu.device);
+    let render = |renderer: &mut SceneRenderer, m| {
+        let scene = Scene {
+            world_from_object: m,
+            ..Scene::default()
+        };
+        gpu.render_scene(renderer, &scene, &OrbitCamera::HOME, SIZE)
+    };
+    let a = render(&mut renderer, DMat4::IDENTITY);
+    let b = render(&mut renderer, rotation_x(1.0));
+    let diff = gimbal_tests::golden::difference(&a, &b, 24).expect("same size");
+    assert!(
+        diff.differing_pixels > diff.total_pixels / 50,
+        "only {} pixels changed",
+        diff.differing_pixels
+    );
+}

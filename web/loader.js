@@ -1,0 +1,58 @@
+// Loads Gimbal's wasm and starts it on the page's canvas, or says clearly why
+// it cannot. The app removes #gimbal-loading after its first frame.
+import init, { start } from './gimbal.js';
+
+const canvas = document.getElementById('gimbal-canvas');
+const embed = document.documentElement.dataset.embed === 'true'
+  || new URLSearchParams(window.location.search).has('embed');
+
+function fail(message) {
+  document.getElementById('gimbal-loading')?.remove();
+  const box = document.getElementById('gimbal-error');
+  document.getElementById('gimbal-error-text').textContent = message;
+  box.hidden = false;
+  canvas.hidden = true;
+  window.__gimbalError = message;
+}
+
+function describe(error) {
+  if (error instanceof Error) return error.message;
+  return String(error);
+}
+
+// A panic in the app (an abort, with panic = "abort") surfaces as an error event.
+window.addEventListener('error', (event) => {
+  fail(`Gimbal stopped because of an internal error: ${describe(event.error ?? event.message)}. Reload the page to start again.`);
+});
+
+function hasWebGl2() {
+  try {
+    return document.createElement('canvas').getContext('webgl2') !== null;
+  } catch {
+    return false;
+  }
+}
+
+async function main() {
+  if (typeof WebAssembly !== 'object') {
+    fail('This browser cannot run WebAssembly, which Gimbal is written in. Try a current Chrome, Edge, Firefox or Safari.');
+    return;
+  }
+  if (!('gpu' in navigator) && !hasWebGl2()) {
+    fail('Gimbal draws in 3D with WebGPU or WebGL2, and this browser offers neither. Turn on hardware acceleration, or try a current Chrome, Edge, Firefox or Safari.');
+    return;
+  }
+  try {
+    await init();
+  } catch (error) {
+    fail(`The Gimbal program could not be loaded (${describe(error)}). Check the connection and reload the page.`);
+    return;
+  }
+  try {
+    await start(canvas, embed);
+  } catch (error) {
+    fail(`Gimbal could not start its 3D view: ${describe(error)}. If hardware acceleration is off, turn it on and reload.`);
+  }
+}
+
+main();

@@ -1,0 +1,43 @@
+//! `cargo xtask`: Gimbal's build, serve, test and bench commands, one each.
+
+mod bench;
+mod desktop;
+mod process;
+mod serve;
+mod setup;
+mod test;
+mod web;
+
+use std::process::ExitCode;
+
+const USAGE: &str = "\
+Usage: cargo xtask <command>
+
+  serve [--port N]   build the web bundle into dist/ and serve it on http://127.0.0.1:8080/
+  build-web          build the web bundle into dist/ only
+  test               install what is missing, then run every check and test
+  bench              print the benchmarks: speed ratios and bundle sizes
+  help               print this help
+";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("serve") => serve::run(&args[1..]),
+        Some("build-web") => web::build().map(|_| ()),
+        Some("test") => test::run(),
+        Some("bench") => bench::run(),
+        Some("help" | "--help" | "-h") | None => {
+            print!("{USAGE}");
+            Ok(())
+        }
+        Some(other) => Err(format!("unknown command `{other}`\n\n{USAGE}")),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("xtask: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}

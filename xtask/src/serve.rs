@@ -1,0 +1,157 @@
+//! `cargo xtask serve`: builds the bundle and serves `dist/` on 127.0.0.1.
+//!
+//! A small static server of our own (std only): loopback, GET and HEAD, the
+//! MIME types a wasm page needs (`application/wasm` for streaming
+//! compilation), and no caching, so a rebuild shows on reload.
+
+use crate::web;
+use std::io::{BufRead as _, BufReader, Write as _};
+use std::net::{TcpListener, TcpStream};
+use std::path::{Component, Path, PathBuf};
+
+pub fn run(args: &[String]) -> Result<(), String> {
+    let port = match args {
+        [] => 8080,
+        [flag, value] if flag == "--port" => value
+            .parse()
+            .map_err(|_| format!("--port needs a number from 1 to 65535, not `{value}`"))?,
+        _ => return Err("usage: cargo xtask serve [--port N]".into()),
+    };
+    let dist = web::build()?;
+    let listener = TcpListener::bind(("127.0.0.1", port)).map_err(|err| {
+        format!("cannot listen on 127.0.0.1:{port} ({err}); try --port with another number")
+    })?;
+    println!(
+        "\nGimbal is served at http://127.0.0.1:{port}/ (embed page: http://127.0.0.1:{port}/embed.html)"
+    );
+    println!("Press Ctrl+C to stop.");
+    for stream in listener.incoming().flatten() {
+        let dist = dist.clone();
+        std::thread::spawn(move || {
+            if let Err(err) = respond(stream, &dist) {
+                eprintln!("serve: {err}");
+            }
+        });
+    }
+    Ok(())
+}
+
+fn respond(mut stream: TcpStream, dist: &Path) -> std::io::Result<()> {
+    let mut request_line = String::new();
+    let mut reader = BufReader::new(stream.try_clone()?);
+    reader.read_line(&mut request_line)?;
+    // Skip the headers: nothing in them changes the answer.
+    let mut header = String::new();
+    while reader.read_line(&mut header)? > 2 {
+        header.clear();
+    }
+    let mut words = request_line.split_whitespace();
+    let (method, target) = (words.next().unwrap_or(""), words.next().unwrap_or("/"));
+    if method != "GET" && method != "HEAD" {
+        return write_response(
+            &mut stream,
+            "405 Method Not Allowed",
+            "text/plain",
+            b"GET or HEAD only\n",
+            true,
+        );
+    }
+    let Some(path) = resolve(dist, target) else {
+        return write_response(
+            &mut stream,
+            "404 Not Found",
+            "text/plain",
+            b"not found\n",
+            true,
+        );
+    };
+    match std::fs::read(&path) {
+        Ok(body) => write_response(
+            &mut stream,
+            "200 OK",
+            content_type(&path),
+            &body,
+            method == "GET",
+        ),
+        Err(_) => write_response(
+            &mut stream,
+            "404 Not Found",
+            "text/plain",
+            b"not found\n",
+            true,
+        ),
+    }
+}
+
+/// The file under `dist` that `target` names, refusing any path that climbs out.
+fn resolve(dist: &Path, target: &str) -> Option<PathBuf> {
+    let path = target.split(['?', '#']).next().unwrap_or("/");
+    let relative = Path::new(path.trim_start_matches('/'));
+    if relative
+        .components()
+        .any(|c| !matches!(c, Component::Normal(_)))
+    {
+        return None;
+    }
+    let full = dist.join(relative);
+    Some(if full.is_dir() {
+        full.join("index.html")
+    } else {
+        full
+    })
+}
+
+fn content_type(path: &Path) -> &'static str {
+    match path.extension().and_then(|e| e.to_str()) {
+        Some("html") => "text/html; charset=utf-8",
+        Some("js") => "text/javascript; charset=utf-8",
+        Some("css") => "text/css; charset=utf-8",
+        Some("wasm") => "application/wasm",
+        Some("png") => "image/png",
+        Some("svg") => "image/svg+xml",
+        Some("json") => "application/json",
+        _ => "application/octet-stream",
+    }
+}
+
+fn write_response(
+    stream: &mut TcpStream,
+    status: &str,
+    kind: &str,
+    body: &[u8],
+    send_body: bool,
+) -> std::io::Result<()> {
+    write!(
+        stream,
+        "HTTP/1.1 {status}\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nCache-Control: no-store\r\nConnection: close\r\n\r\n",
+        body.len()
+    )?;
+    if send_body {
+        stream.write_all(body)?;
+    }
+    stream.flush()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paths_cannot_climb_out_of_dist() {
+        let dist = Path::new("/srv/dist");
+        assert_eq!(resolve(dist, "/../etc/passwd"), None);
+        assert_eq!(resolve(dist, "/a/../../b"), None);
+        assert_eq!(
+            resolve(dist, "/gimbal.js?v=1"),
+            Some(dist.join("gimbal.js"))
+        );
+    }
+
+    #[test]
+    fn wasm_is_served_as_wasm() {
+        assert_eq!(
+            content_type(Path::new("x/gimbal_bg.wasm")),
+            "application/wasm"
+        );
+    }
+}

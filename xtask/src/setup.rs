@@ -1,0 +1,151 @@
+//! Installs what the commands need, or says exactly what to install: the
+//! wasm target (rustup), Debian packages (apt) and the browser tests' npm
+//! packages (from their lockfile).
+
+use crate::process::{self, root};
+use std::path::Path;
+use std::process::Command;
+
+/// `rustup target add wasm32-unknown-unknown` unless it is there.
+pub fn ensure_wasm_target() -> Result<(), String> {
+    let sysroot = Command::new("rustc")
+        .args(["--print", "sysroot"])
+        .output()
+        .map_err(|err| format!("rustc: {err}"))?;
+    let sysroot = String::from_utf8_lossy(&sysroot.stdout).trim().to_owned();
+    if Path::new(&sysroot)
+        .join("lib/rustlib/wasm32-unknown-unknown")
+        .is_dir()
+    {
+        return Ok(());
+    }
+    if !process::have("rustup") {
+        return Err(
+            "the wasm32-unknown-unknown target is missing and rustup is not installed to add it"
+                .into(),
+        );
+    }
+    println!("xtask: adding the wasm32-unknown-unknown target…");
+    process::run(Command::new("rustup").args(["target", "add", "wasm32-unknown-unknown"]))
+}
+
+/// A Debian package and how to tell it is installed.
+struct AptNeed {
+    package: &'static str,
+    present: fn() -> bool,
+}
+
+fn lavapipe_present() -> bool {
+    std::fs::read_dir("/usr/share/vulkan/icd.d").is_ok_and(|dir| {
+        dir.filter_map(Result::ok)
+            .any(|e| e.file_name().to_string_lossy().starts_with("lvp_icd"))
+    })
+}
+
+fn libvulkan_present() -> bool {
+    [
+        "/usr/lib/x86_64-linux-gnu/libvulkan.so.1",
+        "/usr/lib/aarch64-linux-gnu/libvulkan.so.1",
+        "/usr/lib/libvulkan.so.1",
+    ]
+    .iter()
+    .any(|p| Path::new(p).exists())
+}
+
+const APT_NEEDS: &[AptNeed] = &[
+    AptNeed {
+        package: "chromium",
+        present: || process::have("chromium"),
+    },
+    AptNeed {
+        package: "mesa-vulkan-drivers",
+        present: lavapipe_present,
+    },
+    AptNeed {
+        package: "libvulkan1",
+        present: libvulkan_present,
+    },
+    AptNeed {
+        package: "xvfb",
+        present: || process::have("Xvfb"),
+    },
+    AptNeed {
+        package: "xauth",
+        present: || process::have("xauth"),
+    },
+];
+
+/// Installs the missing Debian packages with apt-get (as root), or explains.
+pub fn ensure_apt_packages() -> Result<(), String> {
+    let missing: Vec<&str> = APT_NEEDS
+        .iter()
+        .filter(|n| !(n.present)())
+        .map(|n| n.package)
+        .collect();
+    if missing.is_empty() {
+        return Ok(());
+    }
+    let list = missing.join(" ");
+    if !process::have("apt-get") {
+        return Err(format!(
+            "missing system packages: {list}; install them with your package manager"
+        ));
+    }
+    let is_root = Command::new("id")
+        .arg("-u")
+        .output()
+        .is_ok_and(|o| o.stdout.starts_with(b"0\n"));
+    let sudo = if is_root {
+        None
+    } else if process::have("sudo") {
+        Some("sudo")
+    } else {
+        return Err(format!(
+            "missing system packages; run as root: apt-get install {list}"
+        ));
+    };
+    println!("xtask: installing {list} with apt-get…");
+    let apt = |args: &[&str]| {
+        let mut command = match sudo {
+            Some(sudo) => {
+                let mut c = Command::new(sudo);
+                c.arg("apt-get");
+                c
+            }
+            None => Command::new("apt-get"),
+        };
+        command.args(args).env("DEBIAN_FRONTEND", "noninteractive");
+        command
+    };
+    process::run(&mut apt(&["update", "-qq"]))?;
+    let mut install = apt(&["install", "-y", "-qq", "--no-install-recommends"]);
+    install.args(&missing);
+    process::run(&mut install)
+        .map_err(|err| format!("{err}\nInstall by hand: apt-get install {list}"))
+}
+
+/// The browser tests' folder.
+pub fn browser_tests_dir() -> std::path::PathBuf {
+    root().join("tests/browser")
+}
+
+/// `npm ci` in `tests/browser` unless its lockfile's packages are installed.
+pub fn ensure_npm_packages() -> Result<(), String> {
+    let dir = browser_tests_dir();
+    if dir
+        .join("node_modules/playwright-core/package.json")
+        .is_file()
+        && dir.join("node_modules/pngjs/package.json").is_file()
+    {
+        return Ok(());
+    }
+    if !process::have("npm") || !process::have("node") {
+        return Err("the browser tests need Node.js and npm: apt-get install nodejs npm".into());
+    }
+    println!("xtask: installing the browser tests' npm packages (npm ci)…");
+    process::run(
+        Command::new("npm")
+            .args(["ci", "--no-audit", "--no-fund"])
+            .current_dir(&dir),
+    )
+}

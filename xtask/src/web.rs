@@ -1,0 +1,99 @@
+//! Builds the web bundle into `dist/`: wasm (size-oriented `web` profile),
+//! its JS glue (wasm-bindgen, as a library), `wasm-opt -Oz` when installed
+//! (`GIMBAL_WASM_OPT=off` skips it, for quicker rebuilds), and the page's files.
+
+use crate::process::{self, cargo, root};
+use crate::setup;
+use std::path::PathBuf;
+use std::process::Command;
+
+/// The folder `serve` and the browser tests use.
+pub fn dist_dir() -> PathBuf {
+    root().join("dist")
+}
+
+/// Builds everything into `dist/` and returns its path.
+pub fn build() -> Result<PathBuf, String> {
+    setup::ensure_wasm_target()?;
+    println!("xtask: building the wasm (profile `web`)…");
+    process::run(cargo().args([
+        "rustc",
+        "--package",
+        "gimbal_app",
+        "--lib",
+        "--crate-type",
+        "cdylib",
+        "--target",
+        "wasm32-unknown-unknown",
+        "--profile",
+        "web",
+    ]))?;
+    let wasm = root().join("target/wasm32-unknown-unknown/web/gimbal_app.wasm");
+    let dist = dist_dir();
+    if dist.exists() {
+        std::fs::remove_dir_all(&dist)
+            .map_err(|err| format!("clearing {}: {err}", dist.display()))?;
+    }
+    std::fs::create_dir_all(&dist).map_err(|err| format!("creating {}: {err}", dist.display()))?;
+    // wasm-opt runs on rustc's output, before wasm-bindgen adds its externref
+    // table: Debian's binaryen 108 corrupts that table when it optimises
+    // after ("WebAssembly.Table.set(): Argument 1 is invalid for table").
+    let optimised = wasm.with_extension("opt.wasm");
+    let bindgen_input = if std::env::var("GIMBAL_WASM_OPT").is_ok_and(|v| v == "off") {
+        println!("xtask: GIMBAL_WASM_OPT=off, bundle left unoptimised");
+        &wasm
+    } else if process::have("wasm-opt") {
+        println!("xtask: wasm-opt -Oz…");
+        let mut command = Command::new("wasm-opt");
+        command
+            .arg("-Oz")
+            .args(WASM_FEATURES)
+            .arg(&wasm)
+            .arg("-o")
+            .arg(&optimised);
+        process::run(&mut command)?;
+        &optimised
+    } else {
+        println!("xtask: wasm-opt not found, bundle left unoptimised (apt-get install binaryen)");
+        &wasm
+    };
+    wasm_bindgen_cli_support::Bindgen::new()
+        .input_path(bindgen_input)
+        .out_name("gimbal")
+        .web(true)
+        .map_err(|err| format!("wasm-bindgen: {err}"))?
+        // Keep `init()`'s default URL of the wasm file (the CLI's default too).
+        .omit_default_module_path(false)
+        .typescript(false)
+        .generate(&dist)
+        .map_err(|err| format!("wasm-bindgen on {}: {err}", bindgen_input.display()))?;
+    let bundle = dist.join("gimbal_bg.wasm");
+    for (from, to) in [
+        ("index.html", "index.html"),
+        ("web/embed.html", "embed.html"),
+        ("web/loader.js", "loader.js"),
+        ("web/gimbal.css", "gimbal.css"),
+        ("web/favicon.svg", "favicon.svg"),
+    ] {
+        std::fs::copy(root().join(from), dist.join(to))
+            .map_err(|err| format!("copying {from}: {err}"))?;
+    }
+    let size = std::fs::metadata(&bundle).map(|m| m.len()).unwrap_or(0);
+    println!(
+        "xtask: web bundle in {} ({:.2} MB of wasm)",
+        dist.display(),
+        size as f64 / 1e6
+    );
+    Ok(dist)
+}
+
+/// The wasm features rustc emits for wasm32-unknown-unknown, which wasm-opt
+/// must be told it may keep.
+const WASM_FEATURES: &[&str] = &[
+    "--enable-bulk-memory",
+    "--enable-mutable-globals",
+    "--enable-nontrapping-float-to-int",
+    "--enable-sign-ext",
+    "--enable-reference-types",
+    "--enable-multivalue",
+];
