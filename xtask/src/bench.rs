@@ -1,10 +1,23 @@
-//! `cargo xtask bench`: sizes of the web bundle (raw, gzip, brotli) and the
-//! speed benchmarks, printed as numbers to compare, never asserted.
+//! `cargo xtask bench`: the speed of gimbal_math against raw glam (criterion,
+//! printed as ratios) and the sizes of the web bundle (raw, gzip, brotli).
+//! Numbers to compare, never asserted.
 
+use crate::process::{self, cargo, root};
 use crate::web;
 use std::io::Write as _;
 
 pub fn run() -> Result<(), String> {
+    println!("xtask: criterion benchmarks of gimbal_math against glam…");
+    process::run(cargo().args([
+        "bench",
+        "--package",
+        "gimbal_math",
+        "--bench",
+        "conversions",
+        "--",
+        "--noplot",
+    ]))?;
+    print_ratios()?;
     let dist = web::build()?;
     let wasm = std::fs::read(dist.join("gimbal_bg.wasm"))
         .map_err(|err| format!("reading the bundle: {err}"))?;
@@ -23,6 +36,44 @@ pub fn run() -> Result<(), String> {
             brotli_len(bytes)
         );
     }
+    Ok(())
+}
+
+/// Reads criterion's estimates and prints `gimbal / glam` for each pair.
+fn print_ratios() -> Result<(), String> {
+    let dir = root().join("target/criterion");
+    let mean_ns = |group: &str, id: &str| -> Option<f64> {
+        let text =
+            std::fs::read_to_string(dir.join(group).join(id).join("new/estimates.json")).ok()?;
+        let value: serde_json::Value = serde_json::from_str(&text).ok()?;
+        value["mean"]["point_estimate"].as_f64()
+    };
+    println!(
+        "\n{:<16} {:>12} {:>12} {:>8}",
+        "conversion", "gimbal (ns)", "glam (ns)", "ratio"
+    );
+    for group in [
+        "quat_to_matrix",
+        "matrix_to_quat",
+        "euler_to_quat",
+        "quat_to_euler",
+        "axis_angle",
+        "slerp",
+    ] {
+        let (Some(ours), Some(theirs)) = (mean_ns(group, "gimbal"), mean_ns(group, "glam")) else {
+            return Err(format!(
+                "no criterion estimates for `{group}` in {}",
+                dir.display()
+            ));
+        };
+        println!(
+            "{group:<16} {ours:>12.2} {theirs:>12.2} {:>8.2}",
+            ours / theirs
+        );
+    }
+    println!(
+        "(gimbal does more where the ratio is above 1: validation, canonical signs, scipy's gimbal-lock rule)"
+    );
     Ok(())
 }
 

@@ -183,8 +183,8 @@ fn parse_node_tap(output: &str) -> (u64, u64) {
     let count = |prefix: &str| {
         output
             .lines()
-            .filter_map(|l| l.trim().strip_prefix(prefix)?.trim().parse::<u64>().ok())
-            .last()
+            .rev()
+            .find_map(|l| l.trim().strip_prefix(prefix)?.trim().parse::<u64>().ok())
             .unwrap_or(0)
     };
     (count("# pass"), count("# fail") + count("# cancelled"))

@@ -20,9 +20,37 @@ fn main() -> std::process::ExitCode {
             println!("gimbal {}", env!("CARGO_PKG_VERSION"));
             ExitCode::SUCCESS
         }
+        Ok(Command::Convert(args)) => {
+            let stdin = std::io::stdin();
+            let result =
+                gimbal_app::cli::convert::run(&args, &mut stdin.lock(), &mut std::io::stdout());
+            json_exit(result.map(|()| None))
+        }
+        Ok(Command::Interpolate(args)) => {
+            json_exit(gimbal_app::cli::interpolate::run(&args).map(Some))
+        }
+        Ok(Command::Affine(args)) => json_exit(gimbal_app::cli::affine::run(&args).map(Some)),
         Err(err) => {
             eprintln!("gimbal: {err}");
             ExitCode::from(2)
+        }
+    }
+}
+
+/// Prints a subcommand's JSON (if it has not printed its own), or its error
+/// on stderr with exit code 2 and nothing on stdout.
+#[cfg(not(target_arch = "wasm32"))]
+fn json_exit(result: Result<Option<serde_json::Value>, String>) -> std::process::ExitCode {
+    match result {
+        Ok(value) => {
+            if let Some(value) = value {
+                println!("{value}");
+            }
+            std::process::ExitCode::SUCCESS
+        }
+        Err(message) => {
+            eprintln!("gimbal: {message}");
+            std::process::ExitCode::from(2)
         }
     }
 }

@@ -40,13 +40,9 @@ pub fn viewport(ui: &mut egui::Ui, state: &mut ViewportState, scene: Scene) -> e
         camera.orbit(DVec2::new(delta.x.into(), delta.y.into()));
     }
     if response.contains_pointer() {
+        // Without a wheel or pinch these factors are 1: no change.
         let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
-        if scroll != 0.0 {
-            camera.zoom((f64::from(scroll) / SCROLL_POINTS_PER_E).exp());
-        }
-        if pinch != 1.0 {
-            camera.zoom(pinch.into());
-        }
+        camera.zoom((f64::from(scroll) / SCROLL_POINTS_PER_E).exp() * f64::from(pinch));
     }
     if state.gpu_available {
         let pixels_per_point = ui.ctx().pixels_per_point();

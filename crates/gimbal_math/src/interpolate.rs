@@ -236,7 +236,8 @@ pub fn interpolate(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> Sa
 
 /// The angular speed (radians per unit of t) of `method` at `t`, by a
 /// central difference of the rotation (the nearest one, for `mlerp`);
-/// `None` where the path has no rotation to measure.
+/// `None` where the path has no rotation to measure (a singular matrix at
+/// `t`, where the nearest rotation jumps).
 #[must_use]
 pub fn angular_speed(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> Option<f64> {
     const H: f64 = 1e-5;
@@ -245,6 +246,7 @@ pub fn angular_speed(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> 
         let m = nearest_rotation(sample.matrix).ok()?;
         Rotation::from_matrix(m).ok().map(|(r, _)| r)
     };
+    rotation_at(t)?;
     let (before, after) = (rotation_at(t - H)?, rotation_at(t + H)?);
     Some(before.angle_to(&after) / (2.0 * H))
 }

@@ -17,6 +17,22 @@
 //!   angle turns counter-clockwise when its axis points at the viewer.
 //! - **Names say the spaces**: `world_from_local * p_local` is `p_world`.
 //!
+//! # Contents
+//! - [`affine`]: the lecture's 4×4 transforms (translate, scale, the six
+//!   shears, rotations about x/y/z), inverse, points and directions;
+//!   [`decompose`] splits an affine matrix into `T · R · S · H`.
+//! - [`rotation::Rotation`] and its conversions: quaternion, matrix
+//!   ([`matrix_check`] says whether one is a rotation), axis–angle, rotation
+//!   vector, and Euler angles in all 24 conventions ([`euler`]), whose
+//!   symbolic matrices are in [`symbolic`].
+//! - [`rodrigues`]: the Rodrigues formula step by step and its inverse.
+//! - [`quaternion`]: the sandwich product, the double cover, two reflections.
+//! - [`interpolate`]: matrix, Euler and quaternion lerps, nlerp, slerp, with
+//!   the metrics that show why they fail or work.
+//! - [`spec`]: the text format; [`format`]: numbers as the UI shows them.
+//!
+//! Everything is checked against scipy (`tests/scipy_conformance.rs`).
+//!
 //! ```
 //! use gimbal_math::affine::{rotation_x, translation};
 //! use glam::DVec3;
@@ -30,12 +46,17 @@
 //! ```
 
 pub mod affine;
+pub mod decompose;
 pub mod euler;
 mod euler_recover;
 pub mod format;
 pub mod interpolate;
 pub mod matrix_check;
+pub mod quaternion;
+pub mod rodrigues;
 pub mod rotation;
+pub mod spec;
+pub mod symbolic;
 
 pub use euler_recover::{EulerAngles, GIMBAL_LOCK_THRESHOLD_RAD};
 

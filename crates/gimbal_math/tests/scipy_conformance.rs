@@ -104,12 +104,9 @@ fn every_representation_matches_scipy() {
             let want = numbers(&expected["angles"]);
             let lock = expected["gimbal_lock"].as_bool().expect("bool");
             assert_eq!(got.gimbal_lock, lock, "{context} {name}: gimbal lock");
-            for k in 0..3 {
-                assert_same_angle(
-                    got.angles_rad[k],
-                    want[k],
-                    &format!("{context} {name} angle {k} ({:?})", got.angles_rad),
-                );
+            for (k, (&got_k, &want_k)) in got.angles_rad.iter().zip(&want).enumerate() {
+                let what = format!("{context} {name} angle {k} ({:?})", got.angles_rad);
+                assert_same_angle(got_k, want_k, &what);
             }
         }
     }

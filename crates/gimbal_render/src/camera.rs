@@ -139,8 +139,9 @@ mod tests {
             c.truncate() / c.w
         };
         assert!(project(DVec3::Z).y > project(DVec3::ZERO).y);
-        // From the home view x points right-ish, y away to the right-ish too.
-        assert!(project(DVec3::X).x < project(DVec3::Y).x);
+        // From the home view x points out to the right, y away and less so.
+        let origin = project(DVec3::ZERO).x;
+        assert!(project(DVec3::X).x > project(DVec3::Y).x && project(DVec3::Y).x > origin);
     }
 
     #[test]

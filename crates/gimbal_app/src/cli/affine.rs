@@ -1,0 +1,116 @@
+//! `gimbal affine EXPR [--apply x,y,z,w]…`.
+
+use super::{UsageError, json, take_options, usage_error};
+use gimbal_math::affine::try_inverse;
+use gimbal_math::decompose::AffineDecomposition;
+use gimbal_math::spec::{SpecError, TransformSpec};
+use glam::DVec4;
+use serde_json::{Value, json};
+
+/// The parsed arguments.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AffineArgs {
+    expression: TransformSpec,
+    apply: Vec<DVec4>,
+}
+
+impl AffineArgs {
+    pub(super) fn parse(args: &[String]) -> Result<Self, UsageError> {
+        let (options, positional) = take_options(args, &["apply"])?;
+        let expression = match positional[..] {
+            [expression] => expression
+                .parse()
+                .map_err(|e: SpecError| usage_error(e.0))?,
+            [] => {
+                return Err(usage_error(
+                    "`gimbal affine` needs a transform, e.g. `gimbal affine 'translate:1,2,3 * rotz:90'`",
+                ));
+            }
+            _ => {
+                return Err(usage_error(
+                    "`gimbal affine` takes one transform: quote it if it has spaces",
+                ));
+            }
+        };
+        let apply = options
+            .iter()
+            .map(|(_, text)| {
+                let numbers: Vec<f64> = text.split(',').filter_map(|p| p.trim().parse().ok()).filter(|v: &f64| v.is_finite()).collect();
+                match numbers[..] {
+                    [x, y, z, w] if text.split(',').count() == 4 => Ok(DVec4::new(x, y, z, w)),
+                    _ => Err(usage_error(format!(
+                        "--apply needs four finite numbers x,y,z,w (w = 1 for a point, 0 for a direction), not `{text}`"
+                    ))),
+                }
+            })
+            .collect::<Result<_, _>>()?;
+        Ok(Self { expression, apply })
+    }
+}
+
+/// The transform's matrix, inverse, decomposition and the images of the `--apply` vectors.
+///
+/// # Errors
+/// A rotation factor that is no rotation.
+pub fn run(args: &AffineArgs) -> Result<Value, String> {
+    let m = args.expression.matrix().map_err(|e| e.0)?;
+    let inverse = try_inverse(&m);
+    let decomposition = AffineDecomposition::of(&m).ok().map(|d| {
+        json!({
+            "translation": json::vec3(d.translation),
+            "rotation_quat": json::quat(d.rotation.quat()),
+            "scale": json::vec3(d.scale),
+            "shear": { "xy": d.shear[0], "xz": d.shear[1], "yz": d.shear[2] },
+        })
+    });
+    Ok(json::without_negative_zeros(json!({
+        "expression": args.expression.to_string(),
+        "matrix4": json::mat4(&m),
+        "inverse": inverse.as_ref().ok().map(json::mat4),
+        "singular": inverse.is_err(),
+        "det": m.determinant(),
+        "decomposition": decomposition,
+        "applied": args.apply.iter().map(|v| (m * *v).to_array()).collect::<Vec<_>>(),
+    })))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cli::tests::args;
+
+    #[test]
+    fn points_move_and_directions_do_not() {
+        let a = AffineArgs::parse(&args(&[
+            "translate:1,2,3 * rotz:90",
+            "--apply",
+            "1,0,0,1",
+            "--apply=1,0,0,0",
+        ]))
+        .expect("valid");
+        let v = run(&a).expect("runs");
+        let applied = &v["applied"];
+        let close = |value: &Value, expected: [f64; 4]| {
+            (0..4).all(|i| (value[i].as_f64().expect("number") - expected[i]).abs() < 1e-15)
+        };
+        assert!(close(&applied[0], [1.0, 3.0, 3.0, 1.0]), "{applied}");
+        assert!(close(&applied[1], [0.0, 1.0, 0.0, 0.0]), "{applied}");
+        assert_eq!(v["singular"], json!(false));
+    }
+
+    #[test]
+    fn singular_transforms_have_no_inverse() {
+        let v = run(&AffineArgs::parse(&args(&["scale:1,0,1"])).expect("valid")).expect("runs");
+        assert_eq!(v["singular"], json!(true));
+        assert_eq!(v["inverse"], Value::Null);
+        assert_eq!(v["decomposition"], Value::Null);
+    }
+
+    #[test]
+    fn bad_apply_vectors_are_named() {
+        let e =
+            AffineArgs::parse(&args(&["rotx:1", "--apply", "1,2,3"])).expect_err("three numbers");
+        assert!(e.0.contains("`1,2,3`"));
+        assert!(AffineArgs::parse(&args(&["rotx:1", "--apply", "1,2,inf,1"])).is_err());
+    }
+}

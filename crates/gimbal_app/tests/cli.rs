@@ -1,0 +1,111 @@
+//! The `gimbal` binary's subcommands end to end: real processes, their
+//! stdout, stderr and exit codes.
+
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::io::Write as _;
+use std::process::{Command, Output, Stdio};
+
+fn gimbal(args: &[&str], stdin: &str) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary starts");
+    child
+        .stdin
+        .take()
+        .expect("piped")
+        .write_all(stdin.as_bytes())
+        .expect("writes stdin");
+    child.wait_with_output().expect("the binary ends")
+}
+
+fn json(output: &Output) -> serde_json::Value {
+    assert!(
+        output.status.success(),
+        "stderr: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    serde_json::from_slice(&output.stdout).expect("stdout is JSON")
+}
+
+#[test]
+fn convert_prints_every_representation() {
+    let v = json(&gimbal(&["convert", "euler:ZXZ:10,20,30"], ""));
+    let angles = v["euler"]["ZXZ"]["angles_deg"].as_array().expect("angles");
+    for (got, want) in angles.iter().zip([10.0, 20.0, 30.0]) {
+        assert!((got.as_f64().expect("number") - want).abs() < 1e-12);
+    }
+    assert_eq!(v["matrix"].as_array().expect("rows").len(), 3);
+}
+
+#[test]
+fn bad_spec_exits_2_with_a_message_and_no_stdout() {
+    let out = gimbal(&["convert", "quat:1,0,0"], "");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("quat needs 4 numbers"));
+}
+
+#[test]
+fn batch_keeps_order_and_reports_bad_lines() {
+    let out = gimbal(
+        &["convert", "--batch"],
+        "axis:1,0,0,90\n\nquat:0,0,0,0\nrotvec:0,0,3.14159\n",
+    );
+    assert!(out.status.success());
+    let lines: Vec<serde_json::Value> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("json line"))
+        .collect();
+    assert_eq!(lines.len(), 4);
+    assert!(lines[0]["quat"].is_array());
+    assert!(lines[1]["error"].is_string());
+    assert!(
+        lines[2]["error"]
+            .as_str()
+            .expect("message")
+            .contains("zero quaternion")
+    );
+    assert!(lines[3]["rotvec"].is_array());
+}
+
+#[test]
+fn interpolate_and_affine_answer_in_json() {
+    let v = json(&gimbal(
+        &[
+            "interpolate",
+            "--from",
+            "quat:1,0,0,0",
+            "--to",
+            "axis:0,1,0,90",
+            "--method",
+            "nlerp",
+            "--t",
+            "0.5",
+        ],
+        "",
+    ));
+    assert!((v["angle_deg_from_start"].as_f64().expect("angle") - 45.0).abs() < 1e-12);
+    let v = json(&gimbal(
+        &[
+            "affine",
+            "scale:2,2,2 * translate:1,0,0",
+            "--apply",
+            "0,0,0,1",
+        ],
+        "",
+    ));
+    assert_eq!(v["applied"][0], serde_json::json!([2.0, 0.0, 0.0, 1.0]));
+    assert!(v["inverse"].is_array());
+}
+
+#[test]
+fn unknown_subcommand_exits_2() {
+    let out = gimbal(&["rotate"], "");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("unknown subcommand `rotate`"));
+}
