@@ -313,6 +313,25 @@ mod tests {
         );
     }
 
+    /// The lecture's angle recovery "for R = Rz(γ)Rx(β)Rz(α)" (−sin β = R31,
+    /// tan α = R32/R33, tan γ = R21/R11) holds for Rz(γ)Ry(β)Rx(α), i.e.
+    /// intrinsic ZYX with angles (γ, β, α), and not for ZXZ.
+    #[test]
+    fn lecture_slip_angle_recovery_is_zyx() {
+        let (alpha, beta, gamma) = (0.3_f64, -0.5_f64, 1.1_f64);
+        let r = EulerSequence::parse("ZYX")
+            .unwrap()
+            .matrix([gamma, beta, alpha]);
+        let at = |row: usize, col: usize| r.row(row - 1)[col - 1];
+        assert!((-beta.sin() - at(3, 1)).abs() < 1e-15);
+        assert!((alpha.tan() - at(3, 2) / at(3, 3)).abs() < 1e-14);
+        assert!((gamma.tan() - at(2, 1) / at(1, 1)).abs() < 1e-14);
+        let zxz = EulerSequence::parse("ZXZ")
+            .unwrap()
+            .matrix([alpha, beta, gamma]);
+        assert!((-beta.sin() - zxz.row(2)[0]).abs() > 1e-3, "not ZXZ's");
+    }
+
     #[test]
     fn bad_names_say_what_is_wrong() {
         assert_eq!(

@@ -1,10 +1,28 @@
 //! Quaternions as the lecture uses them: the sandwich `q (0, v) q⁻¹` with its
 //! intermediate products, the double cover (`q` and `−q`), and a rotation as
-//! the product of two reflections. Products, conjugates, norms and inverses
-//! are glam's `DQuat` operations (`a * b`, `conjugate`, `length`, `inverse`).
+//! the product of two reflections. Products, conjugates and norms are glam's
+//! `DQuat` operations (`a * b`, `conjugate`, `length`); the inverse is
+//! [`inverse`], since glam's `DQuat::inverse` is the conjugate, which is the
+//! inverse only of a unit quaternion.
 
 use crate::rotation::Rotation;
 use glam::{DMat3, DQuat, DVec3};
+
+/// `q⁻¹ = q̄ / |q|²` for any non-zero `q` (the lecture's formula), or
+/// `None` for zero or non-finite input.
+///
+/// ```
+/// # use gimbal_math::quaternion::inverse;
+/// # use glam::DQuat;
+/// let q = DQuat::from_xyzw(0.0, 0.0, 2.0, 0.0);
+/// assert_eq!(inverse(q), Some(DQuat::from_xyzw(0.0, 0.0, -0.5, 0.0)));
+/// assert_eq!(inverse(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)), None);
+/// ```
+#[must_use]
+pub fn inverse(q: DQuat) -> Option<DQuat> {
+    let norm_squared = q.length_squared();
+    (norm_squared > 0.0 && norm_squared.is_finite()).then(|| q.conjugate() / norm_squared)
+}
 
 /// `q · (0, v) · q⁻¹` one product at a time.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -34,12 +52,8 @@ impl Sandwich {
     /// ```
     #[must_use]
     pub fn new(q: DQuat, v: DVec3) -> Option<Self> {
-        let norm_squared = q.length_squared();
-        if !(norm_squared > 0.0 && norm_squared.is_finite()) {
-            return None;
-        }
+        let q_inverse = inverse(q)?;
         let pure = DQuat::from_xyzw(v.x, v.y, v.z, 0.0);
-        let q_inverse = q.conjugate() / norm_squared;
         let left_product = q * pure;
         Some(Self {
             q,
@@ -126,6 +140,37 @@ mod tests {
         assert!((s.rotated() - expected).length() < 1e-14);
         assert!(s.result.w.abs() < 1e-14);
         assert!(Sandwich::new(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0), v).is_none());
+    }
+
+    /// glam's product is the lecture's: (a, b)(c, d) = (ac − b·d, ad + cb + b × d).
+    #[test]
+    #[expect(clippy::disallowed_methods, reason = "shows why glam's inverse is banned")]
+    fn product_conjugate_norm_inverse_are_the_lecture_formulas() {
+        let (p, q) = (
+            DQuat::from_xyzw(0.1, -0.7, 0.3, 0.5),
+            DQuat::from_xyzw(-0.4, 0.2, 0.9, -0.2),
+        );
+        let (a, b, c, d) = (p.w, p.xyz(), q.w, q.xyz());
+        let vector = b * c + d * a + b.cross(d);
+        let expected = DQuat::from_xyzw(vector.x, vector.y, vector.z, a * c - b.dot(d));
+        assert!((p * q - expected).length() < 1e-15);
+        assert_eq!(p.conjugate(), DQuat::from_xyzw(-p.x, -p.y, -p.z, p.w));
+        assert!((p.length() - (p * p.conjugate()).w.sqrt()).abs() < 1e-15);
+        let expected_inverse = p.conjugate() / p.length_squared();
+        assert!((inverse(p).expect("non-zero") - expected_inverse).length() < 1e-15);
+        assert!((p * inverse(p).expect("non-zero") - DQuat::IDENTITY).length() < 1e-15);
+        // glam's `inverse` is only the conjugate: right for unit quaternions alone.
+        assert!((p.inverse() - expected_inverse).length() > 0.1);
+    }
+
+    /// The lecture's q = (cos ω/2, n sin ω/2) rotates by ω about n.
+    #[test]
+    fn half_angle_quaternion_rotates_by_the_whole_angle() {
+        let (n, omega) = (DVec3::new(0.0, 0.6, 0.8), 1.2_f64);
+        let v = n * (omega / 2.0).sin();
+        let q = DQuat::from_xyzw(v.x, v.y, v.z, (omega / 2.0).cos());
+        let s = Sandwich::new(q, DVec3::X).expect("non-zero");
+        assert!((s.rotated() - DMat3::from_axis_angle(n, omega) * DVec3::X).length() < 1e-15);
     }
 
     #[test]

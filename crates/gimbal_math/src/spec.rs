@@ -22,7 +22,7 @@
 //! ```
 
 use crate::affine;
-use crate::euler::EulerSequence;
+use crate::euler::{EulerSequence, EulerSequenceError};
 use crate::matrix_check::OrthonormalityReport;
 use crate::rotation::Rotation;
 use glam::{DMat3, DMat4, DVec3};
@@ -54,67 +54,244 @@ pub enum RotationSpec {
     },
 }
 
-/// What is wrong with a specification, in words a student can act on.
+/// What is wrong with a specification; its `Display` says it in words a
+/// student can act on.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct SpecError(pub String);
+pub enum SpecError {
+    /// Nothing but white space.
+    Empty,
+    /// No `:` between the kind and its numbers.
+    MissingColon {
+        /// The text as given.
+        text: String,
+    },
+    /// A kind (`quat`, `translate`, …) that does not exist.
+    UnknownKind {
+        /// The kind as given, lowercased.
+        kind: String,
+        /// Whether a transform factor was expected (or only a rotation).
+        transform: bool,
+    },
+    /// The wrong count of numbers.
+    Count {
+        /// The kind, e.g. `quat` or `euler:ZXZ`.
+        kind: String,
+        /// How many it needs.
+        expected: usize,
+        /// How many were given.
+        got: usize,
+        /// What they are, e.g. `w,x,y,z, scalar first`.
+        what: &'static str,
+    },
+    /// An empty place between commas.
+    MissingNumber {
+        /// The kind.
+        kind: String,
+        /// 1-based position.
+        position: usize,
+        /// Of how many.
+        of: usize,
+    },
+    /// Text that is no number.
+    NotANumber {
+        /// The kind.
+        kind: String,
+        /// 1-based position.
+        position: usize,
+        /// Of how many.
+        of: usize,
+        /// The text.
+        text: String,
+    },
+    /// NaN or an infinity.
+    NotFinite {
+        /// The kind.
+        kind: String,
+        /// 1-based position.
+        position: usize,
+        /// Of how many.
+        of: usize,
+        /// The text.
+        text: String,
+    },
+    /// `euler:` without `SEQ:` and angles.
+    EulerForm {
+        /// What followed `euler:`.
+        body: String,
+    },
+    /// A bad Euler sequence name (which letter, which case…).
+    Sequence(EulerSequenceError),
+    /// Numbers that parse but make no rotation (zero quaternion or axis, a
+    /// reflection matrix…): the kind and the reason.
+    NoRotation {
+        /// The kind.
+        kind: &'static str,
+        /// Why.
+        reason: String,
+    },
+    /// Nothing between two `*`, or at an end.
+    EmptyFactor {
+        /// 1-based position.
+        position: usize,
+        /// Of how many.
+        of: usize,
+    },
+    /// One factor of a product is wrong.
+    InFactor {
+        /// 1-based position.
+        position: usize,
+        /// Of how many.
+        of: usize,
+        /// The factor's text.
+        text: String,
+        /// What is wrong with it.
+        error: Box<SpecError>,
+    },
+}
 
 impl fmt::Display for SpecError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
+        match self {
+            Self::Empty => f.write_str(
+                "the specification is empty: write e.g. quat:1,0,0,0 or euler:ZXZ:10,20,30",
+            ),
+            Self::MissingColon { text } => write!(
+                f,
+                "`{text}` has no `:`: write KIND:NUMBERS, e.g. axis:0,0,1,90"
+            ),
+            Self::UnknownKind {
+                kind,
+                transform: false,
+            } => {
+                write!(f, "unknown rotation kind `{kind}`: use {ROTATION_KINDS}")
+            }
+            Self::UnknownKind {
+                kind,
+                transform: true,
+            } => write!(
+                f,
+                "unknown transform `{kind}`: use translate, scale, shearx, sheary, shearz, rotx, roty, rotz, or a rotation ({ROTATION_KINDS})"
+            ),
+            Self::Count {
+                kind,
+                expected,
+                got,
+                what,
+            } => {
+                let plural = if *expected == 1 { "" } else { "s" };
+                write!(
+                    f,
+                    "{kind} needs {expected} number{plural} ({what}), got {got}"
+                )
+            }
+            Self::MissingNumber { kind, position, of } => {
+                write!(f, "{kind}: number {position} of {of} is missing")
+            }
+            Self::NotANumber {
+                kind,
+                position,
+                of,
+                text,
+            } => {
+                write!(
+                    f,
+                    "{kind}: number {position} of {of}, `{text}`, is not a number"
+                )
+            }
+            Self::NotFinite {
+                kind,
+                position,
+                of,
+                text,
+            } => {
+                write!(
+                    f,
+                    "{kind}: number {position} of {of} is `{text}`; only finite numbers are allowed"
+                )
+            }
+            Self::EulerForm { body } => write!(
+                f,
+                "euler needs a sequence and angles: euler:SEQ:a,b,c (e.g. euler:ZXZ:10,20,30), not `euler:{body}`"
+            ),
+            Self::Sequence(error) => write!(f, "euler: {error}"),
+            Self::NoRotation { kind, reason } => write!(f, "{kind}: {reason}"),
+            Self::EmptyFactor { position, of } => {
+                write!(
+                    f,
+                    "factor {position} of {of} is empty: is there a `*` too many?"
+                )
+            }
+            Self::InFactor {
+                position,
+                of,
+                text,
+                error,
+            } => write!(f, "factor {position} of {of} (`{text}`): {error}"),
+        }
     }
 }
 
 impl std::error::Error for SpecError {}
 
-fn error(message: impl Into<String>) -> SpecError {
-    SpecError(message.into())
-}
-
 const ROTATION_KINDS: &str = "quat, matrix, axis, rotvec or euler";
+
+fn no_rotation(kind: &'static str, reason: impl fmt::Display) -> SpecError {
+    SpecError::NoRotation {
+        kind,
+        reason: reason.to_string(),
+    }
+}
 
 /// Splits `kind:body`, naming the problem when there is no colon.
 fn split_kind(text: &str) -> Result<(String, &str), SpecError> {
     let text = text.trim();
     if text.is_empty() {
-        return Err(error(
-            "the specification is empty: write e.g. quat:1,0,0,0 or euler:ZXZ:10,20,30",
-        ));
+        return Err(SpecError::Empty);
     }
-    let (kind, body) = text.split_once(':').ok_or_else(|| {
-        error(format!(
-            "`{text}` has no `:`: write KIND:NUMBERS, e.g. axis:0,0,1,90"
-        ))
-    })?;
+    let (kind, body) = text
+        .split_once(':')
+        .ok_or_else(|| SpecError::MissingColon {
+            text: text.to_owned(),
+        })?;
     Ok((kind.trim().to_ascii_lowercase(), body))
 }
 
 /// Exactly `N` comma-separated finite numbers, named in errors by `what`.
-fn numbers<const N: usize>(kind: &str, body: &str, what: &str) -> Result<[f64; N], SpecError> {
+fn numbers<const N: usize>(
+    kind: &str,
+    body: &str,
+    what: &'static str,
+) -> Result<[f64; N], SpecError> {
     let parts: Vec<&str> = body.split(',').map(str::trim).collect();
-    if parts.len() != N || (N > 0 && parts == [""]) {
-        let got = if parts == [""] { 0 } else { parts.len() };
-        return Err(error(format!(
-            "{kind} needs {N} number{} ({what}), got {got}",
-            if N == 1 { "" } else { "s" }
-        )));
+    let got = if parts == [""] { 0 } else { parts.len() };
+    if got != N {
+        return Err(SpecError::Count {
+            kind: kind.to_owned(),
+            expected: N,
+            got,
+            what,
+        });
     }
     let mut values = [0.0; N];
     for (i, (value, part)) in values.iter_mut().zip(&parts).enumerate() {
-        let position = i + 1;
+        let (kind, position, of) = (kind.to_owned(), i + 1, N);
         if part.is_empty() {
-            return Err(error(format!(
-                "{kind}: number {position} of {N} is missing"
-            )));
+            return Err(SpecError::MissingNumber { kind, position, of });
         }
-        let parsed: f64 = part.parse().map_err(|_| {
-            error(format!(
-                "{kind}: number {position} of {N}, `{part}`, is not a number"
-            ))
+        let text = (*part).to_owned();
+        let parsed: f64 = part.parse().map_err(|_| SpecError::NotANumber {
+            kind: kind.clone(),
+            position,
+            of,
+            text: text.clone(),
         })?;
         if !parsed.is_finite() {
-            return Err(error(format!(
-                "{kind}: number {position} of {N} is `{part}`; only finite numbers are allowed"
-            )));
+            return Err(SpecError::NotFinite {
+                kind,
+                position,
+                of,
+                text,
+            });
         }
         *value = parsed;
     }
@@ -138,11 +315,12 @@ impl FromStr for RotationSpec {
             }
             "rotvec" => Self::RotVec(DVec3::from_array(numbers(&kind, body, "x,y,z in radians")?)),
             "euler" => {
-                let (sequence, angles) = body
-                    .split_once(':')
-                    .ok_or_else(|| error(format!("euler needs a sequence and angles: euler:SEQ:a,b,c (e.g. euler:ZXZ:10,20,30), not `euler:{body}`")))?;
-                let sequence = EulerSequence::parse(sequence.trim())
-                    .map_err(|e| error(format!("euler: {e}")))?;
+                let (sequence, angles) =
+                    body.split_once(':').ok_or_else(|| SpecError::EulerForm {
+                        body: body.to_owned(),
+                    })?;
+                let sequence =
+                    EulerSequence::parse(sequence.trim()).map_err(SpecError::Sequence)?;
                 let angles_deg = numbers(
                     &format!("euler:{sequence}"),
                     angles,
@@ -154,9 +332,10 @@ impl FromStr for RotationSpec {
                 }
             }
             other => {
-                return Err(error(format!(
-                    "unknown rotation kind `{other}`: use {ROTATION_KINDS}"
-                )));
+                return Err(SpecError::UnknownKind {
+                    kind: other.to_owned(),
+                    transform: false,
+                });
             }
         })
     }
@@ -215,27 +394,26 @@ impl RotationSpec {
                         number(length)
                     ));
                 }
-                Rotation::from_quat(q).map_err(|e| error(format!("quat: {e}")))?
+                Rotation::from_quat(q).map_err(|e| no_rotation("quat", e))?
             }
             Self::Matrix(m) => {
                 let matrix = DMat3::from_cols_array(&m).transpose();
                 let (rotation, report) =
-                    Rotation::from_matrix(matrix).map_err(|e| error(format!("matrix: {e}")))?;
+                    Rotation::from_matrix(matrix).map_err(|e| no_rotation("matrix", e))?;
                 warnings.extend(report.warning());
                 rotation
             }
             Self::AxisAngle { axis, angle_deg } => {
-                Rotation::from_axis_angle(axis, angle_deg.to_radians())
-                    .map_err(|_| error("axis: the axis (nx,ny,nz) must not be the zero vector"))?
+                Rotation::from_axis_angle(axis, angle_deg.to_radians()).map_err(|_| {
+                    no_rotation("axis", "the axis (nx,ny,nz) must not be the zero vector")
+                })?
             }
-            Self::RotVec(v) => {
-                Rotation::from_rotvec(v).map_err(|e| error(format!("rotvec: {e}")))?
-            }
+            Self::RotVec(v) => Rotation::from_rotvec(v).map_err(|e| no_rotation("rotvec", e))?,
             Self::Euler {
                 sequence,
                 angles_deg,
             } => Rotation::from_euler(sequence, angles_deg.map(f64::to_radians))
-                .map_err(|e| error(format!("euler: {e}")))?,
+                .map_err(|e| no_rotation("euler", e))?,
         };
         Ok((rotation, warnings))
     }
@@ -318,9 +496,10 @@ impl FromStr for TransformFactor {
             }
             "quat" | "matrix" | "axis" | "rotvec" | "euler" => Self::Rotation(text.parse()?),
             other => {
-                return Err(error(format!(
-                    "unknown transform `{other}`: use translate, scale, shearx, sheary, shearz, rotx, roty, rotz, or a rotation ({ROTATION_KINDS})"
-                )));
+                return Err(SpecError::UnknownKind {
+                    kind: other.to_owned(),
+                    transform: true,
+                });
             }
         })
     }
@@ -371,9 +550,7 @@ impl FromStr for TransformSpec {
 
     fn from_str(text: &str) -> Result<Self, SpecError> {
         if text.trim().is_empty() {
-            return Err(error(
-                "the transform is empty: write e.g. translate:1,2,3 * rotz:30",
-            ));
+            return Err(SpecError::Empty);
         }
         let parts: Vec<&str> = text.split('*').collect();
         let count = parts.len();
@@ -381,21 +558,20 @@ impl FromStr for TransformSpec {
             .iter()
             .enumerate()
             .map(|(i, part)| {
+                let (position, of) = (i + 1, count);
                 if part.trim().is_empty() {
-                    return Err(error(format!(
-                        "factor {} of {count} is empty: is there a `*` too many?",
-                        i + 1
-                    )));
+                    return Err(SpecError::EmptyFactor { position, of });
                 }
-                part.parse().map_err(|e: SpecError| {
+                part.parse().map_err(|error: SpecError| {
                     if count == 1 {
-                        e
+                        error
                     } else {
-                        error(format!(
-                            "factor {} of {count} (`{}`): {e}",
-                            i + 1,
-                            part.trim()
-                        ))
+                        SpecError::InFactor {
+                            position,
+                            of,
+                            text: part.trim().to_owned(),
+                            error: Box::new(error),
+                        }
                     }
                 })
             })
@@ -421,9 +597,12 @@ impl TransformSpec {
             .iter()
             .enumerate()
             .try_fold(DMat4::IDENTITY, |product, (i, factor)| {
-                let m = factor
-                    .matrix()
-                    .map_err(|e| error(format!("factor {}: {e}", i + 1)))?;
+                let m = factor.matrix().map_err(|error| SpecError::InFactor {
+                    position: i + 1,
+                    of: self.0.len(),
+                    text: factor.to_string(),
+                    error: Box::new(error),
+                })?;
                 Ok(product * m)
             })
     }
@@ -434,7 +613,7 @@ mod tests {
     use super::*;
 
     fn err(text: &str) -> String {
-        text.parse::<RotationSpec>().expect_err(text).0
+        text.parse::<RotationSpec>().expect_err(text).to_string()
     }
 
     #[test]
@@ -473,12 +652,37 @@ mod tests {
     }
 
     #[test]
+    fn errors_are_typed() {
+        assert_eq!(
+            "quat:1,0,x,0".parse::<RotationSpec>(),
+            Err(SpecError::NotANumber {
+                kind: "quat".into(),
+                position: 3,
+                of: 4,
+                text: "x".into()
+            })
+        );
+        assert_eq!(
+            "euler:ZQZ:1,2,3".parse::<RotationSpec>(),
+            Err(SpecError::Sequence(EulerSequenceError::Letter('Q')))
+        );
+        assert!(matches!(
+            "rotx:1 * scale:1".parse::<TransformSpec>(),
+            Err(SpecError::InFactor {
+                position: 2,
+                of: 2,
+                ..
+            })
+        ));
+    }
+
+    #[test]
     fn domain_errors_come_from_the_conversion() {
         let zero: RotationSpec = "quat:0,0,0,0".parse().expect("parses");
         assert!(
             zero.rotation()
                 .expect_err("zero")
-                .0
+                .to_string()
                 .contains("zero quaternion")
         );
         let mirror: RotationSpec = "matrix:1,0,0,0,1,0,0,0,-1".parse().expect("parses");
@@ -486,14 +690,14 @@ mod tests {
             mirror
                 .rotation()
                 .expect_err("mirror")
-                .0
+                .to_string()
                 .contains("reflection")
         );
         let axis: RotationSpec = "axis:0,0,0,30".parse().expect("parses");
         assert!(
             axis.rotation()
                 .expect_err("zero axis")
-                .0
+                .to_string()
                 .contains("zero vector")
         );
         let (_, warnings) = "quat:2,0,0,0"
@@ -517,21 +721,21 @@ mod tests {
             .parse::<TransformSpec>()
             .expect_err("bad");
         assert!(
-            e.0.contains("factor 2 of 2") && e.0.contains("needs 2 numbers"),
+            e.to_string().contains("factor 2 of 2") && e.to_string().contains("needs 2 numbers"),
             "{e}"
         );
         assert!(
             "rotx:10 * "
                 .parse::<TransformSpec>()
                 .expect_err("bad")
-                .0
+                .to_string()
                 .contains("empty")
         );
         assert!(
             "spin:10"
                 .parse::<TransformSpec>()
                 .expect_err("bad")
-                .0
+                .to_string()
                 .contains("unknown transform")
         );
     }

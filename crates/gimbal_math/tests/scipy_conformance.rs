@@ -93,6 +93,10 @@ fn every_representation_matches_scipy() {
                 r.rotvec()
             );
         }
+        if angle > 0.0 {
+            let from_axis = Rotation::from_axis_angle(rotvec / angle, angle).expect("valid");
+            assert_same_rotation(from_axis.quat(), q, &format!("{context}: from axis-angle"));
+        }
         assert_same_rotation(
             Rotation::from_rotvec(rotvec).expect("finite").quat(),
             q,

@@ -20,7 +20,7 @@ impl AffineArgs {
         let expression = match positional[..] {
             [expression] => expression
                 .parse()
-                .map_err(|e: SpecError| usage_error(e.0))?,
+                .map_err(|e: SpecError| usage_error(e.to_string()))?,
             [] => {
                 return Err(usage_error(
                     "`gimbal affine` needs a transform, e.g. `gimbal affine 'translate:1,2,3 * rotz:90'`",
@@ -53,7 +53,7 @@ impl AffineArgs {
 /// # Errors
 /// A rotation factor that is no rotation.
 pub fn run(args: &AffineArgs) -> Result<Value, String> {
-    let m = args.expression.matrix().map_err(|e| e.0)?;
+    let m = args.expression.matrix().map_err(|e| e.to_string())?;
     let inverse = try_inverse(&m);
     let decomposition = AffineDecomposition::of(&m).ok().map(|d| {
         json!({

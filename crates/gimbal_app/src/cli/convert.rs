@@ -37,8 +37,8 @@ impl ConvertArgs {
 pub fn convert(text: &str) -> Result<Value, String> {
     let spec: RotationSpec = text
         .parse()
-        .map_err(|e: gimbal_math::spec::SpecError| e.0)?;
-    let (rotation, warnings) = spec.rotation().map_err(|e| e.0)?;
+        .map_err(|e: gimbal_math::spec::SpecError| e.to_string())?;
+    let (rotation, warnings) = spec.rotation().map_err(|e| e.to_string())?;
     let axis_angle = rotation.axis_angle();
     let mut euler = Map::new();
     for sequence in EulerSequence::ALL {
