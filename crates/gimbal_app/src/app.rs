@@ -70,6 +70,12 @@ impl GimbalApp {
         self.angles
     }
 
+    /// The viewport's camera.
+    #[must_use]
+    pub fn camera(&self) -> gimbal_render::OrbitCamera {
+        self.view.camera
+    }
+
     /// The graphics backend drawing the viewport: `"WebGPU"`, `"WebGL2"`, a
     /// native one (`"vulkan"`, …) or `"none"`.
     #[must_use]

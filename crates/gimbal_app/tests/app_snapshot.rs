@@ -86,3 +86,67 @@ fn embed_mode_is_all_viewport() {
     );
     h.snapshot_options("embed_400x300", &snapshot_options());
 }
+
+#[test]
+fn viewport_orbits_zooms_and_resets() {
+    use gimbal_render::OrbitCamera;
+    // 60 frames a second, so that two clicks fall in egui's double-click window.
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(900.0, 560.0))
+        .with_step_dt(1.0 / 60.0)
+        .with_max_steps(120)
+        .wgpu()
+        .build_eframe(|cc| GimbalApp::new(cc, AppOptions::default()));
+    h.run();
+    let centre = egui::pos2(620.0, 280.0);
+    h.hover_at(centre);
+    h.drag_at(centre);
+    h.run();
+    h.hover_at(centre + egui::vec2(80.0, 30.0));
+    h.run();
+    h.drop_at(centre + egui::vec2(80.0, 30.0));
+    h.run();
+    let orbited = h.state().camera();
+    assert!(
+        orbited.azimuth_rad != OrbitCamera::HOME.azimuth_rad,
+        "dragging right turns the view"
+    );
+    assert!(
+        orbited.elevation_rad > OrbitCamera::HOME.elevation_rad,
+        "dragging down raises the eye"
+    );
+
+    h.hover_at(centre);
+    h.event(egui::Event::MouseWheel {
+        unit: egui::MouseWheelUnit::Point,
+        delta: egui::vec2(0.0, 120.0),
+        phase: egui::TouchPhase::Move,
+        source: egui::MouseWheelSource::Wheel,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.run();
+    assert!(
+        h.state().camera().distance < orbited.distance,
+        "scrolling up zooms in"
+    );
+
+    h.hover_at(centre);
+    h.run();
+    for _ in 0..2 {
+        for pressed in [true, false] {
+            h.event(egui::Event::PointerButton {
+                pos: centre,
+                button: egui::PointerButton::Primary,
+                pressed,
+                modifiers: egui::Modifiers::NONE,
+            });
+        }
+        h.step();
+    }
+    h.run();
+    assert_eq!(
+        h.state().camera(),
+        OrbitCamera::HOME,
+        "double-click resets the view"
+    );
+}

@@ -7,7 +7,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use gimbal_math::euler::EulerSequence;
 use gimbal_math::interpolate::{Arc, slerp};
-use gimbal_math::rotation::Rotation;
+use gimbal_math::rotation::{Rotation, quat_from_rotation_matrix};
 use glam::{DMat3, DQuat, DVec3, EulerRot};
 use std::hint::black_box;
 

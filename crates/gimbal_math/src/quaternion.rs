@@ -144,7 +144,10 @@ mod tests {
 
     /// glam's product is the lecture's: (a, b)(c, d) = (ac − b·d, ad + cb + b × d).
     #[test]
-    #[expect(clippy::disallowed_methods, reason = "shows why glam's inverse is banned")]
+    #[expect(
+        clippy::disallowed_methods,
+        reason = "shows why glam's inverse is banned"
+    )]
     fn product_conjugate_norm_inverse_are_the_lecture_formulas() {
         let (p, q) = (
             DQuat::from_xyzw(0.1, -0.7, 0.3, 0.5),

@@ -115,7 +115,7 @@ impl Rotation {
         };
         Ok((
             Self {
-                quat: canonical(quat_from_orthonormal(&rotation)),
+                quat: canonical(quat_from_rotation_matrix(&rotation)),
             },
             report,
         ))
@@ -240,10 +240,12 @@ impl Rotation {
     }
 }
 
-/// The quaternion of an orthonormal matrix by Markley's method (as scipy):
+/// The unit quaternion of a rotation matrix `m` (orthonormal, det +1: not
+/// checked; [`Rotation::from_matrix`] checks), by Markley's method as scipy:
 /// built from whichever of the trace and the diagonal is largest, so no
 /// square root of a near-zero difference decides the result.
-fn quat_from_orthonormal(m: &DMat3) -> DQuat {
+#[must_use]
+pub fn quat_from_rotation_matrix(m: &DMat3) -> DQuat {
     let [m00, m11, m22] = [m.x_axis.x, m.y_axis.y, m.z_axis.z];
     let trace = m00 + m11 + m22;
     // Row r, column c.
