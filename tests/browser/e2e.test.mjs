@@ -39,7 +39,8 @@ const MODES = {
 };
 
 /// A page on a fresh browser profile, with its console errors collected.
-async function openPage(mode, path, viewport) {
+/// `prepare(page)` runs before navigation (init scripts, routes).
+async function openPage(mode, path, viewport, prepare = async () => {}) {
   const profile = mkdtempSync(join(tmpdir(), 'gimbal-chromium-'));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: chromiumPath,
@@ -57,6 +58,7 @@ async function openPage(mode, path, viewport) {
   page.on('response', (response) => {
     if (response.status() >= 400) errors.push(`HTTP ${response.status()} for ${response.url()}`);
   });
+  await prepare(page);
   const navigationStart = Date.now();
   await page.goto(`${server.url}${path}`);
   const close = async () => {
@@ -240,5 +242,42 @@ describe('embed page at 400×300, webgpu', () => {
     await settle(session.page);
     assert.equal(await framesWhileIdle(session.page, 2000), 0);
     assert.deepEqual(session.errors, []);
+  });
+});
+
+describe('failures are explained, not blank', () => {
+  async function errorText(page) {
+    await page.waitForFunction(() => window.__gimbalError !== undefined, null, { timeout: 60_000 });
+    const box = page.locator('#gimbal-error');
+    assert.ok(await box.isVisible(), 'the error box is shown');
+    return box.innerText();
+  }
+
+  test('a browser with neither WebGPU nor WebGL2 gets a message', async () => {
+    const session = await openPage('webgl2', '/', { width: 640, height: 400 }, (page) => page.addInitScript(() => {
+      const getContext = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+        return type === 'webgl2' || type === 'webgl' ? null : getContext.call(this, type, ...rest);
+      };
+    }));
+    try {
+      const text = await errorText(session.page);
+      assert.match(text, /WebGPU or WebGL2/);
+      await screenshot(session.page, 'no-graphics-message');
+    } finally {
+      await session.close();
+    }
+  });
+
+  test('a wasm that fails to load gets a message', async () => {
+    const session = await openPage('webgpu', '/', { width: 640, height: 400 }, (page) =>
+      page.route('**/gimbal_bg.wasm', (route) => route.fulfill({ status: 404, body: 'missing' })));
+    try {
+      const text = await errorText(session.page);
+      assert.match(text, /could not be loaded/);
+      assert.equal(await session.page.locator('#gimbal-loading').count(), 0, 'the spinner is gone');
+    } finally {
+      await session.close();
+    }
   });
 });
