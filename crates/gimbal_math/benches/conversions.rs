@@ -35,6 +35,12 @@ fn bench(c: &mut Criterion) {
     );
     pair!(
         "matrix_to_quat",
+        quat_from_rotation_matrix(&black_box(m)),
+        DQuat::from_mat3(&black_box(m))
+    );
+    // With the orthonormality check and its report, which glam does not make.
+    pair!(
+        "matrix_checked",
         Rotation::from_matrix(black_box(m)),
         DQuat::from_mat3(&black_box(m))
     );

@@ -163,31 +163,19 @@ pub fn interpolate(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> Sa
         sample
     };
     match method {
-        Method::MatrixLerp => {
+        Method::MatrixLerp | Method::MatrixLerpOrthonormalised => {
             let m = ma * (1.0 - t) + mb * t;
-            let report = OrthonormalityReport::of(&m);
+            // Half-way between opposite rotations the lerp is singular: no
+            // nearest rotation exists, and `mlerp-orth` fails there too.
             let nearest = nearest_rotation(m)
                 .ok()
-                .and_then(|r| Rotation::from_matrix(r).ok());
-            Sample {
-                matrix: m,
-                quat: None,
-                det: report.det,
-                orthogonality_error: report.orthogonality_error,
-                quat_norm: None,
-                angle_from_start_rad: nearest.map(|(r, _)| from.rotation.angle_to(&r)),
-            }
-        }
-        Method::MatrixLerpOrthonormalised => {
-            let m = ma * (1.0 - t) + mb * t;
-            match nearest_rotation(m)
-                .ok()
                 .and_then(|r| Rotation::from_matrix(r).ok())
-            {
-                Some((rotation, _)) => rotation_sample(&from.rotation, &rotation),
-                // Half-way between opposite rotations the lerp is singular:
-                // no nearest rotation exists, and the method fails there.
-                None => {
+                .map(|(rotation, _)| rotation);
+            match (method, nearest) {
+                (Method::MatrixLerpOrthonormalised, Some(rotation)) => {
+                    rotation_sample(&from.rotation, &rotation)
+                }
+                _ => {
                     let report = OrthonormalityReport::of(&m);
                     Sample {
                         matrix: m,
@@ -195,7 +183,7 @@ pub fn interpolate(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> Sa
                         det: report.det,
                         orthogonality_error: report.orthogonality_error,
                         quat_norm: None,
-                        angle_from_start_rad: None,
+                        angle_from_start_rad: nearest.map(|r| from.rotation.angle_to(&r)),
                     }
                 }
             }
