@@ -55,6 +55,7 @@ fn print_ratios() -> Result<(), String> {
     for group in [
         "quat_to_matrix",
         "matrix_to_quat",
+        "matrix_checked",
         "euler_to_quat",
         "quat_to_euler",
         "axis_angle",

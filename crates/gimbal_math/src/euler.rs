@@ -208,12 +208,14 @@ impl EulerSequence {
     }
 
     /// The axes, in the order the angles are given.
+    #[inline]
     #[must_use]
     pub fn axes(&self) -> [Axis; 3] {
         self.axes
     }
 
     /// Intrinsic or extrinsic.
+    #[inline]
     #[must_use]
     pub fn frame(&self) -> Frame {
         self.frame
@@ -221,6 +223,7 @@ impl EulerSequence {
 
     /// A proper Euler sequence (first axis = third, like ZXZ) rather than
     /// Tait–Bryan (three different axes, like XYZ).
+    #[inline]
     #[must_use]
     pub fn is_proper(&self) -> bool {
         self.axes[0] == self.axes[2]
@@ -239,6 +242,7 @@ impl EulerSequence {
     /// let expected = DMat3::from_rotation_x(a) * DMat3::from_rotation_y(b) * DMat3::from_rotation_z(c);
     /// assert!(intrinsic.abs_diff_eq(expected, 1e-15));
     /// ```
+    #[inline]
     #[must_use]
     pub fn matrix(&self, angles_rad: [f64; 3]) -> DMat3 {
         let [r1, r2, r3] = [0, 1, 2].map(|i| self.axes[i].rotation(angles_rad[i]));
@@ -249,6 +253,7 @@ impl EulerSequence {
     }
 
     /// The unit quaternion of `angles_rad`, composed like [`Self::matrix`].
+    #[inline]
     #[must_use]
     pub fn quat(&self, angles_rad: [f64; 3]) -> DQuat {
         let [q1, q2, q3] =

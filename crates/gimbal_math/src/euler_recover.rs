@@ -41,6 +41,7 @@ impl EulerSequence {
     ///     assert!((a - b).abs() < 1e-14);
     /// }
     /// ```
+    #[inline]
     #[must_use]
     pub fn angles(&self, q: DQuat) -> EulerAngles {
         let extrinsic = self.frame() == Frame::Extrinsic;

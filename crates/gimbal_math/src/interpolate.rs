@@ -104,6 +104,7 @@ pub struct Sample {
 
 /// `p` and `q` as the shortest (or longest) path needs them: `q` negated when
 /// it lies in the other (or same) hemisphere.
+#[inline]
 fn aligned(p: DQuat, q: DQuat, arc: Arc) -> DQuat {
     let same_side = p.dot(q) >= 0.0;
     match (arc, same_side) {
@@ -126,6 +127,7 @@ fn aligned(p: DQuat, q: DQuat, arc: Arc) -> DQuat {
 /// let mid = slerp(&a, &b, 0.5, Arc::Short);
 /// assert!((mid.axis_angle().angle_rad - 1.0).abs() < 1e-15);
 /// ```
+#[inline]
 #[must_use]
 pub fn slerp(from: &Rotation, to: &Rotation, t: f64, arc: Arc) -> Rotation {
     let p = from.quat();
@@ -254,13 +256,7 @@ fn rotation_sample(start: &Rotation, rotation: &Rotation) -> Sample {
 
 /// The rotation of a non-zero quaternion (every interpolation's is).
 fn rotation_from_quat(q: DQuat) -> Rotation {
-    Rotation::from_quat(q).unwrap_or(Rotation::IDENTITY)
-}
-
-/// Degrees to radians on three angles: what the text format's Euler angles need.
-#[must_use]
-pub fn radians(degrees: [f64; 3]) -> [f64; 3] {
-    degrees.map(f64::to_radians)
+    Rotation::from_nonzero_quat(q)
 }
 
 #[cfg(test)]

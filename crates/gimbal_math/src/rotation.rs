@@ -58,6 +58,7 @@ pub struct AxisAngle {
 /// let q = DQuat::from_xyzw(0.0, -1.0, 0.0, 0.0);
 /// assert_eq!(canonical(q), DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0));
 /// ```
+#[inline]
 #[must_use]
 pub fn canonical(q: DQuat) -> DQuat {
     let first_nonzero = [q.w, q.x, q.y, q.z]
@@ -73,10 +74,20 @@ impl Rotation {
         quat: DQuat::IDENTITY,
     };
 
+    /// The rotation of a finite, non-zero `q`, normalised: for results of
+    /// gimbal_math's own arithmetic, which need none of [`Self::from_quat`]'s checks.
+    #[inline]
+    pub(crate) fn from_nonzero_quat(q: DQuat) -> Self {
+        Self {
+            quat: canonical(unit(q)),
+        }
+    }
+
     /// The rotation of quaternion `q`, normalised if it is not unit.
     ///
     /// # Errors
     /// A non-finite or zero quaternion.
+    #[inline]
     pub fn from_quat(q: DQuat) -> Result<Self, QuatError> {
         if !q.is_finite() {
             return Err(QuatError::NotFinite);
@@ -174,12 +185,14 @@ impl Rotation {
     }
 
     /// The unit quaternion, canonical sign.
+    #[inline]
     #[must_use]
     pub fn quat(&self) -> DQuat {
         self.quat
     }
 
     /// The orthonormal matrix; its columns are the images of x, y and z.
+    #[inline]
     #[must_use]
     pub fn matrix(&self) -> DMat3 {
         DMat3::from_quat(self.quat)
@@ -187,6 +200,7 @@ impl Rotation {
 
     /// Axis and angle, the angle in `[0, π]`, from `2·atan2(|v|, w)`: exact
     /// at 0° and at 180°, where `acos` of the trace loses every digit.
+    #[inline]
     #[must_use]
     pub fn axis_angle(&self) -> AxisAngle {
         let v = self.quat.xyz();
@@ -198,6 +212,7 @@ impl Rotation {
     }
 
     /// The rotation vector: the axis scaled by the angle in radians.
+    #[inline]
     #[must_use]
     pub fn rotvec(&self) -> DVec3 {
         let v = self.quat.xyz();
@@ -212,12 +227,14 @@ impl Rotation {
     }
 
     /// The Euler angles in `sequence`.
+    #[inline]
     #[must_use]
     pub fn euler(&self, sequence: EulerSequence) -> EulerAngles {
         sequence.angles(self.quat)
     }
 
     /// `self` after `first`: `(self * first).matrix() == self.matrix() * first.matrix()`.
+    #[inline]
     #[must_use]
     pub fn after(&self, first: &Self) -> Self {
         Self {
@@ -226,6 +243,7 @@ impl Rotation {
     }
 
     /// The inverse rotation (the transpose of the matrix).
+    #[inline]
     #[must_use]
     pub fn inverse(&self) -> Self {
         Self {
@@ -244,39 +262,33 @@ impl Rotation {
 /// checked; [`Rotation::from_matrix`] checks), by Markley's method as scipy:
 /// built from whichever of the trace and the diagonal is largest, so no
 /// square root of a near-zero difference decides the result.
+#[inline]
 #[must_use]
 pub fn quat_from_rotation_matrix(m: &DMat3) -> DQuat {
-    let [m00, m11, m22] = [m.x_axis.x, m.y_axis.y, m.z_axis.z];
-    let trace = m00 + m11 + m22;
-    // Row r, column c.
-    let at = |r: usize, c: usize| m.col(c)[r];
-    let choices = [m00, m11, m22, trace];
-    let largest = (0..4)
-        .max_by(|&a, &b| choices[a].total_cmp(&choices[b]))
-        .unwrap_or(3);
-    let (x, y, z, w) = if largest == 3 {
-        (
-            at(2, 1) - at(1, 2),
-            at(0, 2) - at(2, 0),
-            at(1, 0) - at(0, 1),
-            1.0 + trace,
-        )
+    // rRC is row R, column C (glam stores columns).
+    let (r00, r10, r20) = (m.x_axis.x, m.x_axis.y, m.x_axis.z);
+    let (r01, r11, r21) = (m.y_axis.x, m.y_axis.y, m.y_axis.z);
+    let (r02, r12, r22) = (m.z_axis.x, m.z_axis.y, m.z_axis.z);
+    let trace = r00 + r11 + r22;
+    // The largest of (r00, r11, r22, trace), the first on ties as scipy's argmax.
+    let (x, y, z, w) = if trace > r00.max(r11).max(r22) {
+        (r21 - r12, r02 - r20, r10 - r01, 1.0 + trace)
+    } else if r00 >= r11 && r00 >= r22 {
+        (1.0 - trace + 2.0 * r00, r10 + r01, r20 + r02, r21 - r12)
+    } else if r11 >= r22 {
+        (r01 + r10, 1.0 - trace + 2.0 * r11, r21 + r12, r02 - r20)
     } else {
-        let i = largest;
-        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-        let mut v = [0.0; 3];
-        v[i] = 1.0 - trace + 2.0 * at(i, i);
-        v[j] = at(j, i) + at(i, j);
-        v[k] = at(k, i) + at(i, k);
-        (v[0], v[1], v[2], at(k, j) - at(j, k))
+        (r02 + r20, r12 + r21, 1.0 - trace + 2.0 * r22, r10 - r01)
     };
     // The component chosen is at least 1 in size, so the length is too.
     unit(DQuat::from_xyzw(x, y, z, w))
 }
 
 /// `q / |q|` for a `q` known not to be zero.
+#[inline]
 fn unit(q: DQuat) -> DQuat {
-    q / q.length()
+    // One division, not four.
+    q * q.length().recip()
 }
 
 #[cfg(test)]
