@@ -42,6 +42,9 @@ pub fn build() -> Result<PathBuf, String> {
     let bindgen_input = if std::env::var("GIMBAL_WASM_OPT").is_ok_and(|v| v == "off") {
         println!("xtask: GIMBAL_WASM_OPT=off, bundle left unoptimised");
         &wasm
+    } else if is_newer(&optimised, &wasm) {
+        println!("xtask: wasm unchanged, reusing its wasm-opt output");
+        &optimised
     } else if process::have("wasm-opt") {
         println!("xtask: wasm-opt -Oz…");
         let mut command = Command::new("wasm-opt");
@@ -51,7 +54,11 @@ pub fn build() -> Result<PathBuf, String> {
             .arg(&wasm)
             .arg("-o")
             .arg(&optimised);
-        process::run(&mut command)?;
+        if let Err(err) = process::run(&mut command) {
+            // A partial output must not pass for a finished one next time.
+            let _ = std::fs::remove_file(&optimised);
+            return Err(err);
+        }
         &optimised
     } else {
         println!("xtask: wasm-opt not found, bundle left unoptimised (apt-get install binaryen)");
@@ -85,6 +92,12 @@ pub fn build() -> Result<PathBuf, String> {
         size as f64 / 1e6
     );
     Ok(dist)
+}
+
+/// Whether `a` exists and was written after `b`.
+fn is_newer(a: &std::path::Path, b: &std::path::Path) -> bool {
+    let modified = |p: &std::path::Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    matches!((modified(a), modified(b)), (Some(a), Some(b)) if a > b)
 }
 
 /// The wasm features rustc emits for wasm32-unknown-unknown, which wasm-opt
