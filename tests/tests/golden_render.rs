@@ -82,3 +82,41 @@ fn rotation_changes_the_picture() {
         diff.differing_pixels
     );
 }
+
+/// Two views drawn in one submission each show their own scene: their
+/// per-frame buffers do not overwrite each other before the GPU reads them.
+#[test]
+fn two_views_in_one_submission_stay_apart() {
+    use gimbal_render::SceneTarget;
+    let gpu = gimbal_tests::gpu();
+    let mut renderer = SceneRenderer::new(&gpu.device);
+    let scenes = [DMat4::IDENTITY, rotation_x(1.2)].map(|m| Scene {
+        world_from_object: m,
+        ..Scene::default()
+    });
+    let separately =
+        scenes.map(|scene| gpu.render_scene(&mut renderer, &scene, &OrbitCamera::HOME, SIZE));
+    let mut targets = [
+        SceneTarget::new(&gpu.device, SIZE),
+        SceneTarget::new(&gpu.device, SIZE),
+    ];
+    let mut encoder = gpu.device.create_command_encoder(&Default::default());
+    for (target, scene) in targets.iter_mut().zip(&scenes) {
+        renderer.render(
+            &gpu.device,
+            &gpu.queue,
+            &mut encoder,
+            target,
+            scene,
+            &OrbitCamera::HOME,
+        );
+    }
+    gpu.queue.submit([encoder.finish()]);
+    for (target, expected) in targets.iter().zip(&separately) {
+        let pixels = gpu.read_rgba8(target.resolved_texture());
+        assert!(
+            pixels == expected.as_raw().as_slice(),
+            "a view shows another view's scene"
+        );
+    }
+}

@@ -59,7 +59,7 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
             let bind_group = resources.blit.bind_group(device, &target);
             resources.target = Some((target, bind_group));
         }
-        if let Some((target, _)) = &resources.target {
+        if let Some((target, _)) = &mut resources.target {
             resources.renderer.render(
                 device,
                 queue,

@@ -131,13 +131,13 @@ impl HeadlessGpu {
         camera: &OrbitCamera,
         [width, height]: [u32; 2],
     ) -> image::RgbaImage {
-        let target = SceneTarget::new(&self.device, [width, height]);
+        let mut target = SceneTarget::new(&self.device, [width, height]);
         let mut encoder = self.device.create_command_encoder(&Default::default());
         renderer.render(
             &self.device,
             &self.queue,
             &mut encoder,
-            &target,
+            &mut target,
             scene,
             camera,
         );

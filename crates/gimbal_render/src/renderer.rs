@@ -59,20 +59,28 @@ struct GridBuffer {
     vertex_count: u32,
 }
 
+/// A view's own per-frame buffers: its camera and its instances. They live
+/// in the [`SceneTarget`], so that several viewports drawn in one submission
+/// do not overwrite each other's data before the GPU reads it.
+#[derive(Debug)]
+pub(crate) struct ViewBuffers {
+    camera_buffer: wgpu::Buffer,
+    camera_bind_group: wgpu::BindGroup,
+    instances: wgpu::Buffer,
+    instance_capacity: usize,
+}
+
 /// Everything needed to draw scenes on one device; one per device, any
 /// number of targets.
 #[derive(Debug)]
 pub struct SceneRenderer {
     mesh_pipeline: wgpu::RenderPipeline,
     line_pipeline: wgpu::RenderPipeline,
-    camera_buffer: wgpu::Buffer,
-    camera_bind_group: wgpu::BindGroup,
+    camera_layout: wgpu::BindGroupLayout,
     figure: GpuMesh,
     cylinder: GpuMesh,
     cone: GpuMesh,
     grid: Option<GridBuffer>,
-    instances: wgpu::Buffer,
-    instance_capacity: usize,
 }
 
 const ARROW_SEGMENTS: u32 = 24;
@@ -113,27 +121,11 @@ impl SceneRenderer {
             &[Some(LineVertex::LAYOUT)],
             wgpu::PrimitiveTopology::LineList,
         );
-        let camera_buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("camera"),
-            size: size_of::<CameraUniform>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let camera_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("camera"),
-            layout: &camera_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: camera_buffer.as_entire_binding(),
-            }],
-        });
         let white = [1.0; 4];
-        let instance_capacity = 64;
         Self {
             mesh_pipeline,
             line_pipeline,
-            camera_buffer,
-            camera_bind_group,
+            camera_layout,
             figure: GpuMesh::new(device, "letter F", &letter_f()),
             cylinder: GpuMesh::new(
                 device,
@@ -142,28 +134,56 @@ impl SceneRenderer {
             ),
             cone: GpuMesh::new(device, "unit cone", &Mesh::cone(ARROW_SEGMENTS, white)),
             grid: None,
+        }
+    }
+
+    fn view_buffers(&self, device: &wgpu::Device) -> ViewBuffers {
+        let camera_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("camera"),
+            size: size_of::<CameraUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let camera_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("camera"),
+            layout: &self.camera_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: camera_buffer.as_entire_binding(),
+            }],
+        });
+        let instance_capacity = 64;
+        ViewBuffers {
+            camera_buffer,
+            camera_bind_group,
             instances: instance_buffer(device, instance_capacity),
             instance_capacity,
         }
     }
 
-    /// Records the drawing of `scene`, seen by `camera`, into `target`.
+    /// Records the drawing of `scene`, seen by `camera`, into `target`. The
+    /// target keeps its own camera and instance buffers, so any number of
+    /// targets can be drawn before one submit.
     pub fn render(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         encoder: &mut wgpu::CommandEncoder,
-        target: &SceneTarget,
+        target: &mut SceneTarget,
         scene: &Scene,
         camera: &OrbitCamera,
     ) {
+        let mut view = target
+            .view
+            .take()
+            .unwrap_or_else(|| self.view_buffers(device));
         let [width, height] = target.size();
         let aspect = f64::from(width) / f64::from(height);
         let uniform = CameraUniform {
             clip_from_world: camera.clip_from_world(aspect).as_mat4().to_cols_array_2d(),
             light_dir_world: camera.light_dir_world().extend(0.0).as_vec4().to_array(),
         };
-        queue.write_buffer(&self.camera_buffer, 0, bytemuck::bytes_of(&uniform));
+        queue.write_buffer(&view.camera_buffer, 0, bytemuck::bytes_of(&uniform));
 
         let DrawList {
             figure,
@@ -171,11 +191,11 @@ impl SceneRenderer {
             cones,
         } = scene.draw_list();
         let all: Vec<MeshInstance> = [figure.as_slice(), &cylinders, &cones].concat();
-        if all.len() > self.instance_capacity {
-            self.instance_capacity = all.len().next_power_of_two();
-            self.instances = instance_buffer(device, self.instance_capacity);
+        if all.len() > view.instance_capacity {
+            view.instance_capacity = all.len().next_power_of_two();
+            view.instances = instance_buffer(device, view.instance_capacity);
         }
-        queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(&all));
+        queue.write_buffer(&view.instances, 0, bytemuck::cast_slice(&all));
         self.update_grid(device, &scene.style);
 
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -186,7 +206,7 @@ impl SceneRenderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        pass.set_bind_group(0, &self.camera_bind_group, &[]);
+        pass.set_bind_group(0, &view.camera_bind_group, &[]);
         if let Some(grid) = self.grid.as_ref().filter(|_| scene.show_grid) {
             pass.set_pipeline(&self.line_pipeline);
             pass.set_vertex_buffer(0, grid.vertices.slice(..));
@@ -202,12 +222,14 @@ impl SceneRenderer {
             let count = u32::try_from(count).expect("few instances");
             if count > 0 {
                 pass.set_vertex_buffer(0, mesh.vertices.slice(..));
-                pass.set_vertex_buffer(1, self.instances.slice(..));
+                pass.set_vertex_buffer(1, view.instances.slice(..));
                 pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
                 pass.draw_indexed(0..mesh.index_count, 0, first..first + count);
             }
             first += count;
         }
+        drop(pass);
+        target.view = Some(view);
     }
 
     fn update_grid(&mut self, device: &wgpu::Device, style: &SceneStyle) {

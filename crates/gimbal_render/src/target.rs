@@ -17,6 +17,8 @@ pub struct SceneTarget {
     depth: wgpu::TextureView,
     resolved: wgpu::Texture,
     resolved_view: wgpu::TextureView,
+    /// This view's camera and instance buffers, made by its first render.
+    pub(crate) view: Option<crate::renderer::ViewBuffers>,
 }
 
 impl SceneTarget {
@@ -56,6 +58,7 @@ impl SceneTarget {
             depth: view(&depth),
             resolved_view: view(&resolved),
             resolved,
+            view: None,
         }
     }
 
