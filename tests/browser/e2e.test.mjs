@@ -47,6 +47,7 @@ async function openPage(mode, path, viewport, prepare = async () => {}) {
     headless: true,
     args: [...BASE_FLAGS, ...MODES[mode].flags],
     viewport,
+    hasTouch: true,
   });
   const page = context.pages()[0] ?? await context.newPage();
   if (MODES[mode].initScript) await page.addInitScript(MODES[mode].initScript);
@@ -236,6 +237,23 @@ describe('embed page at 400×300, webgpu', () => {
     // No side panel: the object sits in the middle of the frame.
     const { x } = centroid(png, isAmber);
     assert.ok(Math.abs(x - png.width / 2) < png.width * 0.15, `the F is off centre, at x = ${x.toFixed(0)}`);
+  });
+
+  test('a touch drag orbits the view', async () => {
+    const { page } = session;
+    await settle(page);
+    const before = await screenshot(page, 'embed-before-touch');
+    const cdp = await page.context().newCDPSession(page);
+    const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points });
+    await touch('touchStart', [{ x: 200, y: 200 }]);
+    for (let step = 1; step <= 10; step++) {
+      await touch('touchMove', [{ x: 200 + 12 * step, y: 200 }]);
+    }
+    await touch('touchEnd', []);
+    await settle(page);
+    const after = await screenshot(page, 'embed-after-touch');
+    const changed = differingShare(before, after);
+    assert.ok(changed > 0.01, `only ${(100 * changed).toFixed(2)}% of the picture changed`);
   });
 
   test('draws no frames while idle and logs no errors', async () => {
