@@ -29,6 +29,26 @@ pub fn ensure_wasm_target() -> Result<(), String> {
     process::run(Command::new("rustup").args(["target", "add", "wasm32-unknown-unknown"]))
 }
 
+/// `rustup component add rustfmt clippy` unless `cargo fmt` and `cargo clippy` run.
+pub fn ensure_rust_components() -> Result<(), String> {
+    let works = |tool: &str| {
+        crate::process::cargo()
+            .args([tool, "--version"])
+            .output()
+            .is_ok_and(|o| o.status.success())
+    };
+    if works("fmt") && works("clippy") {
+        return Ok(());
+    }
+    if !process::have("rustup") {
+        return Err(
+            "cargo fmt or cargo clippy is missing and rustup is not installed to add them".into(),
+        );
+    }
+    println!("xtask: adding the rustfmt and clippy components…");
+    process::run(Command::new("rustup").args(["component", "add", "rustfmt", "clippy"]))
+}
+
 /// A Debian package and how to tell it is installed.
 struct AptNeed {
     package: &'static str,

@@ -64,6 +64,7 @@ pub fn run() -> Result<(), String> {
     let started = std::time::Instant::now();
     let mut tally = Tally::default();
     step("setup");
+    tally.check("setup: rustfmt and clippy", setup::ensure_rust_components());
     tally.check("setup: wasm32 target", setup::ensure_wasm_target());
     tally.check("setup: system packages", setup::ensure_apt_packages());
     tally.check("setup: npm packages", setup::ensure_npm_packages());
