@@ -122,6 +122,10 @@ pub fn run() -> Result<(), String> {
 
     step("web bundle and browser tests (WebGPU and WebGL2)");
     match web::build() {
+        Ok(_) if !process::have("chromium") => tally.check(
+            "browser tests",
+            Err("Chromium is not installed: apt-get install chromium".into()),
+        ),
         Ok(dist) => {
             let artifacts = root().join("tests/artifacts/browser");
             let mut node = Command::new("node");
