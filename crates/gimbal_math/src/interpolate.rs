@@ -7,7 +7,7 @@
 
 use crate::euler::{EulerSequence, EulerSequenceError};
 use crate::matrix_check::{OrthonormalityReport, nearest_rotation};
-use crate::rotation::Rotation;
+use crate::rotation::{Rotation, quat_from_rotation_matrix};
 use glam::{DMat3, DQuat};
 
 /// Which of the two arcs between two rotations slerp follows.
@@ -140,39 +140,29 @@ pub fn slerp(from: &Rotation, to: &Rotation, t: f64, arc: Arc) -> Rotation {
         // serves as well as any other.
         let perpendicular = p * DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0);
         let (s, c) = (std::f64::consts::PI * t).sin_cos();
-        return rotation_from_quat(p * c + perpendicular * s);
+        return Rotation::from_nonzero_quat(p * c + perpendicular * s);
     }
     if between.sin() < 1e-9 {
         // (Nearly) parallel: the lerp is exact to rounding and needs no division.
-        return rotation_from_quat(p * (1.0 - t) + q * t);
+        return Rotation::from_nonzero_quat(p * (1.0 - t) + q * t);
     }
     let half = between;
     let sin_half = half.sin();
     let a = ((1.0 - t) * half).sin() / sin_half;
     let b = (t * half).sin() / sin_half;
-    rotation_from_quat(p * a + q * b)
+    Rotation::from_nonzero_quat(p * a + q * b)
 }
 
 /// Interpolates `from` → `to` at `t` with `method`.
 #[must_use]
 pub fn interpolate(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> Sample {
     let (ma, mb) = (from.rotation.matrix(), to.rotation.matrix());
-    let quat_sample = |q: DQuat| {
-        let rotation = rotation_from_quat(q);
-        let mut sample = rotation_sample(&from.rotation, &rotation);
-        sample.quat = Some(q);
-        sample.quat_norm = Some(q.length());
-        sample
-    };
     match method {
         Method::MatrixLerp | Method::MatrixLerpOrthonormalised => {
             let m = ma * (1.0 - t) + mb * t;
             // Half-way between opposite rotations the lerp is singular: no
             // nearest rotation exists, and `mlerp-orth` fails there too.
-            let nearest = nearest_rotation(m)
-                .ok()
-                .and_then(|r| Rotation::from_matrix(r).ok())
-                .map(|(rotation, _)| rotation);
+            let nearest = nearest_rotation_of(m);
             match (method, nearest) {
                 (Method::MatrixLerpOrthonormalised, Some(rotation)) => {
                     rotation_sample(&from.rotation, &rotation)
@@ -204,11 +194,17 @@ pub fn interpolate(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> Sa
             let p = from.rotation.quat();
             let q = aligned(p, to.rotation.quat(), Arc::Short);
             let mixed = p * (1.0 - t) + q * t;
-            if method == Method::QuatLerp {
-                quat_sample(mixed)
+            let rotation = Rotation::from_nonzero_quat(mixed);
+            let mut sample = rotation_sample(&from.rotation, &rotation);
+            // qlerp reports its own quaternion, off the unit sphere; nlerp the normalised one.
+            let reported = if method == Method::QuatLerp {
+                mixed
             } else {
-                quat_sample(rotation_from_quat(mixed).quat())
-            }
+                rotation.quat()
+            };
+            sample.quat = Some(reported);
+            sample.quat_norm = Some(reported.length());
+            sample
         }
         Method::Slerp | Method::SlerpLong => {
             let arc = if method == Method::Slerp {
@@ -231,11 +227,7 @@ pub fn interpolate(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> Sa
 #[must_use]
 pub fn angular_speed(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> Option<f64> {
     const H: f64 = 1e-5;
-    let rotation_at = |t: f64| {
-        let sample = interpolate(method, from, to, t);
-        let m = nearest_rotation(sample.matrix).ok()?;
-        Rotation::from_matrix(m).ok().map(|(r, _)| r)
-    };
+    let rotation_at = |t: f64| nearest_rotation_of(interpolate(method, from, to, t).matrix);
     rotation_at(t)?;
     let (before, after) = (rotation_at(t - H)?, rotation_at(t + H)?);
     Some(before.angle_to(&after) / (2.0 * H))
@@ -254,9 +246,11 @@ fn rotation_sample(start: &Rotation, rotation: &Rotation) -> Sample {
     }
 }
 
-/// The rotation of a non-zero quaternion (every interpolation's is).
-fn rotation_from_quat(q: DQuat) -> Rotation {
-    Rotation::from_nonzero_quat(q)
+/// The rotation nearest to `m`, or `None` where `m` is singular (or a
+/// reflection) and there is none.
+fn nearest_rotation_of(m: DMat3) -> Option<Rotation> {
+    let r = nearest_rotation(m).ok()?;
+    Some(Rotation::from_nonzero_quat(quat_from_rotation_matrix(&r)))
 }
 
 #[cfg(test)]
