@@ -10,6 +10,9 @@ pub struct FrameProbe {
     pub backend: Option<wgpu::Backend>,
     /// The rails of the x, y and z sliders, in points.
     pub slider_rects: [egui::Rect; 3],
+    /// When the first frame was drawn (`performance.now()`, ms).
+    #[cfg(target_arch = "wasm32")]
+    pub first_frame_ms: Option<f64>,
 }
 
 impl FrameProbe {
@@ -20,6 +23,8 @@ impl FrameProbe {
             frames: 0,
             backend,
             slider_rects: [egui::Rect::NOTHING; 3],
+            #[cfg(target_arch = "wasm32")]
+            first_frame_ms: None,
         }
     }
 
@@ -29,7 +34,7 @@ impl FrameProbe {
     }
 
     /// Call at the end of every frame: publishes the probe on the web.
-    pub fn end_frame(&self) {
+    pub fn end_frame(&mut self) {
         #[cfg(target_arch = "wasm32")]
         crate::web::publish_probe(self);
     }

@@ -34,7 +34,7 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, embed: bool) -> Result<()
 /// Publishes `window.__gimbal = { frames, backend, firstFrameMs, sliders }`
 /// (slider rails as `[x, y, width, height]` in CSS pixels) and removes
 /// the loading indicator after the first frame.
-pub(crate) fn publish_probe(probe: &FrameProbe) {
+pub(crate) fn publish_probe(probe: &mut FrameProbe) {
     let Some(window) = web_sys::window() else {
         return;
     };
@@ -55,21 +55,18 @@ pub(crate) fn publish_probe(probe: &FrameProbe) {
         );
     }
     set("sliders", sliders.into());
-    let previous = js_sys::Reflect::get(&window, &"__gimbal".into()).ok();
-    let first_frame_ms = previous
-        .and_then(|p| js_sys::Reflect::get(&p, &"firstFrameMs".into()).ok())
-        .filter(|v| v.as_f64().is_some());
-    let first_frame_ms = first_frame_ms.unwrap_or_else(|| {
+    if probe.first_frame_ms.is_none() {
         if let Some(loading) = window
             .document()
             .and_then(|d| d.get_element_by_id("gimbal-loading"))
         {
             loading.remove();
         }
-        window
-            .performance()
-            .map_or(JsValue::NULL, |p| JsValue::from_f64(p.now()))
-    });
+        probe.first_frame_ms = window.performance().map(|p| p.now());
+    }
+    let first_frame_ms = probe
+        .first_frame_ms
+        .map_or(JsValue::NULL, JsValue::from_f64);
     set("firstFrameMs", first_frame_ms);
     let _ = js_sys::Reflect::set(&window, &"__gimbal".into(), &state);
 }
