@@ -186,6 +186,8 @@ for (const mode of Object.keys(MODES)) {
 
     test('moving a slider changes the picture', async () => {
       const { page } = session;
+      await page.evaluate(() => { window.location.hash = 'lesson=euler'; });
+      await page.waitForFunction(() => window.__gimbal.lesson === 'euler');
       await settle(page);
       const before = await screenshot(page, `${mode}-before-slider`);
       const framesBefore = await page.evaluate(() => window.__gimbal.frames);
@@ -216,6 +218,148 @@ for (const mode of Object.keys(MODES)) {
     });
   });
 }
+
+/// `location.hash` without `#`.
+const hashOf = (page) => page.evaluate(() => window.location.hash.replace(/^#/, ''));
+
+for (const mode of Object.keys(MODES)) {
+  describe(`links, ${mode}`, () => {
+    for (const lesson of ['matrix', 'euler']) {
+      test(`lesson ${lesson} opens from a link and draws`, async () => {
+        const link = `lesson=${lesson}&rotation=euler:ZYX:30,0,0&theme=dark`;
+        const session = await openPage(mode, `/#${link}`, { width: 1280, height: 800 });
+        try {
+          const info = await waitForFirstFrame(session.page);
+          await settle(session.page);
+          const probe = await session.page.evaluate(() => window.__gimbal);
+          assert.equal(probe.lesson, lesson);
+          assert.equal(probe.linkIssues, 0);
+          assert.equal(info.backend, MODES[mode].backend);
+          const png = await screenshot(session.page, `${mode}-link-${lesson}`);
+          const [x, y, width, height] = probe.viewports[0];
+          const amber = share(png, isAmber, { x: Math.round(x), y: Math.round(y), width: Math.round(width), height: Math.round(height) });
+          assert.ok(amber > 0.005, `the F covers only ${(100 * amber).toFixed(2)}% of the viewport`);
+          assert.match(await hashOf(session.page), /rotation=euler:ZYX:30,0,0/);
+          assert.deepEqual(session.errors, []);
+        } finally {
+          await session.close();
+        }
+      });
+    }
+
+    test('an orbit drag changes the link, and the link reopens the same picture', async () => {
+      const first = await openPage(mode, '/#lesson=euler&theme=light', { width: 1280, height: 800 });
+      let link;
+      let dragged;
+      try {
+        await waitForFirstFrame(first.page);
+        await settle(first.page);
+        const before = await hashOf(first.page);
+        const [x, y, width, height] = (await first.page.evaluate(() => window.__gimbal.viewports))[0];
+        const centre = { x: x + width / 2, y: y + height / 2 };
+        await first.page.mouse.move(centre.x, centre.y);
+        await first.page.mouse.down();
+        await first.page.mouse.move(centre.x + 90, centre.y + 40, { steps: 10 });
+        await first.page.mouse.up();
+        await first.page.mouse.move(2, 790);
+        await settle(first.page);
+        link = await hashOf(first.page);
+        assert.notEqual(link, before, 'the camera is in the link');
+        assert.match(link, /cam=/);
+        dragged = await screenshot(first.page, `${mode}-link-dragged`);
+        assert.deepEqual(first.errors, []);
+      } finally {
+        await first.close();
+      }
+      const second = await openPage(mode, `/#${link}`, { width: 1280, height: 800 });
+      try {
+        await waitForFirstFrame(second.page);
+        await second.page.mouse.move(2, 790);
+        await settle(second.page);
+        const reopened = await screenshot(second.page, `${mode}-link-reopened`);
+        const changed = differingShare(dragged, reopened);
+        assert.ok(changed < 0.002, `${(100 * changed).toFixed(3)}% of the pixels differ`);
+        assert.equal(await hashOf(second.page), link);
+      } finally {
+        await second.close();
+      }
+    });
+
+    test('a bad link shows the banner and the page keeps working', async () => {
+      const session = await openPage(mode, '/#lesson=euler&rotation=quat:0,0,0,0&zoom=9', { width: 1280, height: 800 });
+      try {
+        await waitForFirstFrame(session.page);
+        await settle(session.page);
+        const probe = await session.page.evaluate(() => window.__gimbal);
+        assert.equal(probe.linkIssues, 2);
+        assert.equal(probe.lesson, 'euler', 'the good key applied');
+        await screenshot(session.page, `${mode}-bad-link`);
+        // A good link pasted afterwards still opens.
+        await session.page.evaluate(() => { window.location.hash = 'lesson=matrix'; });
+        await session.page.waitForFunction(() => window.__gimbal.lesson === 'matrix' && window.__gimbal.linkIssues === 0);
+        assert.deepEqual(session.errors, []);
+      } finally {
+        await session.close();
+      }
+    });
+  });
+}
+
+describe('phones and tablets (touch, pixel ratio 1), webgpu', () => {
+  const screens = [
+    { name: 'phone-portrait', width: 390, height: 844, layout: 'stacked' },
+    { name: 'phone-landscape', width: 844, height: 390, layout: 'narrow' },
+    { name: 'tablet-portrait', width: 768, height: 1024, layout: 'stacked' },
+    { name: 'tablet-landscape', width: 1024, height: 768, layout: 'narrow' },
+  ];
+  /// The viewport's share of the screen, and that no band of it is left black.
+  async function checkLayout(page, screen, name) {
+    await settle(page);
+    const probe = await page.evaluate(() => window.__gimbal);
+    assert.equal(probe.layout, screen.layout, `${name}: layout`);
+    const [x, y, width, height] = probe.viewports[0];
+    const share3d = (width * height) / (screen.width * screen.height);
+    assert.ok(share3d >= 0.45, `${name}: the viewport has only ${(100 * share3d).toFixed(0)}% of the screen`);
+    if (screen.layout === 'stacked') {
+      assert.ok(height >= screen.height * 0.49, `${name}: the viewport is ${height} of ${screen.height} tall`);
+    }
+    const png = await screenshot(page, `touch-${name}`);
+    assert.equal(png.width, screen.width);
+    const black = share(png, (r, g, b) => r < 8 && g < 8 && b < 8);
+    assert.ok(black < 0.02, `${name}: ${(100 * black).toFixed(1)}% of the page is black`);
+    const amber = share(png, isAmber, { x: Math.round(x), y: Math.round(y), width: Math.round(width), height: Math.round(height) });
+    assert.ok(amber > 0.002, `${name}: no object in the viewport`);
+  }
+
+  for (const screen of screens) {
+    test(`${screen.name} ${screen.width}×${screen.height}`, async () => {
+      const session = await openPage('webgpu', '/#theme=light', { width: screen.width, height: screen.height });
+      try {
+        await waitForFirstFrame(session.page);
+        await checkLayout(session.page, screen, screen.name);
+        assert.deepEqual(session.errors, []);
+      } finally {
+        await session.close();
+      }
+    });
+  }
+
+  test('turning a phone re-lays out the page', async () => {
+    const [portrait, landscape] = screens;
+    const session = await openPage('webgpu', '/#theme=light', { width: portrait.width, height: portrait.height });
+    try {
+      await waitForFirstFrame(session.page);
+      await checkLayout(session.page, portrait, 'before-turn');
+      await session.page.setViewportSize({ width: landscape.width, height: landscape.height });
+      await checkLayout(session.page, landscape, 'after-turn');
+      await session.page.setViewportSize({ width: portrait.width, height: portrait.height });
+      await checkLayout(session.page, portrait, 'turned-back');
+      assert.deepEqual(session.errors, []);
+    } finally {
+      await session.close();
+    }
+  });
+});
 
 describe('embed page at 400×300, webgpu', () => {
   let session;

@@ -47,6 +47,51 @@ fn composed_rotation_light_theme() {
     render_golden("rot_zyx_30_-20_60_light", m, SceneStyle::LIGHT);
 }
 
+/// The gizmos the lessons build on: gimbal rings (one emphasised, thicker),
+/// an arc with its head, a ghost of the object, an emphasised basis arrow,
+/// and presentation mode's bold arrows.
+#[test]
+fn gizmos_rings_arc_ghost_emphasis() {
+    use gimbal_render::{Arc, Ghost, Ring};
+    let gpu = gimbal_tests::gpu();
+    let mut renderer = SceneRenderer::new(&gpu.device);
+    let world_from_object = rotation_zyx(0.0, 0.0, 40_f64.to_radians());
+    let scene = Scene {
+        world_from_object,
+        style: SceneStyle::LIGHT,
+        bold: true,
+        emphasised_basis: Some(0),
+        rings: vec![
+            Ring {
+                world_from_ring: DMat4::IDENTITY,
+                radius: 1.9,
+                tube_radius: 0.03,
+                color: [0.22, 0.42, 0.95, 1.0],
+            },
+            Ring {
+                world_from_ring: rotation_x(90_f64.to_radians()),
+                radius: 1.6,
+                tube_radius: 0.05,
+                color: [1.0, 0.78, 0.15, 1.0],
+            },
+        ],
+        arcs: vec![Arc {
+            world_from_arc: DMat4::from_translation(glam::DVec3::new(0.0, 0.0, 0.05)),
+            radius: 1.2,
+            angle_rad: 40_f64.to_radians(),
+            tube_radius: 0.02,
+            color: [0.9, 0.2, 0.6, 1.0],
+        }],
+        ghosts: vec![Ghost {
+            world_from_object: DMat4::IDENTITY,
+            alpha: 0.3,
+        }],
+        ..Scene::default()
+    };
+    let image = gpu.render_scene(&mut renderer, &scene, &OrbitCamera::HOME, SIZE);
+    assert_matches_golden("gizmos", &image, Tolerance::RENDER);
+}
+
 /// Two renders of the same scene are identical: the goldens can be strict.
 #[test]
 fn rendering_is_deterministic() {
@@ -95,7 +140,9 @@ fn two_views_in_one_submission_stay_apart() {
         ..Scene::default()
     });
     let separately =
-        scenes.map(|scene| gpu.render_scene(&mut renderer, &scene, &OrbitCamera::HOME, SIZE));
+        scenes
+        .clone()
+        .map(|scene| gpu.render_scene(&mut renderer, &scene, &OrbitCamera::HOME, SIZE));
     let mut targets = [
         SceneTarget::new(&gpu.device, SIZE),
         SceneTarget::new(&gpu.device, SIZE),

@@ -1,10 +1,16 @@
-//! The application: a side panel of controls beside the 3D viewport.
+//! The application: the lesson frame around the lessons. It owns the state,
+//! lays out the bars, panels and viewports for the screen it is on, handles
+//! the keyboard, and keeps the link (the URL fragment) in step.
 
+use crate::fragment::{LinkIssue, state_from_fragment, to_fragment};
 use crate::frame_probe::FrameProbe;
-use crate::rotation_panel::{AxisAngles, rotation_panel};
-use crate::viewport::{ViewportState, viewport};
+use crate::layout::Layout;
+use crate::lessons::{LESSONS, Live, by_id};
+use crate::representations::{PasteBox, representations_panel};
+use crate::state::{CameraState, State};
+use crate::text::tr;
+use crate::viewport::{split, viewport};
 use crate::viewport_callback::ViewportResources;
-use gimbal_render::{Scene, SceneStyle};
 
 /// How the app starts.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -14,31 +20,44 @@ pub struct AppOptions {
     pub embed: bool,
     /// Save a screenshot of the first settled frame here, then close (native).
     pub screenshot_to: Option<std::path::PathBuf>,
+    /// A link to open (`lesson=euler&rotation=…`): the URL fragment on the
+    /// web, `gimbal open`'s argument natively.
+    pub link: Option<String>,
 }
+
+/// The key under which the desktop app keeps its state.
+#[cfg(not(target_arch = "wasm32"))]
+const STORAGE_KEY: &str = "gimbal-state";
 
 /// The Gimbal app.
 pub struct GimbalApp {
     options: AppOptions,
-    angles: AxisAngles,
-    view: ViewportState,
-    scene_toggles: SceneToggles,
+    state: State,
+    live: Live,
+    paste: PasteBox,
+    /// What was wrong with the last link opened, until dismissed.
+    link_issues: Vec<LinkIssue>,
+    help_open: bool,
+    /// The side panel, where the layout lets it fold away.
+    panel_open: bool,
+    gpu_available: bool,
     probe: FrameProbe,
+    /// The fragment last written to the address bar.
+    written_fragment: String,
+    /// Links that arrive while running (the page's `hashchange`).
+    #[cfg(target_arch = "wasm32")]
+    pub(crate) link_inbox: Option<crate::web::LinkInbox>,
     #[cfg(not(target_arch = "wasm32"))]
     screenshot: Option<crate::screenshot::Screenshot>,
 }
 
-/// Which parts of the scene are shown.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct SceneToggles {
-    grid: bool,
-    world_axes: bool,
-    object_basis: bool,
-}
-
 impl GimbalApp {
-    /// Sets up the GPU resources of the viewport on eframe's wgpu device.
+    /// Sets up the GPU resources of the viewport on eframe's wgpu device and
+    /// the state: from the link if there is one, else (desktop) as it was
+    /// left, else the defaults.
     #[must_use]
     pub fn new(cc: &eframe::CreationContext<'_>, options: AppOptions) -> Self {
+        crate::fonts::install(&cc.egui_ctx);
         let backend = match &cc.wgpu_render_state {
             Some(render_state) => {
                 ViewportResources::install(render_state);
@@ -46,34 +65,84 @@ impl GimbalApp {
             }
             None => None,
         };
+        let mut state = State::default();
+        #[cfg(not(target_arch = "wasm32"))]
+        if options.screenshot_to.is_none()
+            && let Some(saved) = cc
+                .storage
+                .and_then(|s| eframe::get_value::<State>(s, STORAGE_KEY))
+        {
+            state = saved;
+        }
+        let mut link_issues = Vec::new();
+        if let Some(link) = options
+            .link
+            .as_deref()
+            .filter(|l| !l.trim_start_matches('#').is_empty())
+        {
+            (state, link_issues) = state_from_fragment(&state, link);
+        }
+        let written_fragment = to_fragment(&state);
         Self {
             #[cfg(not(target_arch = "wasm32"))]
             screenshot: options
                 .screenshot_to
                 .clone()
                 .map(crate::screenshot::Screenshot::new),
+            #[cfg(target_arch = "wasm32")]
+            link_inbox: None,
             options,
-            angles: AxisAngles::default(),
-            view: ViewportState::new(backend.is_some()),
-            scene_toggles: SceneToggles {
-                grid: true,
-                world_axes: true,
-                object_basis: true,
-            },
+            state,
+            live: Live::default(),
+            paste: PasteBox::default(),
+            link_issues,
+            help_open: false,
+            panel_open: true,
+            gpu_available: backend.is_some(),
             probe: FrameProbe::new(backend),
+            written_fragment,
         }
     }
 
-    /// The three slider angles, in degrees.
+    /// The state: everything a link carries.
     #[must_use]
-    pub fn angles(&self) -> AxisAngles {
-        self.angles
+    pub fn state(&self) -> &State {
+        &self.state
     }
 
-    /// The viewport's camera.
+    /// The state, to change (tests set up lessons this way).
+    pub fn state_mut(&mut self) -> &mut State {
+        &mut self.state
+    }
+
+    /// What was wrong with the link the app was opened with.
     #[must_use]
-    pub fn camera(&self) -> gimbal_render::OrbitCamera {
-        self.view.camera
+    pub fn link_issues(&self) -> &[LinkIssue] {
+        &self.link_issues
+    }
+
+    /// The current link (the URL fragment, without `#`).
+    #[must_use]
+    pub fn link(&self) -> String {
+        to_fragment(&self.state)
+    }
+
+    /// Whether the keyboard help is shown.
+    #[must_use]
+    pub fn help_open(&self) -> bool {
+        self.help_open
+    }
+
+    /// The viewports the current lesson shows, as drawn last (scene data for tests).
+    #[must_use]
+    pub fn views(&self, dark_mode: bool) -> Vec<crate::lessons::View> {
+        by_id(&self.state.lesson).views(&self.state, &self.live, dark_mode)
+    }
+
+    /// The viewports' rectangles (points) and the layout's name, as last drawn.
+    #[must_use]
+    pub fn viewport_rects(&self) -> (&[egui::Rect], &'static str) {
+        (&self.probe.viewports, self.probe.layout)
     }
 
     /// The graphics backend drawing the viewport: `"WebGPU"`, `"WebGL2"`, a
@@ -89,96 +158,302 @@ impl GimbalApp {
         self.probe.frames
     }
 
-    fn scene(&self, dark_mode: bool) -> Scene {
-        let SceneToggles {
-            grid,
-            world_axes,
-            object_basis,
-        } = self.scene_toggles;
-        Scene {
-            world_from_object: self.angles.world_from_object(),
-            show_grid: grid,
-            show_world_axes: world_axes,
-            show_object_basis: object_basis,
-            style: if dark_mode {
-                SceneStyle::DARK
+    /// Opens `link` as a fresh page would, reporting what was wrong with it.
+    pub fn open_link(&mut self, link: &str) {
+        let (state, issues) = state_from_fragment(&self.state, link);
+        self.state = state;
+        self.link_issues = issues;
+        self.live = Live::default();
+        // The address bar already shows this link.
+        self.written_fragment = to_fragment(&self.state);
+    }
+
+    /// The keyboard shortcuts; none fire while a text field has focus.
+    fn handle_keys(&mut self, ctx: &egui::Context) {
+        if ctx.text_edit_focused() {
+            return;
+        }
+        use egui::{Key, Modifiers};
+        let digits = [
+            Key::Num1,
+            Key::Num2,
+            Key::Num3,
+            Key::Num4,
+            Key::Num5,
+            Key::Num6,
+        ];
+        ctx.input_mut(|input| {
+            for (index, key) in digits.into_iter().enumerate() {
+                if input.consume_key(Modifiers::NONE, key)
+                    && let Some(lesson) = LESSONS.get(index)
+                {
+                    self.state.lesson = lesson.id().to_owned();
+                    self.live.playing_since = None;
+                }
+            }
+            if input.consume_key(Modifiers::NONE, Key::R) {
+                self.reset();
+            }
+            if input.consume_key(Modifiers::NONE, Key::P) {
+                self.state.present = !self.state.present;
+            }
+            let question = input.consume_key(Modifiers::SHIFT, Key::Questionmark)
+                || input.consume_key(Modifiers::NONE, Key::Questionmark)
+                || input
+                    .events
+                    .iter()
+                    .any(|e| matches!(e, egui::Event::Text(t) if t == "?"));
+            if question {
+                self.help_open = !self.help_open;
+            }
+            if input.consume_key(Modifiers::NONE, Key::Escape) {
+                self.help_open = false;
+            }
+        });
+    }
+
+    /// `R`: the identity rotation, the home view, the lesson's animations stopped.
+    fn reset(&mut self) {
+        self.state.rotation = crate::current_rotation::CurrentRotation::default();
+        self.state.camera = CameraState::HOME;
+        self.live.playing_since = None;
+    }
+
+    /// Theme and size follow the state.
+    fn apply_look(&self, ctx: &egui::Context) {
+        let preference = self.state.theme.preference();
+        if ctx.options(|o| o.theme_preference) != preference {
+            ctx.set_theme(preference);
+        }
+        let zoom = self.state.ui_scale.clamp(0.5, 3.0)
+            * if self.state.present {
+                crate::layout::PRESENT_ZOOM
             } else {
-                SceneStyle::LIGHT
-            },
+                1.0
+            };
+        if (ctx.zoom_factor() - zoom).abs() > 1e-4 {
+            ctx.set_zoom_factor(zoom);
         }
     }
 
-    fn controls(&mut self, ui: &mut egui::Ui) {
-        let slider_rects = rotation_panel(ui, &mut self.angles);
-        self.probe.slider_rects = slider_rects;
-        ui.separator();
-        ui.label(egui::RichText::new("Show").strong());
-        let toggles = &mut self.scene_toggles;
-        ui.checkbox(&mut toggles.grid, "Ground grid (z = 0)");
-        ui.checkbox(&mut toggles.world_axes, "World axes x, y, z");
-        ui.checkbox(
-            &mut toggles.object_basis,
-            "Object's basis (the matrix columns)",
-        );
-        ui.separator();
-        ui.horizontal(|ui| {
-            ui.label("Theme");
-            theme_switch(ui);
-        });
-        ui.weak("Drag to orbit · scroll or pinch to zoom · double-click to reset the view");
+    /// The current lesson's viewports in `rect`; camera moves go to the state.
+    fn views_ui(&mut self, ui: &mut egui::Ui, rect: egui::Rect) {
+        let lesson = by_id(&self.state.lesson);
+        let views = lesson.views(&self.state, &self.live, ui.visuals().dark_mode);
+        let mut camera = self.state.camera.orbit();
+        let before = camera;
+        let rects = split(rect, views.len());
+        self.probe.viewports = rects.clone();
+        for (view, rect) in views.into_iter().zip(rects) {
+            viewport(
+                ui,
+                rect,
+                view,
+                &mut camera,
+                self.gpu_available,
+                self.probe.frames,
+            );
+        }
+        if camera != before {
+            self.state.camera = CameraState::of(&camera);
+        }
     }
-}
 
-/// System, light or dark, in words (egui's own buttons use emoji that the
-/// bundled fonts lack).
-fn theme_switch(ui: &mut egui::Ui) {
-    let mut preference = ui.ctx().options(|o| o.theme_preference);
-    let before = preference;
-    for (value, label) in [
-        (egui::ThemePreference::System, "System"),
-        (egui::ThemePreference::Light, "Light"),
-        (egui::ThemePreference::Dark, "Dark"),
-    ] {
-        ui.selectable_value(&mut preference, value, label);
+    /// The lesson's words and controls.
+    fn lesson_panel(&mut self, ui: &mut egui::Ui) {
+        let lesson = by_id(&self.state.lesson);
+        ui.heading(lesson.title());
+        if !self.state.present {
+            ui.label(lesson.intro());
+            ui.label(
+                egui::RichText::new(format!("{} {}", tr().try_this, lesson.try_this())).italics(),
+            );
+        }
+        ui.separator();
+        self.live.slider_rails.clear();
+        lesson.panel(ui, &mut self.state, &mut self.live);
     }
-    if preference != before {
-        ui.ctx().set_theme(preference);
+
+    fn representations(&mut self, ui: &mut egui::Ui) {
+        representations_panel(ui, &mut self.state, &mut self.paste);
+    }
+
+    /// The lesson panel, then the representations folded below it.
+    fn combined_panel(&mut self, ui: &mut egui::Ui) {
+        self.lesson_panel(ui);
+        ui.add_space(8.0);
+        egui::CollapsingHeader::new(egui::RichText::new(tr().representations).strong())
+            .id_salt("representations")
+            .default_open(false)
+            .show(ui, |ui| self.representations(ui));
+    }
+
+    fn banner(&mut self, ui: &mut egui::Ui) {
+        if self.link_issues.is_empty() {
+            return;
+        }
+        let t = tr();
+        egui::Panel::top("link-issues")
+            .frame(egui::Frame::side_top_panel(ui.style()).fill(ui.visuals().extreme_bg_color))
+            .show(ui, |ui| {
+                ui.horizontal_wrapped(|ui| {
+                    ui.colored_label(ui.visuals().warn_fg_color, t.link_banner);
+                    if ui.button(t.dismiss).clicked() {
+                        self.link_issues.clear();
+                    }
+                });
+                for issue in &self.link_issues {
+                    ui.label(issue.to_string());
+                }
+            });
+    }
+
+    fn help(&mut self, ctx: &egui::Context) {
+        if !self.help_open {
+            return;
+        }
+        let t = tr();
+        let modal = egui::Modal::new(egui::Id::unique("help")).show(ctx, |ui| {
+            ui.heading(t.help_title);
+            egui::Grid::new("keys").spacing([16.0, 4.0]).show(ui, |ui| {
+                for (key, what) in crate::text::key_help() {
+                    ui.label(egui::RichText::new(key).monospace().strong());
+                    ui.label(what);
+                    ui.end_row();
+                }
+            });
+            ui.add_space(6.0);
+            if ui.button(t.close).clicked() {
+                self.help_open = false;
+            }
+        });
+        if modal.should_close() {
+            self.help_open = false;
+        }
+    }
+
+    /// Writes the link into the address bar when it changed.
+    fn publish_link(&mut self) {
+        let fragment = to_fragment(&self.state);
+        if fragment != self.written_fragment {
+            #[cfg(target_arch = "wasm32")]
+            crate::web::replace_fragment(&fragment);
+            self.written_fragment = fragment;
+        }
+    }
+
+    fn layout_ui(&mut self, ui: &mut egui::Ui) {
+        let size = ui.ctx().content_rect().size();
+        let layout = Layout::of(size, self.state.present);
+        layout.apply_style(ui.ctx());
+        crate::top_bar::top_bar(
+            ui,
+            &mut self.state,
+            &mut self.help_open,
+            &mut self.panel_open,
+            layout,
+            &self.written_fragment,
+        );
+        self.banner(ui);
+        match layout {
+            Layout::Stacked => {
+                let height =
+                    layout.stacked_controls_height(size.y, ui.available_rect_before_wrap().min.y);
+                egui::Panel::bottom("controls")
+                    .exact_size(height)
+                    .resizable(false)
+                    .show(ui, |ui| {
+                        egui::ScrollArea::vertical().show(ui, |ui| self.combined_panel(ui));
+                    });
+            }
+            Layout::Narrow if self.panel_open => {
+                egui::Panel::left("controls")
+                    .resizable(true)
+                    .default_size(layout.side_panel_width(size.x))
+                    .max_size(size.x * 0.45)
+                    .show(ui, |ui| {
+                        egui::ScrollArea::vertical().show(ui, |ui| self.combined_panel(ui));
+                    });
+            }
+            Layout::Narrow => {}
+            Layout::Wide => {
+                egui::Panel::left("controls")
+                    .resizable(true)
+                    .default_size(layout.side_panel_width(size.x))
+                    .show(ui, |ui| {
+                        egui::ScrollArea::vertical().show(ui, |ui| self.lesson_panel(ui));
+                    });
+                if self.panel_open {
+                    egui::Panel::right("representations")
+                        .resizable(true)
+                        .default_size(layout.side_panel_width(size.x))
+                        .show(ui, |ui| {
+                            egui::ScrollArea::vertical().id_salt("reps").show(ui, |ui| {
+                                ui.heading(tr().representations);
+                                self.representations(ui);
+                            });
+                        });
+                }
+            }
+        }
+        egui::CentralPanel::no_frame().show(ui, |ui| {
+            let rect = ui.available_rect_before_wrap();
+            self.views_ui(ui, rect);
+        });
+        self.probe.layout = layout.name();
     }
 }
 
 impl eframe::App for GimbalApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         self.probe.begin_frame();
-        let scene = self.scene(ui.visuals().dark_mode);
+        let ctx = ui.ctx().clone();
+        self.live.now = ctx.input(|i| i.time);
+        #[cfg(target_arch = "wasm32")]
+        if let Some(link) = self
+            .link_inbox
+            .as_ref()
+            .and_then(crate::web::LinkInbox::take)
+        {
+            self.open_link(&link);
+        }
+        self.handle_keys(&ctx);
+        self.apply_look(&ctx);
+        let lesson = by_id(&self.state.lesson);
+        lesson.advance(&mut self.live);
         if self.options.embed {
             egui::CentralPanel::no_frame().show(ui, |ui| {
-                viewport(ui, &mut self.view, scene);
+                let rect = ui.available_rect_before_wrap();
+                self.views_ui(ui, rect);
             });
-            egui::Window::new("Rotation")
+            egui::Window::new(lesson.title())
                 .default_open(false)
                 .resizable(false)
+                .vscroll(true)
                 .anchor(egui::Align2::LEFT_TOP, egui::vec2(6.0, 6.0))
-                .show(ui.ctx(), |ui| self.controls(ui));
+                .show(&ctx, |ui| self.lesson_panel(ui));
         } else {
-            egui::Panel::left("controls")
-                .resizable(true)
-                .default_size(330.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        ui.heading("Gimbal");
-                        ui.label("3D rotations, one axis at a time.");
-                        ui.separator();
-                        self.controls(ui);
-                    });
-                });
-            egui::CentralPanel::no_frame().show(ui, |ui| {
-                viewport(ui, &mut self.view, scene);
-            });
+            self.layout_ui(ui);
         }
+        self.help(&ctx);
+        if lesson.is_animating(&self.state, &self.live) {
+            ctx.request_repaint();
+        }
+        self.publish_link();
+        self.probe.lesson = self.state.lesson.clone();
+        self.probe.slider_rails = self.live.slider_rails.clone();
+        self.probe.link_issues = self.link_issues.len();
         self.probe.end_frame();
         #[cfg(not(target_arch = "wasm32"))]
         if let Some(screenshot) = &mut self.screenshot {
-            screenshot.update(ui.ctx(), self.probe.frames);
+            screenshot.update(&ctx, self.probe.frames);
+        }
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        if self.options.screenshot_to.is_none() {
+            eframe::set_value(storage, STORAGE_KEY, &self.state);
         }
     }
 }

@@ -1,4 +1,4 @@
-//! Counts the frames the app draws and where its sliders are, for the
+//! Counts the frames the app draws and where its widgets are, for the
 //! browser tests: on the web it publishes them as `window.__gimbal`.
 
 /// What the browser tests read.
@@ -8,8 +8,16 @@ pub struct FrameProbe {
     pub frames: u64,
     /// The wgpu backend in use, if any.
     pub backend: Option<wgpu::Backend>,
-    /// The rails of the x, y and z sliders, in points.
-    pub slider_rects: [egui::Rect; 3],
+    /// The rails of the angle sliders, in points.
+    pub slider_rails: Vec<egui::Rect>,
+    /// The viewports, in points.
+    pub viewports: Vec<egui::Rect>,
+    /// The layout's name (`stacked`, `narrow`, `wide`).
+    pub layout: &'static str,
+    /// The current lesson's id.
+    pub lesson: String,
+    /// How many link issues the banner shows.
+    pub link_issues: usize,
     /// When the first frame was drawn (`performance.now()`, ms).
     #[cfg(target_arch = "wasm32")]
     pub first_frame_ms: Option<f64>,
@@ -22,7 +30,11 @@ impl FrameProbe {
         Self {
             frames: 0,
             backend,
-            slider_rects: [egui::Rect::NOTHING; 3],
+            slider_rails: Vec::new(),
+            viewports: Vec::new(),
+            layout: "",
+            lesson: String::new(),
+            link_issues: 0,
             #[cfg(target_arch = "wasm32")]
             first_frame_ms: None,
         }

@@ -8,6 +8,10 @@ fn main() -> std::process::ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match parse(&args) {
         Ok(Command::App) => run_app(gimbal_app::AppOptions::default()),
+        Ok(Command::Open(link)) => run_app(gimbal_app::AppOptions {
+            link: Some(link),
+            ..Default::default()
+        }),
         Ok(Command::Screenshot(path)) => run_app(gimbal_app::AppOptions {
             screenshot_to: Some(path),
             ..Default::default()
@@ -62,7 +66,7 @@ fn run_app(app_options: gimbal_app::AppOptions) -> std::process::ExitCode {
         renderer: eframe::Renderer::Wgpu,
         viewport: egui::ViewportBuilder::default()
             .with_title("Gimbal")
-            .with_inner_size([1120.0, 720.0])
+            .with_inner_size([1280.0, 800.0])
             .with_min_inner_size([480.0, 320.0]),
         ..Default::default()
     };

@@ -1,38 +1,27 @@
-//! The 3D viewport widget: orbit-camera input and the paint callback.
+//! The 3D viewport widget: orbit-camera input, the paint callback, and the
+//! labels placed at 3D points.
 
+use crate::lessons::View;
 use crate::viewport_callback::ViewportCallback;
-use gimbal_render::{OrbitCamera, Scene};
+use gimbal_render::OrbitCamera;
 use glam::DVec2;
-
-/// What the viewport keeps between frames.
-#[derive(Clone, Debug)]
-pub struct ViewportState {
-    /// The orbit camera.
-    pub camera: OrbitCamera,
-    /// False when eframe has no wgpu device (then the viewport says why).
-    gpu_available: bool,
-}
-
-impl ViewportState {
-    /// A viewport at the camera's home view.
-    #[must_use]
-    pub fn new(gpu_available: bool) -> Self {
-        Self {
-            camera: OrbitCamera::HOME,
-            gpu_available,
-        }
-    }
-}
 
 /// Scroll: points of wheel travel per e-fold of zoom.
 const SCROLL_POINTS_PER_E: f64 = 400.0;
 
-/// Fills the available space with the scene seen through `state.camera`:
-/// drag orbits, scroll or pinch zooms, double-click resets the view.
-pub fn viewport(ui: &mut egui::Ui, state: &mut ViewportState, scene: Scene) -> egui::Response {
-    let (rect, response) =
-        ui.allocate_exact_size(ui.available_size(), egui::Sense::click_and_drag());
-    let camera = &mut state.camera;
+/// Fills `rect` with `view` seen through `camera`: drag orbits, scroll or
+/// pinch zooms, double-click resets the camera. `frame` is the app's frame
+/// counter (the GPU side drops targets of views no longer shown).
+pub fn viewport(
+    ui: &mut egui::Ui,
+    rect: egui::Rect,
+    view: View,
+    camera: &mut OrbitCamera,
+    gpu_available: bool,
+    frame: u64,
+) -> egui::Response {
+    let id = ui.scope_id().with(("viewport", view.id));
+    let response = ui.interact(rect, id, egui::Sense::click_and_drag());
     if response.double_clicked() {
         camera.reset();
     } else if response.dragged() {
@@ -44,26 +33,84 @@ pub fn viewport(ui: &mut egui::Ui, state: &mut ViewportState, scene: Scene) -> e
         let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
         camera.zoom((f64::from(scroll) / SCROLL_POINTS_PER_E).exp() * f64::from(pinch));
     }
-    if state.gpu_available {
+    let painter = ui.painter_at(rect);
+    if gpu_available {
         let pixels_per_point = ui.ctx().pixels_per_point();
         let size_px =
             [rect.width(), rect.height()].map(|s| (s * pixels_per_point).round().max(1.0) as u32);
-        ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+        painter.add(egui_wgpu::Callback::new_paint_callback(
             rect,
             ViewportCallback {
-                scene,
+                view_id: view.id,
+                scene: view.scene,
                 camera: *camera,
                 size_px,
+                frame,
             },
         ));
     } else {
-        ui.painter().text(
+        painter.text(
             rect.center(),
             egui::Align2::CENTER_CENTER,
-            "The 3D view needs WebGPU or WebGL2, and this device offers neither.",
+            crate::text::tr().no_gpu,
             egui::FontId::proportional(15.0),
             ui.visuals().warn_fg_color,
         );
     }
+    let size = DVec2::new(rect.width().into(), rect.height().into());
+    let font = egui::FontId::proportional(16.0);
+    let backdrop = ui.visuals().extreme_bg_color.gamma_multiply(0.75);
+    for label in &view.labels {
+        let on_screen = |p: &glam::DVec3| camera.viewport_from_world(*p, size);
+        let place = if label.topmost_of.is_empty() {
+            on_screen(&label.position_world)
+        } else {
+            label
+                .topmost_of
+                .iter()
+                .filter_map(on_screen)
+                .filter(|p| p.x > 12.0 && p.x < size.x - 12.0 && p.y > 12.0)
+                .min_by(|a, b| a.y.total_cmp(&b.y))
+        };
+        if let Some(p) = place {
+            let at = rect.min + egui::vec2(p.x as f32, p.y as f32);
+            let galley = painter.layout_no_wrap(label.text.clone(), font.clone(), label.color);
+            let text_rect = egui::Align2::CENTER_CENTER.anchor_size(at, galley.size());
+            painter.rect_filled(text_rect.expand(2.0), 4.0, backdrop);
+            painter.galley(text_rect.min, galley, label.color);
+        }
+    }
+    if let Some(caption) = &view.caption {
+        painter.text(
+            rect.center_top() + egui::vec2(0.0, 8.0),
+            egui::Align2::CENTER_TOP,
+            caption,
+            egui::FontId::proportional(16.0),
+            ui.visuals().strong_text_color(),
+        );
+    }
     response
+}
+
+/// `n` side-by-side (or, in a tall area, stacked) parts of `rect`.
+#[must_use]
+pub fn split(rect: egui::Rect, n: usize) -> Vec<egui::Rect> {
+    let n = n.max(1);
+    let tall = rect.height() > rect.width() * 1.1;
+    (0..n)
+        .map(|i| {
+            let (a, b) = (i as f32 / n as f32, (i + 1) as f32 / n as f32);
+            if tall {
+                egui::Rect::from_x_y_ranges(
+                    rect.x_range(),
+                    egui::lerp(rect.y_range(), a)..=egui::lerp(rect.y_range(), b),
+                )
+            } else {
+                egui::Rect::from_x_y_ranges(
+                    egui::lerp(rect.x_range(), a)..=egui::lerp(rect.x_range(), b),
+                    rect.y_range(),
+                )
+            }
+        })
+        .collect()
 }

@@ -3,12 +3,22 @@
 //! egui's pass does not have), `paint` copies it into egui's pass.
 
 use gimbal_render::{BlitPipeline, OrbitCamera, Scene, SceneRenderer, SceneTarget};
+use std::collections::HashMap;
 
-/// GPU state of the viewport, kept in egui_wgpu's callback resources.
+/// One view's offscreen target, its blit bind group, and the last frame
+/// that drew it.
+struct ViewTarget {
+    target: SceneTarget,
+    bind_group: wgpu::BindGroup,
+    last_frame: u64,
+}
+
+/// GPU state of the viewports, kept in egui_wgpu's callback resources: one
+/// renderer, and a target per view (several lessons show two side by side).
 pub struct ViewportResources {
     renderer: SceneRenderer,
     blit: BlitPipeline,
-    target: Option<(SceneTarget, wgpu::BindGroup)>,
+    targets: HashMap<&'static str, ViewTarget>,
 }
 
 impl ViewportResources {
@@ -18,7 +28,7 @@ impl ViewportResources {
         let resources = Self {
             renderer: SceneRenderer::new(device),
             blit: BlitPipeline::new(device, render_state.target_format),
-            target: None,
+            targets: HashMap::new(),
         };
         render_state
             .renderer
@@ -28,8 +38,12 @@ impl ViewportResources {
     }
 }
 
-/// One frame of the viewport.
+/// One frame of one viewport.
 pub struct ViewportCallback {
+    /// Which view: each keeps its own target.
+    pub view_id: &'static str,
+    /// The app's frame counter: targets unused for a few frames are freed.
+    pub frame: u64,
     /// What to draw.
     pub scene: Scene,
     /// From where.
@@ -50,21 +64,34 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         let Some(resources) = callback_resources.get_mut::<ViewportResources>() else {
             return Vec::new();
         };
+        // A lesson left behind: its views' targets (full-size textures) go.
+        let frame = self.frame;
+        resources
+            .targets
+            .retain(|_, view| view.last_frame + 2 >= frame);
         let stale = resources
-            .target
-            .as_ref()
-            .is_none_or(|(target, _)| target.size() != self.size_px);
+            .targets
+            .get(self.view_id)
+            .is_none_or(|view| view.target.size() != self.size_px);
         if stale {
             let target = SceneTarget::new(device, self.size_px);
             let bind_group = resources.blit.bind_group(device, &target);
-            resources.target = Some((target, bind_group));
+            resources.targets.insert(
+                self.view_id,
+                ViewTarget {
+                    target,
+                    bind_group,
+                    last_frame: frame,
+                },
+            );
         }
-        if let Some((target, _)) = &mut resources.target {
+        if let Some(view) = resources.targets.get_mut(self.view_id) {
+            view.last_frame = frame;
             resources.renderer.render(
                 device,
                 queue,
                 egui_encoder,
-                target,
+                &mut view.target,
                 &self.scene,
                 &self.camera,
             );
@@ -78,13 +105,10 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         render_pass: &mut wgpu::RenderPass<'static>,
         callback_resources: &egui_wgpu::CallbackResources,
     ) {
-        if let Some(ViewportResources {
-            blit,
-            target: Some((_, bind_group)),
-            ..
-        }) = callback_resources.get::<ViewportResources>()
+        if let Some(resources) = callback_resources.get::<ViewportResources>()
+            && let Some(view) = resources.targets.get(self.view_id)
         {
-            blit.draw(render_pass, bind_group);
+            resources.blit.draw(render_pass, &view.bind_group);
         }
     }
 }

@@ -24,12 +24,14 @@
 //! - [`rotation::Rotation`] and its conversions: quaternion, matrix
 //!   ([`matrix_check`] says whether one is a rotation), axis–angle, rotation
 //!   vector, and Euler angles in all 24 conventions ([`euler`]), whose
-//!   symbolic matrices are in [`symbolic`].
+//!   symbolic matrices are in [`symbolic`] and angle-recovery formulas in
+//!   [`euler_formulas`]; [`gimbal`] gives the nested rings of each convention.
 //! - [`rodrigues`]: the Rodrigues formula step by step and its inverse.
 //! - [`quaternion`]: the sandwich product, the double cover, two reflections.
 //! - [`interpolate`]: matrix, Euler and quaternion lerps, nlerp, slerp, with
 //!   the metrics that show why they fail or work.
-//! - [`spec`]: the text format; [`format`]: numbers as the UI shows them.
+//! - [`spec`]: the text format; [`format`]: numbers as the UI shows them;
+//!   [`export`]: LaTeX and glam/scipy code.
 //!
 //! Everything is checked against scipy (`tests/scipy_conformance.rs`).
 //!
@@ -48,8 +50,11 @@
 pub mod affine;
 pub mod decompose;
 pub mod euler;
+pub mod euler_formulas;
 mod euler_recover;
+pub mod export;
 pub mod format;
+pub mod gimbal;
 pub mod interpolate;
 pub mod matrix_check;
 pub mod quaternion;

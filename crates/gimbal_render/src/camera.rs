@@ -70,6 +70,20 @@ impl OrbitCamera {
         clip_from_view * self.view_from_world()
     }
 
+    /// Where `p_world` appears in a viewport of `size` (any unit, origin top
+    /// left, y down), or `None` when it is behind the eye. For labels drawn by
+    /// the UI over the 3D picture.
+    #[must_use]
+    pub fn viewport_from_world(&self, p_world: DVec3, size: DVec2) -> Option<DVec2> {
+        let clip = self.clip_from_world(size.x / size.y) * p_world.extend(1.0);
+        if clip.w <= Self::NEAR * 0.5 {
+            return None;
+        }
+        let ndc = clip.truncate() / clip.w;
+        let p = DVec2::new((ndc.x + 1.0) * 0.5 * size.x, (1.0 - ndc.y) * 0.5 * size.y);
+        p.is_finite().then_some(p)
+    }
+
     /// The key light's direction in world space: from the scene towards a
     /// lamp above and to the left of the eye, so lit faces are the ones seen.
     #[must_use]
@@ -128,6 +142,18 @@ mod tests {
             ndc.z > 0.0 && ndc.z < 1.0,
             "inside WebGPU's 0..1 depth range"
         );
+    }
+
+    #[test]
+    fn the_target_lands_in_the_viewport_centre_and_the_eye_sees_nothing_behind() {
+        let camera = OrbitCamera::HOME;
+        let size = DVec2::new(800.0, 600.0);
+        let centre = camera
+            .viewport_from_world(camera.target_world, size)
+            .expect("in front");
+        assert!((centre - size / 2.0).length() < 1e-9);
+        let behind = camera.eye_world() + (camera.eye_world() - camera.target_world);
+        assert!(camera.viewport_from_world(behind, size).is_none());
     }
 
     #[test]

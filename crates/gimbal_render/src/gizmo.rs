@@ -21,6 +21,18 @@ pub struct ArrowStyle {
     pub head_length: f64,
 }
 
+impl ArrowStyle {
+    /// The same arrow with shaft and head `factor` times as wide.
+    #[must_use]
+    pub fn thicker(self, factor: f64) -> Self {
+        Self {
+            shaft_radius: self.shaft_radius * factor,
+            head_radius: self.head_radius * factor,
+            head_length: self.head_length * factor.sqrt(),
+        }
+    }
+}
+
 /// The instances of one arrow: a cylinder for the shaft and a cone for the
 /// head, which the renderer draws with its unit cylinder and unit cone.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -30,10 +30,12 @@ pub mod renderer;
 pub mod scene;
 pub mod shaders;
 pub mod target;
+pub mod tube;
 pub mod vertex;
 
 pub use blit::BlitPipeline;
 pub use camera::OrbitCamera;
 pub use renderer::SceneRenderer;
-pub use scene::{Scene, SceneStyle};
+pub use scene::{Ghost, Scene, SceneStyle};
 pub use target::SceneTarget;
+pub use tube::{Arc, Ring};

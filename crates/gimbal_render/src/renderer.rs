@@ -75,6 +75,7 @@ pub(crate) struct ViewBuffers {
 #[derive(Debug)]
 pub struct SceneRenderer {
     mesh_pipeline: wgpu::RenderPipeline,
+    ghost_pipeline: wgpu::RenderPipeline,
     line_pipeline: wgpu::RenderPipeline,
     camera_layout: wgpu::BindGroupLayout,
     figure: GpuMesh,
@@ -107,12 +108,23 @@ impl SceneRenderer {
             bind_group_layouts: &[Some(&camera_layout)],
             immediate_size: 0,
         });
+        let mesh_module = shaders::MESH.create_module(device);
+        let mesh_buffers = [Some(MeshVertex::LAYOUT), Some(MeshInstance::LAYOUT)];
         let mesh_pipeline = scene_pipeline(
             device,
             &layout,
-            &shaders::MESH.create_module(device),
-            &[Some(MeshVertex::LAYOUT), Some(MeshInstance::LAYOUT)],
+            &mesh_module,
+            &mesh_buffers,
             wgpu::PrimitiveTopology::TriangleList,
+            Opacity::Opaque,
+        );
+        let ghost_pipeline = scene_pipeline(
+            device,
+            &layout,
+            &mesh_module,
+            &mesh_buffers,
+            wgpu::PrimitiveTopology::TriangleList,
+            Opacity::Translucent,
         );
         let line_pipeline = scene_pipeline(
             device,
@@ -120,10 +132,12 @@ impl SceneRenderer {
             &shaders::LINE.create_module(device),
             &[Some(LineVertex::LAYOUT)],
             wgpu::PrimitiveTopology::LineList,
+            Opacity::Opaque,
         );
         let white = [1.0; 4];
         Self {
             mesh_pipeline,
+            ghost_pipeline,
             line_pipeline,
             camera_layout,
             figure: GpuMesh::new(device, "letter F", &letter_f()),
@@ -189,8 +203,9 @@ impl SceneRenderer {
             figure,
             cylinders,
             cones,
+            ghosts,
         } = scene.draw_list();
-        let all: Vec<MeshInstance> = [figure.as_slice(), &cylinders, &cones].concat();
+        let all: Vec<MeshInstance> = [figure.as_slice(), &cylinders, &cones, &ghosts].concat();
         if all.len() > view.instance_capacity {
             view.instance_capacity = all.len().next_power_of_two();
             view.instances = instance_buffer(device, view.instance_capacity);
@@ -212,15 +227,18 @@ impl SceneRenderer {
             pass.set_vertex_buffer(0, grid.vertices.slice(..));
             pass.draw(0..grid.vertex_count, 0..1);
         }
-        pass.set_pipeline(&self.mesh_pipeline);
         let mut first = 0_u32;
-        for (mesh, count) in [
-            (&self.figure, figure.len()),
-            (&self.cylinder, cylinders.len()),
-            (&self.cone, cones.len()),
+        // Opaque first; the ghosts blend over what is already drawn and
+        // write no depth, so they never hide each other or the object.
+        for (pipeline, mesh, count) in [
+            (&self.mesh_pipeline, &self.figure, figure.len()),
+            (&self.mesh_pipeline, &self.cylinder, cylinders.len()),
+            (&self.mesh_pipeline, &self.cone, cones.len()),
+            (&self.ghost_pipeline, &self.figure, ghosts.len()),
         ] {
             let count = u32::try_from(count).expect("few instances");
             if count > 0 {
+                pass.set_pipeline(pipeline);
                 pass.set_vertex_buffer(0, mesh.vertices.slice(..));
                 pass.set_vertex_buffer(1, view.instances.slice(..));
                 pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
@@ -258,6 +276,13 @@ fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
     })
 }
 
+/// Whether a pipeline writes depth and replaces colour, or blends.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Opacity {
+    Opaque,
+    Translucent,
+}
+
 /// A depth-tested, multisampled pipeline into [`SceneTarget`]'s formats.
 fn scene_pipeline(
     device: &wgpu::Device,
@@ -265,7 +290,9 @@ fn scene_pipeline(
     module: &wgpu::ShaderModule,
     buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
     topology: wgpu::PrimitiveTopology,
+    opacity: Opacity,
 ) -> wgpu::RenderPipeline {
+    let translucent = opacity == Opacity::Translucent;
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some("scene"),
         layout: Some(layout),
@@ -283,7 +310,7 @@ fn scene_pipeline(
         },
         depth_stencil: Some(wgpu::DepthStencilState {
             format: DEPTH_FORMAT,
-            depth_write_enabled: Some(true),
+            depth_write_enabled: Some(!translucent),
             depth_compare: Some(wgpu::CompareFunction::Less),
             stencil: wgpu::StencilState::default(),
             bias: wgpu::DepthBiasState::default(),
@@ -298,7 +325,7 @@ fn scene_pipeline(
             compilation_options: wgpu::PipelineCompilationOptions::default(),
             targets: &[Some(wgpu::ColorTargetState {
                 format: COLOR_FORMAT,
-                blend: None,
+                blend: translucent.then_some(wgpu::BlendState::ALPHA_BLENDING),
                 write_mask: wgpu::ColorWrites::ALL,
             })],
         }),

@@ -1,6 +1,7 @@
 //! What the viewport shows, as plain data: the renderer turns it into draws.
 
 use crate::gizmo::{AXIS_COLORS, ArrowInstances, ArrowStyle, basis_arrows};
+use crate::tube::{Arc, Ring};
 use crate::vertex::MeshInstance;
 use glam::DMat4;
 
@@ -30,8 +31,17 @@ impl SceneStyle {
     };
 }
 
-/// One frame's content.
+/// A translucent copy of the object: where it was, or where it would be.
 #[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ghost {
+    /// Its `world_from_local` transform.
+    pub world_from_object: DMat4,
+    /// Opacity, 0..1.
+    pub alpha: f32,
+}
+
+/// One frame's content.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
     /// The object's `world_from_local` transform.
     pub world_from_object: DMat4,
@@ -43,6 +53,17 @@ pub struct Scene {
     pub show_object_basis: bool,
     /// Theme colours.
     pub style: SceneStyle,
+    /// Thicker arrows (presentation mode: they must read from the back row).
+    pub bold: bool,
+    /// The object's basis arrow (0, 1, 2) drawn emphasised, as when its
+    /// matrix column is hovered.
+    pub emphasised_basis: Option<usize>,
+    /// Rings, such as the gimbals of Euler angles.
+    pub rings: Vec<Ring>,
+    /// Arcs that show a turn.
+    pub arcs: Vec<Arc>,
+    /// Translucent copies of the object, drawn after everything opaque.
+    pub ghosts: Vec<Ghost>,
 }
 
 impl Default for Scene {
@@ -53,6 +74,11 @@ impl Default for Scene {
             show_world_axes: true,
             show_object_basis: true,
             style: SceneStyle::DARK,
+            bold: false,
+            emphasised_basis: None,
+            rings: Vec::new(),
+            arcs: Vec::new(),
+            ghosts: Vec::new(),
         }
     }
 }
@@ -72,6 +98,11 @@ const OBJECT_BASIS_STYLE: ArrowStyle = ArrowStyle {
     head_length: 0.2,
 };
 
+/// How much thicker arrows and rings are in presentation mode.
+const BOLD_FACTOR: f64 = 1.7;
+/// How much thicker an emphasised basis arrow is.
+const EMPHASIS_FACTOR: f64 = 1.6;
+
 /// The instances of one frame, grouped by the mesh they draw.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct DrawList {
@@ -81,6 +112,8 @@ pub struct DrawList {
     pub cylinders: Vec<MeshInstance>,
     /// Placements of the unit cone (arrow heads).
     pub cones: Vec<MeshInstance>,
+    /// Placements of the letter F drawn translucent, after the rest.
+    pub ghosts: Vec<MeshInstance>,
 }
 
 impl DrawList {
@@ -100,24 +133,65 @@ impl Scene {
             figure: vec![MeshInstance::new(self.world_from_object, [1.0; 4])],
             ..DrawList::default()
         };
+        let boldness = if self.bold { BOLD_FACTOR } else { 1.0 };
         if self.show_world_axes {
             list.push_arrows(basis_arrows(
                 DMat4::IDENTITY,
                 WORLD_AXIS_LENGTH,
-                WORLD_AXIS_STYLE,
+                WORLD_AXIS_STYLE.thicker(boldness),
                 AXIS_COLORS,
             ));
         }
         if self.show_object_basis {
             // The object's basis starts at the object's origin and shows its
             // linear part's columns, scale and shear included.
-            list.push_arrows(basis_arrows(
+            let colors =
+                AXIS_COLORS.map(|[r, g, b, a]| [r * 1.1 + 0.08, g * 1.1 + 0.08, b * 1.1 + 0.08, a]);
+            let arrows = basis_arrows(
                 self.world_from_object,
                 OBJECT_BASIS_LENGTH,
-                OBJECT_BASIS_STYLE,
-                AXIS_COLORS.map(|[r, g, b, a]| [r * 1.1 + 0.08, g * 1.1 + 0.08, b * 1.1 + 0.08, a]),
-            ));
+                OBJECT_BASIS_STYLE.thicker(boldness),
+                colors,
+            );
+            list.push_arrows(arrows);
+            if let Some(i) = self.emphasised_basis.filter(|i| *i < 3) {
+                // Drawn again, thicker and lighter, around the plain one.
+                let [r, g, b, a] = colors[i];
+                let light = [r * 0.6 + 0.4, g * 0.6 + 0.4, b * 0.6 + 0.4, a];
+                let column = self.world_from_object.col(i).truncate() * OBJECT_BASIS_LENGTH;
+                list.push_arrows(
+                    crate::gizmo::arrow(
+                        self.world_from_object.w_axis.truncate(),
+                        column,
+                        OBJECT_BASIS_STYLE.thicker(boldness * EMPHASIS_FACTOR),
+                        light,
+                    )
+                    .into_iter()
+                    .collect(),
+                );
+            }
         }
+        for ring in &self.rings {
+            let ring = Ring {
+                tube_radius: ring.tube_radius * boldness,
+                ..*ring
+            };
+            list.cylinders.extend(ring.instances());
+        }
+        for arc in &self.arcs {
+            let arc = Arc {
+                tube_radius: arc.tube_radius * boldness,
+                ..*arc
+            };
+            let (tube, head) = arc.instances();
+            list.cylinders.extend(tube);
+            list.cones.extend(head);
+        }
+        list.ghosts = self
+            .ghosts
+            .iter()
+            .map(|ghost| MeshInstance::new(ghost.world_from_object, [1.0, 1.0, 1.0, ghost.alpha]))
+            .collect();
         list
     }
 }
@@ -132,6 +206,40 @@ mod tests {
         assert_eq!(list.figure.len(), 1);
         assert_eq!(list.cylinders.len(), 6);
         assert_eq!(list.cones.len(), 6);
+    }
+
+    #[test]
+    fn rings_arcs_ghosts_and_emphasis_add_instances() {
+        let plain = Scene::default().draw_list();
+        let scene = Scene {
+            emphasised_basis: Some(1),
+            rings: vec![Ring {
+                world_from_ring: DMat4::IDENTITY,
+                radius: 1.5,
+                tube_radius: 0.03,
+                color: [1.0; 4],
+            }],
+            arcs: vec![Arc {
+                world_from_arc: DMat4::IDENTITY,
+                radius: 1.0,
+                angle_rad: 1.0,
+                tube_radius: 0.02,
+                color: [1.0; 4],
+            }],
+            ghosts: vec![Ghost {
+                world_from_object: DMat4::IDENTITY,
+                alpha: 0.3,
+            }],
+            ..Scene::default()
+        };
+        let list = scene.draw_list();
+        assert_eq!(list.ghosts.len(), 1);
+        assert_eq!(
+            list.cones.len(),
+            plain.cones.len() + 2,
+            "emphasis and arc heads"
+        );
+        assert!(list.cylinders.len() > plain.cylinders.len() + crate::tube::SEGMENTS_PER_TURN);
     }
 
     #[test]

@@ -17,6 +17,8 @@ pub use interpolate::InterpolateArgs;
 pub enum Command {
     /// Open the desktop app.
     App,
+    /// Open the app on a link (`lesson=euler&rotation=…`).
+    Open(String),
     /// Open the app, save a PNG of its first settled frame, close.
     Screenshot(PathBuf),
     /// Print [`USAGE`].
@@ -37,6 +39,8 @@ Gimbal: an interactive lab for 3D affine transformations and rotations.
 
 Usage:
   gimbal                       open the desktop app
+  gimbal open LINK             open the app on a link: the part after # of a
+                               Gimbal web address, e.g. 'lesson=euler&rotation=euler:ZYX:30,20,10'
   gimbal screenshot FILE.png   open the app, save a picture of its window, close
   gimbal convert SPEC          a rotation in every representation, as JSON
   gimbal convert --batch       one SPEC per line on stdin, one JSON line out each
@@ -94,6 +98,12 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
             ))),
             _ => Err(usage_error(
                 "`gimbal screenshot` takes one argument, the PNG file to write",
+            )),
+        },
+        "open" => match rest {
+            [link] => Ok(Command::Open(link.clone())),
+            _ => Err(usage_error(
+                "`gimbal open` takes one argument, the link (quote it: it holds `&`)",
             )),
         },
         "convert" => ConvertArgs::parse(rest).map(Command::Convert),

@@ -1,0 +1,111 @@
+//! Which arrangement of panels and viewport fits the screen: a phone in
+//! portrait, a phone in landscape or a tablet, a laptop, a projector.
+
+/// How much presentation mode enlarges everything but the 3D picture: egui's
+/// 12.5-point body text becomes 25 pixels on a 1920 × 1080 projector.
+pub const PRESENT_ZOOM: f32 = 2.0;
+
+/// The smallest touch target, in points (Apple's and Google's guidance).
+pub const TOUCH_TARGET: f32 = 44.0;
+
+/// An arrangement of the frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// Portrait or very narrow (phones, tablets upright): the viewport on
+    /// top, at least half the screen, the controls scrolling below it.
+    Stacked,
+    /// Landscape but not wide (phones on their side, tablets, presenting):
+    /// one side panel that folds away, the viewport beside it.
+    Narrow,
+    /// Laptops and up: the lesson on the left, the representations on the
+    /// right, the viewport in the middle.
+    Wide,
+}
+
+impl Layout {
+    /// The layout for a screen of `size` points.
+    #[must_use]
+    pub fn of(size: egui::Vec2, presenting: bool) -> Self {
+        if size.x < 560.0 || (size.y > size.x && size.x < 900.0) {
+            Self::Stacked
+        } else if size.x < 1100.0 || presenting {
+            Self::Narrow
+        } else {
+            Self::Wide
+        }
+    }
+
+    /// For the browser tests.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Stacked => "stacked",
+            Self::Narrow => "narrow",
+            Self::Wide => "wide",
+        }
+    }
+
+    /// Whether this layout is used with fingers: its targets are 44 points.
+    #[must_use]
+    pub fn is_touch(self) -> bool {
+        self == Self::Stacked
+    }
+
+    /// Spacing for the layout: touch layouts get 44-point targets.
+    pub fn apply_style(self, ctx: &egui::Context) {
+        let target = if self.is_touch() { TOUCH_TARGET } else { 18.0 };
+        if ctx.global_style().spacing.interact_size.y != target {
+            ctx.all_styles_mut(|style| {
+                style.spacing.interact_size.y = target;
+                style.spacing.button_padding = if self.is_touch() {
+                    egui::vec2(12.0, 10.0)
+                } else {
+                    egui::vec2(4.0, 1.0)
+                };
+            });
+        }
+    }
+
+    /// A side panel's starting width for a screen `width` points wide.
+    #[must_use]
+    pub fn side_panel_width(self, width: f32) -> f32 {
+        match self {
+            Self::Wide => (width * 0.25).clamp(300.0, 380.0),
+            _ => (width * 0.40).clamp(240.0, 400.0),
+        }
+    }
+
+    /// The controls' height below the viewport in the stacked layout, so
+    /// that the viewport keeps at least half of a screen `height` tall whose
+    /// bars end at `top`.
+    #[must_use]
+    pub fn stacked_controls_height(self, height: f32, top: f32) -> f32 {
+        (height * 0.5 - top).max(120.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn phones_tablets_laptops_and_projectors() {
+        let of = |w, h| Layout::of(egui::vec2(w, h), false);
+        assert_eq!(of(390.0, 844.0), Layout::Stacked, "phone, portrait");
+        assert_eq!(of(844.0, 390.0), Layout::Narrow, "phone, landscape");
+        assert_eq!(of(768.0, 1024.0), Layout::Stacked, "tablet, portrait");
+        assert_eq!(of(1024.0, 768.0), Layout::Narrow, "tablet, landscape");
+        assert_eq!(of(1280.0, 800.0), Layout::Wide, "laptop");
+        assert_eq!(
+            Layout::of(egui::vec2(960.0, 540.0), true),
+            Layout::Narrow,
+            "projector at 2×"
+        );
+    }
+
+    #[test]
+    fn the_stacked_viewport_keeps_half_the_screen() {
+        let controls = Layout::Stacked.stacked_controls_height(844.0, 48.0);
+        assert!(844.0 - 48.0 - controls >= 422.0);
+    }
+}

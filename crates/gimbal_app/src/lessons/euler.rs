@@ -1,0 +1,524 @@
+//! Lesson `euler`: Euler angles in all 24 conventions, the gimbal they
+//! describe, its lock, the symbolic matrix and the recovery formulas.
+
+use super::{Label, Lesson, Live, View, axis_color, base_scene, homogeneous};
+use crate::state::State;
+use crate::text::{fill, tr};
+use crate::widgets::{angle_slider, secondary, warning};
+use gimbal_math::euler::{EulerSequence, Frame};
+use gimbal_math::euler_formulas::RecoveryFormulas;
+use gimbal_math::gimbal::{equivalent, lock_angles_rad, other_frame, rings};
+use gimbal_math::spec::RotationSpec;
+use gimbal_math::symbolic::SymbolicMatrix;
+use gimbal_render::{Ghost, Ring};
+use glam::{DMat4, DQuat, DVec3};
+use serde::{Deserialize, Serialize};
+
+/// The lesson's own settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Settings {
+    /// Draw the gimbal rings.
+    pub show_rings: bool,
+    /// Intrinsic and extrinsic side by side, the same numbers in both.
+    pub compare_frames: bool,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            show_rings: true,
+            compare_frames: false,
+        }
+    }
+}
+
+/// The lesson.
+pub struct EulerLesson;
+
+/// Seconds per elementary turn when the sequence plays.
+pub const SECONDS_PER_TURN: f64 = 1.2;
+
+/// Ring radii, outer to inner.
+const RING_RADII: [f64; 3] = [2.05, 1.8, 1.55];
+const RING_TUBE: f64 = 0.028;
+/// The rings that lock are drawn in this colour.
+const LOCKED_COLOR: [f32; 4] = [1.0, 0.78, 0.15, 1.0];
+
+/// The three angles the sliders show, in degrees, in the state's convention:
+/// the spec's own numbers when it is written in that convention (so they are
+/// exactly what was set), else the recovered ones.
+#[must_use]
+pub fn slider_angles_deg(state: &State) -> [f64; 3] {
+    match *state.rotation.spec() {
+        RotationSpec::Euler {
+            sequence,
+            angles_deg,
+        } if sequence == state.convention => angles_deg,
+        _ => state
+            .rotation
+            .rotation()
+            .euler(state.convention)
+            .angles_rad
+            .map(f64::to_degrees),
+    }
+}
+
+fn set_angles(state: &mut State, angles_deg: [f64; 3]) {
+    let spec = RotationSpec::Euler {
+        sequence: state.convention,
+        angles_deg,
+    };
+    // Finite angles always make a rotation; a failure leaves the state as it was.
+    let _ = state.rotation.set(spec);
+}
+
+/// How far the sequence has played: each angle's share, 0..1, or all 1 when
+/// it does not play.
+fn play_shares(live: &Live) -> [f64; 3] {
+    match live.playing_since {
+        Some(start) => {
+            let turns = ((live.now - start) / SECONDS_PER_TURN).max(0.0);
+            [0.0, 1.0, 2.0].map(|k| (turns - k).clamp(0.0, 1.0))
+        }
+        None => [1.0; 3],
+    }
+}
+
+/// The ring frame: z along `axis`, then `world_from_ring`'s orientation.
+fn ring_frame(world_from_ring: glam::DMat3, axis: DVec3) -> DMat4 {
+    homogeneous(world_from_ring) * DMat4::from_quat(DQuat::from_rotation_arc(DVec3::Z, axis))
+}
+
+/// One view of `sequence` at `angles_deg`: the object, the gimbal, and
+/// during play the frames already reached as ghosts.
+fn gimbal_view(
+    state: &State,
+    live: &Live,
+    dark_mode: bool,
+    sequence: EulerSequence,
+    angles_deg: [f64; 3],
+    id: &'static str,
+    caption: Option<String>,
+) -> View {
+    let shares = play_shares(live);
+    let angles = [0, 1, 2].map(|i| angles_deg[i].to_radians() * shares[i]);
+    let object = homogeneous(sequence.matrix(angles));
+    let mut scene = base_scene(state, object, dark_mode);
+    let mut labels = Vec::new();
+    if live.playing_since.is_some() {
+        // The frames after each finished turn stay behind as ghosts.
+        for k in 0..3 {
+            if shares[k] >= 1.0 && shares.get(k + 1).is_some_and(|s| *s > 0.0) {
+                let mut reached = [0.0; 3];
+                reached[..=k].copy_from_slice(&angles[..=k]);
+                scene.ghosts.push(Ghost {
+                    world_from_object: homogeneous(sequence.matrix(reached)),
+                    alpha: 0.28,
+                });
+            }
+        }
+    }
+    if state.euler.show_rings {
+        let gimbal = rings(sequence, angles);
+        let locked = locked(sequence, angles_deg[1].to_radians());
+        for (ring, radius) in gimbal.iter().zip(RING_RADII) {
+            let axis = ring.axis.unit();
+            let lock_ring = locked && ring.angle_index != 1;
+            let [r, g, b, a] = gimbal_render::gizmo::AXIS_COLORS[ring.axis.index()];
+            let color = if lock_ring {
+                LOCKED_COLOR
+            } else {
+                [r, g, b, a]
+            };
+            let world_from_ring = ring_frame(ring.world_from_ring, axis);
+            scene.rings.push(Ring {
+                world_from_ring,
+                radius,
+                tube_radius: if lock_ring {
+                    RING_TUBE * 1.8
+                } else {
+                    RING_TUBE
+                },
+                color,
+            });
+            // The label goes wherever the ring is highest on screen.
+            let around: Vec<DVec3> = (0..16)
+                .map(|k| {
+                    let t = f64::from(k) * std::f64::consts::TAU / 16.0;
+                    world_from_ring
+                        .transform_point3(DVec3::new(t.cos(), t.sin(), 0.0) * radius * 1.07)
+                })
+                .collect();
+            labels.push(Label {
+                position_world: around[0],
+                text: format!("θ{}", ['₁', '₂', '₃'][ring.angle_index]),
+                color: axis_color(ring.axis.index()),
+                topmost_of: around,
+            });
+        }
+    }
+    View {
+        id,
+        caption,
+        scene,
+        labels,
+    }
+}
+
+/// Whether the middle angle `middle_rad` locks `sequence`.
+fn locked(sequence: EulerSequence, middle_rad: f64) -> bool {
+    let limit = gimbal_math::GIMBAL_LOCK_THRESHOLD_RAD;
+    lock_angles_rad(sequence).iter().any(|lock| {
+        let off = (middle_rad - lock).rem_euclid(std::f64::consts::TAU);
+        off.min(std::f64::consts::TAU - off) <= limit
+    })
+}
+
+/// Scene data the tests read: are the outer and inner rings coplanar?
+#[must_use]
+pub fn rings_coplanar(view: &View) -> bool {
+    let [outer, _, inner] = match view.scene.rings.as_slice() {
+        [a, b, c] => [a, b, c],
+        _ => return false,
+    };
+    match (outer.axis_world(), inner.axis_world()) {
+        (Some(a), Some(b)) => a.cross(b).length() < 1e-9,
+        _ => false,
+    }
+}
+
+/// "θ₁ about Z", "θ₂ about Y′", … (intrinsic axes primed as they turn) or
+/// "θ₁ about fixed x" (extrinsic).
+fn slider_labels(sequence: EulerSequence) -> [String; 3] {
+    let t = tr();
+    let axes = sequence.axes();
+    std::array::from_fn(|i| {
+        let sub = ['₁', '₂', '₃'][i];
+        match sequence.frame() {
+            Frame::Intrinsic => {
+                let primes = ["", "′", "″"][i];
+                fill(
+                    t.euler_slider_intrinsic,
+                    &[
+                        &sub.to_string(),
+                        &format!("{}{primes}", axes[i].name().to_uppercase()),
+                    ],
+                )
+            }
+            Frame::Extrinsic => fill(
+                t.euler_slider_extrinsic,
+                &[&sub.to_string(), axes[i].name()],
+            ),
+        }
+    })
+}
+
+/// `R = Rz(θ₁) · Ry(θ₂) · Rx(θ₃)`, in the order the matrices multiply.
+#[must_use]
+pub fn product_text(sequence: EulerSequence) -> String {
+    let axes = sequence.axes();
+    let factor = |i: usize| format!("R{}(θ{})", axes[i].name(), ['₁', '₂', '₃'][i]);
+    match sequence.frame() {
+        Frame::Intrinsic => format!("R = {} · {} · {}", factor(0), factor(1), factor(2)),
+        Frame::Extrinsic => format!("R = {} · {} · {}", factor(2), factor(1), factor(0)),
+    }
+}
+
+fn convention_picker(ui: &mut egui::Ui, state: &mut State) {
+    let t = tr();
+    let describe = |s: EulerSequence| {
+        let frame = match s.frame() {
+            Frame::Intrinsic => t.intrinsic,
+            Frame::Extrinsic => t.extrinsic,
+        };
+        let family = if s.is_proper() {
+            t.proper_euler
+        } else {
+            t.tait_bryan
+        };
+        format!("{s}  ({frame}, {family})")
+    };
+    egui::ComboBox::from_label(t.euler_convention)
+        .selected_text(describe(state.convention))
+        .height(600.0)
+        .show_ui(ui, |ui| {
+            for sequence in EulerSequence::ALL {
+                ui.selectable_value(&mut state.convention, sequence, describe(sequence));
+            }
+        });
+}
+
+impl Lesson for EulerLesson {
+    fn id(&self) -> &'static str {
+        "euler"
+    }
+
+    fn title(&self) -> &'static str {
+        tr().euler_title
+    }
+
+    fn intro(&self) -> &'static str {
+        tr().euler_intro
+    }
+
+    fn try_this(&self) -> &'static str {
+        tr().euler_try
+    }
+
+    fn is_animating(&self, _state: &State, live: &Live) -> bool {
+        live.playing_since.is_some()
+    }
+
+    fn advance(&self, live: &mut Live) {
+        // Hold the last frame a moment, then stop drawing.
+        if live
+            .playing_since
+            .is_some_and(|start| live.now - start > 3.0 * SECONDS_PER_TURN + 0.6)
+        {
+            live.playing_since = None;
+        }
+    }
+
+    fn panel(&self, ui: &mut egui::Ui, state: &mut State, live: &mut Live) {
+        let t = tr();
+        convention_picker(ui, state);
+        let sequence = state.convention;
+        let twin = equivalent(sequence);
+        ui.label(egui::RichText::new(product_text(sequence)).monospace());
+        secondary(
+            ui,
+            state,
+            &fill(t.euler_equivalence, &[&sequence.name(), &twin.name()]),
+        );
+
+        ui.add_space(4.0);
+        let mut angles = slider_angles_deg(state);
+        let before = angles;
+        let (unit, decimals) = (state.unit, state.decimals());
+        for (angle, label) in angles.iter_mut().zip(slider_labels(sequence)) {
+            let response = angle_slider(ui, angle, &label, unit, decimals);
+            // The rail is the widget's first `slider_width` points.
+            let rail = egui::vec2(ui.spacing().slider_width, response.rect.height());
+            live.slider_rails
+                .push(egui::Rect::from_min_size(response.rect.min, rail));
+        }
+        if angles != before {
+            live.playing_since = None;
+            set_angles(state, angles);
+        }
+
+        ui.horizontal_wrapped(|ui| {
+            if ui
+                .button(t.euler_play)
+                .on_hover_text(t.euler_play_hint)
+                .clicked()
+            {
+                live.playing_since = Some(live.now);
+            }
+            for lock in lock_angles_rad(sequence) {
+                let label = fill(t.euler_lock_button, &[&state.angle(lock)]);
+                if ui.button(label).on_hover_text(t.euler_lock_hint).clicked() {
+                    let mut locked_angles = slider_angles_deg(state);
+                    locked_angles[1] = lock.to_degrees();
+                    set_angles(state, locked_angles);
+                }
+            }
+            if ui.button(t.euler_zero).clicked() {
+                set_angles(state, [0.0; 3]);
+            }
+        });
+        if let Some(start) = live.playing_since {
+            let turn = (((live.now - start) / SECONDS_PER_TURN).floor() as usize + 1).min(3);
+            ui.label(fill(t.euler_playing, &[&turn.to_string()]));
+        }
+
+        lock_explanation(ui, state);
+
+        ui.add_space(4.0);
+        ui.checkbox(&mut state.euler.show_rings, t.euler_show_rings);
+        secondary(
+            ui,
+            state,
+            match sequence.frame() {
+                Frame::Intrinsic => t.euler_rings_intrinsic,
+                Frame::Extrinsic => t.euler_rings_extrinsic,
+            },
+        );
+        ui.checkbox(&mut state.euler.compare_frames, t.euler_compare);
+
+        ui.add_space(6.0);
+        ui.separator();
+        matrix_and_formulas(ui, state);
+    }
+
+    fn views(&self, state: &State, live: &Live, dark_mode: bool) -> Vec<View> {
+        let angles = slider_angles_deg(state);
+        let sequence = state.convention;
+        if state.euler.compare_frames {
+            let caption = |s: EulerSequence| {
+                let frame = match s.frame() {
+                    Frame::Intrinsic => tr().intrinsic,
+                    Frame::Extrinsic => tr().extrinsic,
+                };
+                Some(format!("{s} ({frame})"))
+            };
+            let (intrinsic, extrinsic) = match sequence.frame() {
+                Frame::Intrinsic => (sequence, other_frame(sequence)),
+                Frame::Extrinsic => (other_frame(sequence), sequence),
+            };
+            vec![
+                gimbal_view(
+                    state,
+                    live,
+                    dark_mode,
+                    intrinsic,
+                    angles,
+                    "euler-intrinsic",
+                    caption(intrinsic),
+                ),
+                gimbal_view(
+                    state,
+                    live,
+                    dark_mode,
+                    extrinsic,
+                    angles,
+                    "euler-extrinsic",
+                    caption(extrinsic),
+                ),
+            ]
+        } else {
+            vec![gimbal_view(
+                state, live, dark_mode, sequence, angles, "euler", None,
+            )]
+        }
+    }
+}
+
+/// At gimbal lock: which rings line up, the axis they share, and why the
+/// recovered angles are not the ones set.
+fn lock_explanation(ui: &mut egui::Ui, state: &State) {
+    let t = tr();
+    let sequence = state.convention;
+    let set = slider_angles_deg(state);
+    if !locked(sequence, set[1].to_radians()) {
+        return;
+    }
+    let [outer, _, _] = rings(sequence, set.map(f64::to_radians));
+    let axis = outer.axis_world();
+    let axis_text = format!(
+        "({}, {}, {})",
+        state.number(axis.x),
+        state.number(axis.y),
+        state.number(axis.z)
+    );
+    warning(ui, &fill(t.euler_locked, &[&axis_text]));
+    let recovered = state.rotation.rotation().euler(sequence);
+    let shown = recovered.angles_rad.map(|a| state.angle(a));
+    ui.label(fill(t.euler_recovered, &[&shown[0], &shown[1], &shown[2]]));
+    secondary(ui, state, t.euler_not_unique);
+}
+
+/// The convention's symbolic matrix beside its numbers, and the recovery
+/// formulas evaluated on the current matrix.
+fn matrix_and_formulas(ui: &mut egui::Ui, state: &State) {
+    let t = tr();
+    let sequence = state.convention;
+    let symbolic = SymbolicMatrix::of(sequence);
+    let m = state.rotation.rotation().matrix();
+    ui.label(egui::RichText::new(fill(t.euler_symbolic_heading, &[&sequence.name()])).strong());
+    ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Extend);
+    egui::ScrollArea::horizontal()
+        .id_salt("symbolic-scroll")
+        .show(ui, |ui| {
+            egui::Grid::new("symbolic")
+                .spacing([12.0, 2.0])
+                .striped(true)
+                .show(ui, |ui| {
+                    for r in 0..3 {
+                        for c in 0..3 {
+                            ui.vertical(|ui| {
+                                ui.label(
+                                    egui::RichText::new(symbolic.rows[r][c].to_string())
+                                        .monospace(),
+                                );
+                                ui.label(
+                                    egui::RichText::new(format!("= {}", state.number(m.row(r)[c])))
+                                        .monospace()
+                                        .weak(),
+                                );
+                            });
+                        }
+                        ui.end_row();
+                    }
+                });
+        });
+    ui.add_space(4.0);
+    ui.label(egui::RichText::new(t.euler_formulas_heading).strong());
+    let formulas = RecoveryFormulas::of(sequence);
+    let values = formulas.evaluate(&m);
+    for (text, value) in formulas.texts().iter().zip(values) {
+        ui.label(egui::RichText::new(format!("{text} = {}", state.angle(value))).monospace());
+    }
+    if state.rotation.rotation().euler(sequence).gimbal_lock {
+        secondary(ui, state, t.euler_formulas_at_lock);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_lock_button_value_makes_two_rings_coplanar() {
+        for sequence in EulerSequence::ALL {
+            let mut state = State {
+                convention: sequence,
+                ..State::default()
+            };
+            set_angles(
+                &mut state,
+                [20.0, lock_angles_rad(sequence)[0].to_degrees(), 35.0],
+            );
+            let views = EulerLesson.views(&state, &Live::default(), false);
+            assert!(rings_coplanar(&views[0]), "{sequence}");
+            set_angles(&mut state, [20.0, 50.0, 35.0]);
+            let views = EulerLesson.views(&state, &Live::default(), false);
+            assert!(!rings_coplanar(&views[0]), "{sequence}");
+        }
+    }
+
+    #[test]
+    fn playing_reaches_the_rotation_and_starts_at_home() {
+        let mut state = State::default();
+        set_angles(&mut state, [30.0, 20.0, 10.0]);
+        let start = Live {
+            now: 5.0,
+            playing_since: Some(5.0),
+            ..Live::default()
+        };
+        let at_start = &EulerLesson.views(&state, &start, false)[0].scene;
+        assert!(
+            at_start
+                .world_from_object
+                .abs_diff_eq(DMat4::IDENTITY, 1e-15)
+        );
+        let done = Live {
+            now: 5.0 + 3.0 * SECONDS_PER_TURN,
+            ..start
+        };
+        let at_end = &EulerLesson.views(&state, &done, false)[0].scene;
+        let expected = homogeneous(state.rotation.rotation().matrix());
+        assert!(at_end.world_from_object.abs_diff_eq(expected, 1e-12));
+    }
+
+    #[test]
+    fn product_text_follows_the_frame() {
+        let zyx = EulerSequence::parse("ZYX").expect("valid");
+        assert_eq!(product_text(zyx), "R = Rz(θ₁) · Ry(θ₂) · Rx(θ₃)");
+        assert_eq!(
+            product_text(other_frame(zyx)),
+            "R = Rx(θ₃) · Ry(θ₂) · Rz(θ₁)"
+        );
+    }
+}

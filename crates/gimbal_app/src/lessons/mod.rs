@@ -1,0 +1,134 @@
+//! The lessons: one file each, behind the small [`Lesson`] trait, listed in
+//! [`LESSONS`] (the lesson bar and the keys 1–6 follow that order).
+//!
+//! Adding a lesson: a file here with a unit struct implementing [`Lesson`]
+//! (its kittest test beside it in `tests/lessons.rs`), its line in
+//! [`LESSONS`], its words in `text.rs`, and, if it keeps settings, a field
+//! in [`State`].
+
+pub mod euler;
+pub mod matrix;
+
+use crate::state::State;
+use gimbal_render::Scene;
+use glam::{DMat3, DMat4, DVec3};
+
+/// What the app keeps between frames that is not part of the state: hover,
+/// animation clocks, the paste box.
+#[derive(Clone, Debug, Default)]
+pub struct Live {
+    /// Seconds since the app started (egui's clock), set every frame.
+    pub now: f64,
+    /// The matrix column under the pointer: its basis arrow is emphasised.
+    pub hovered_column: Option<usize>,
+    /// When "play the sequence" started, while it plays.
+    pub playing_since: Option<f64>,
+    /// The rails of the angle sliders drawn this frame, for the browser tests.
+    pub slider_rails: Vec<egui::Rect>,
+}
+
+/// A text drawn over the 3D view at a point of the scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    /// Where, in world space.
+    pub position_world: DVec3,
+    /// What.
+    pub text: String,
+    /// In which colour.
+    pub color: egui::Color32,
+    /// If not empty: other places, of which the one highest on screen is
+    /// used (a ring's label sits on its top, whatever the view).
+    pub topmost_of: Vec<DVec3>,
+}
+
+/// One 3D viewport of a lesson.
+#[derive(Clone, Debug)]
+pub struct View {
+    /// Stable per lesson, so the view keeps its GPU target between frames.
+    pub id: &'static str,
+    /// A caption over the view, when a lesson shows several.
+    pub caption: Option<String>,
+    /// What is drawn.
+    pub scene: Scene,
+    /// Texts placed at 3D points.
+    pub labels: Vec<Label>,
+}
+
+/// A lesson: its words, its panel, and what it draws.
+pub trait Lesson: Sync {
+    /// The id in links (`lesson=…`).
+    fn id(&self) -> &'static str;
+    /// The name in the lesson bar.
+    fn title(&self) -> &'static str;
+    /// Two lines that say what the lesson shows.
+    fn intro(&self) -> &'static str;
+    /// Something to try, in Gimbal's own words.
+    fn try_this(&self) -> &'static str;
+    /// The lesson's controls.
+    fn panel(&self, ui: &mut egui::Ui, state: &mut State, live: &mut Live);
+    /// The viewports, left to right.
+    fn views(&self, state: &State, live: &Live, dark_mode: bool) -> Vec<View>;
+    /// True while an animation plays: the app then keeps drawing.
+    fn is_animating(&self, _state: &State, _live: &Live) -> bool {
+        false
+    }
+    /// Called every frame before drawing: ends animations that are over.
+    fn advance(&self, _live: &mut Live) {}
+}
+
+/// Every lesson that is built, in the lesson bar's order.
+pub static LESSONS: &[&dyn Lesson] = &[&matrix::MatrixLesson, &euler::EulerLesson];
+
+/// The lesson with `id`, or the first one.
+#[must_use]
+pub fn by_id(id: &str) -> &'static dyn Lesson {
+    LESSONS
+        .iter()
+        .copied()
+        .find(|lesson| lesson.id() == id)
+        .unwrap_or(LESSONS[0])
+}
+
+/// The scene every lesson starts from: grid, world axes, the object at
+/// `world_from_object` with its basis, in the theme's colours, bold when
+/// presenting.
+#[must_use]
+pub fn base_scene(state: &State, world_from_object: DMat4, dark_mode: bool) -> Scene {
+    Scene {
+        world_from_object,
+        style: if dark_mode {
+            gimbal_render::SceneStyle::DARK
+        } else {
+            gimbal_render::SceneStyle::LIGHT
+        },
+        bold: state.present,
+        ..Scene::default()
+    }
+}
+
+/// Labels at the tips of the object's basis arrows: `names[i]` at column i.
+#[must_use]
+pub fn basis_labels(world_from_object: &DMat4, names: [&str; 3]) -> Vec<Label> {
+    let origin = world_from_object.w_axis.truncate();
+    (0..3)
+        .map(|i| Label {
+            position_world: origin + world_from_object.col(i).truncate() * 1.42,
+            text: names[i].to_owned(),
+            color: axis_color(i),
+            topmost_of: Vec::new(),
+        })
+        .collect()
+}
+
+/// The UI colour of axis `i` (x red, y green, z blue), as the 3D arrows.
+#[must_use]
+pub fn axis_color(i: usize) -> egui::Color32 {
+    let [r, g, b, _] = gimbal_render::gizmo::AXIS_COLORS[i.min(2)];
+    egui::Color32::from_rgb((r * 255.0) as u8, (g * 255.0) as u8, (b * 255.0) as u8)
+}
+
+/// A 3×3 matrix as the 4×4 transform that applies it at the origin.
+#[must_use]
+pub fn homogeneous(m: DMat3) -> DMat4 {
+    DMat4::from_mat3(m)
+}

@@ -1,0 +1,281 @@
+//! The representations panel: the current rotation at once as matrix,
+//! quaternion, axis–angle, rotation vector and Euler angles. Each one is
+//! editable; an edit becomes the new spec, and everything else follows.
+
+use crate::state::State;
+use crate::text::{fill, tr};
+use crate::widgets::{angle_edit, copy_menu, error, number_edit, number_grid, secondary, warning};
+use gimbal_math::euler::EulerSequence;
+use gimbal_math::export::Representation;
+use gimbal_math::spec::RotationSpec;
+use glam::{DMat3, DVec3};
+
+/// What the panel keeps between frames: the paste box.
+#[derive(Clone, Debug, Default)]
+pub struct PasteBox {
+    /// The text being typed.
+    pub text: String,
+    /// Why the last paste was refused.
+    pub error: Option<String>,
+}
+
+/// The whole panel.
+pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut PasteBox) {
+    let t = tr();
+    for note in state.rotation.warnings() {
+        warning(ui, note);
+    }
+    let rotation = *state.rotation.rotation();
+    let spec = *state.rotation.spec();
+    let mut edited: Option<RotationSpec> = None;
+
+    heading(ui, t.rep_matrix, |ui| {
+        copy_menu(
+            ui,
+            &rotation,
+            RotationSpec::Matrix(row_major(&rotation.matrix())),
+            Representation::Matrix,
+            state,
+        );
+    });
+    let m = match spec {
+        RotationSpec::Matrix(_) => state.rotation.written_matrix(),
+        _ => rotation.matrix(),
+    };
+    let mut entries = row_major(&m);
+    let mut changed = false;
+    egui::Grid::new("rep-matrix")
+        .spacing([6.0, 3.0])
+        .show(ui, |ui| {
+            for r in 0..3 {
+                for c in 0..3 {
+                    let name = format!("{} r{}{}", t.rep_matrix, r + 1, c + 1);
+                    changed |=
+                        number_edit(ui, &mut entries[3 * r + c], state, 0.005, &name).changed();
+                }
+                ui.end_row();
+            }
+        });
+    if changed {
+        edited = Some(RotationSpec::Matrix(entries));
+    }
+    egui::CollapsingHeader::new(t.rep_matrix4)
+        .id_salt("rep-matrix4")
+        .show(ui, |ui| {
+            let h = glam::DMat4::from_mat3(m);
+            let rows: Vec<[f64; 4]> = (0..4).map(|r| h.row(r).to_array()).collect();
+            number_grid(ui, "rep-matrix4-grid", &rows, state);
+            ui.horizontal(|ui| {
+                copy_menu(
+                    ui,
+                    &rotation,
+                    RotationSpec::Matrix(row_major(&rotation.matrix())),
+                    Representation::Matrix4,
+                    state,
+                );
+            });
+        });
+
+    ui.add_space(4.0);
+    let q = rotation.quat();
+    heading(ui, t.rep_quat, |ui| {
+        copy_menu(
+            ui,
+            &rotation,
+            RotationSpec::Quat([q.w, q.x, q.y, q.z]),
+            Representation::Quaternion,
+            state,
+        );
+    });
+    let mut wxyz = match spec {
+        RotationSpec::Quat(written) => written,
+        _ => [q.w, q.x, q.y, q.z],
+    };
+    if edit_row(ui, t.rep_quat, &["w", "x", "y", "z"], &mut wxyz, state) {
+        edited = Some(RotationSpec::Quat(wxyz));
+    }
+    secondary(ui, state, t.rep_quat_note);
+
+    ui.add_space(4.0);
+    let aa = rotation.axis_angle();
+    heading(ui, t.rep_axis_angle, |ui| {
+        copy_menu(
+            ui,
+            &rotation,
+            RotationSpec::AxisAngle {
+                axis: aa.axis,
+                angle_deg: aa.angle_rad.to_degrees(),
+            },
+            Representation::AxisAngle,
+            state,
+        );
+    });
+    let (mut axis, mut angle_rad) = match spec {
+        RotationSpec::AxisAngle { axis, angle_deg } => (axis.to_array(), angle_deg.to_radians()),
+        _ => (aa.axis.to_array(), aa.angle_rad),
+    };
+    let mut changed = edit_row(ui, t.rep_axis_angle, &["nx", "ny", "nz"], &mut axis, state);
+    ui.horizontal(|ui| {
+        ui.label(t.rep_angle);
+        let name = format!("{} {}", t.rep_axis_angle, t.rep_angle);
+        changed |= angle_edit(ui, &mut angle_rad, state, &name).changed();
+    });
+    if changed {
+        edited = Some(RotationSpec::AxisAngle {
+            axis: DVec3::from_array(axis),
+            angle_deg: angle_rad.to_degrees(),
+        });
+    }
+
+    ui.add_space(4.0);
+    let v = rotation.rotvec();
+    heading(ui, t.rep_rotvec, |ui| {
+        copy_menu(
+            ui,
+            &rotation,
+            RotationSpec::RotVec(v),
+            Representation::RotationVector,
+            state,
+        );
+    });
+    let mut xyz = match spec {
+        RotationSpec::RotVec(written) => written.to_array(),
+        _ => v.to_array(),
+    };
+    if edit_row(ui, t.rep_rotvec, &["x", "y", "z"], &mut xyz, state) {
+        edited = Some(RotationSpec::RotVec(DVec3::from_array(xyz)));
+    }
+    secondary(ui, state, t.rep_rotvec_note);
+
+    ui.add_space(4.0);
+    let sequence = state.convention;
+    let euler = rotation.euler(sequence);
+    heading(ui, &fill(t.rep_euler, &[&sequence.name()]), |ui| {
+        copy_menu(
+            ui,
+            &rotation,
+            RotationSpec::Euler {
+                sequence,
+                angles_deg: euler.angles_rad.map(f64::to_degrees),
+            },
+            Representation::Euler(sequence),
+            state,
+        );
+    });
+    let mut angles = match spec {
+        RotationSpec::Euler {
+            sequence: written,
+            angles_deg,
+        } if written == sequence => angles_deg.map(f64::to_radians),
+        _ => euler.angles_rad,
+    };
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        for (i, angle) in angles.iter_mut().enumerate() {
+            let symbol = format!("θ{}", ['₁', '₂', '₃'][i]);
+            ui.label(&symbol);
+            let name = format!("{} {symbol}", t.rep_euler_short);
+            changed |= angle_edit(ui, angle, state, &name).changed();
+        }
+    });
+    if changed {
+        edited = Some(RotationSpec::Euler {
+            sequence,
+            angles_deg: angles.map(f64::to_degrees),
+        });
+    }
+    if euler.gimbal_lock {
+        warning(ui, &fill(t.warn_gimbal_lock, &[&sequence.name()]));
+    }
+    sequence_picker(ui, &mut state.convention);
+
+    if let Some(spec) = edited {
+        // Only a typed zero quaternion or zero axis can fail; the last
+        // rotation then stays and the message says why.
+        if let Err(e) = state.rotation.set(spec) {
+            paste.error = Some(e.to_string());
+        } else {
+            paste.error = None;
+        }
+    }
+
+    ui.add_space(6.0);
+    ui.separator();
+    paste_box(ui, state, paste);
+}
+
+/// A row of labelled numbers (accessible names "`what` `name`"); true when one changed.
+fn edit_row<const N: usize>(
+    ui: &mut egui::Ui,
+    what: &str,
+    names: &[&str; N],
+    values: &mut [f64; N],
+    state: &State,
+) -> bool {
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        for (name, value) in names.iter().zip(values.iter_mut()) {
+            ui.label(*name);
+            let full = format!("{what} {name}");
+            changed |= number_edit(ui, value, state, 0.005, &full).changed();
+        }
+    });
+    changed
+}
+
+/// A heading with its copy menu on the same line.
+fn heading(ui: &mut egui::Ui, title: &str, copy: impl FnOnce(&mut egui::Ui)) {
+    ui.horizontal(|ui| {
+        ui.label(egui::RichText::new(title).strong());
+        copy(ui);
+    });
+}
+
+/// The convention of the Euler row.
+fn sequence_picker(ui: &mut egui::Ui, sequence: &mut EulerSequence) {
+    let picker = egui::ComboBox::from_id_salt("rep-convention")
+        .selected_text(sequence.name())
+        .height(600.0)
+        .show_ui(ui, |ui| {
+            for s in EulerSequence::ALL {
+                ui.selectable_value(sequence, s, s.name());
+            }
+        });
+    crate::widgets::named(picker.response, tr().rep_convention);
+}
+
+/// Type or paste any text-format spec.
+fn paste_box(ui: &mut egui::Ui, state: &mut State, paste: &mut PasteBox) {
+    let t = tr();
+    ui.label(egui::RichText::new(t.paste_heading).strong());
+    let mut apply = false;
+    ui.horizontal(|ui| {
+        let response = crate::widgets::named(
+            ui.add(
+                egui::TextEdit::singleline(&mut paste.text)
+                    .hint_text(t.paste_hint)
+                    .desired_width((ui.available_width() - 70.0).max(120.0)),
+            ),
+            t.paste_heading,
+        );
+        apply |= response.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        apply |= ui.button(t.paste_apply).clicked();
+    });
+    if apply {
+        let result = paste
+            .text
+            .trim()
+            .parse::<RotationSpec>()
+            .and_then(|spec| state.rotation.set(spec));
+        paste.error = result.err().map(|e| e.to_string());
+    }
+    if let Some(message) = &paste.error {
+        error(ui, message);
+    }
+    secondary(ui, state, t.paste_note);
+}
+
+/// The row-major entries of `m`.
+fn row_major(m: &DMat3) -> [f64; 9] {
+    m.transpose().to_cols_array()
+}

@@ -1,0 +1,264 @@
+//! The app's whole state: what a link carries and what the desktop app keeps
+//! between runs. Transient things (hover, animation clocks) are not here.
+
+use crate::current_rotation::CurrentRotation;
+use crate::lessons::{euler, matrix};
+use gimbal_math::euler::EulerSequence;
+use gimbal_render::OrbitCamera;
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+/// Degrees or radians, for every angle shown.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum AngleUnit {
+    /// Degrees (the text format's unit).
+    #[default]
+    Degrees,
+    /// Radians.
+    Radians,
+}
+
+impl AngleUnit {
+    /// An angle in radians, in this unit.
+    #[must_use]
+    pub fn from_rad(self, rad: f64) -> f64 {
+        match self {
+            Self::Degrees => rad.to_degrees(),
+            Self::Radians => rad,
+        }
+    }
+
+    /// An angle in this unit, in radians.
+    #[must_use]
+    pub fn to_rad(self, value: f64) -> f64 {
+        match self {
+            Self::Degrees => value.to_radians(),
+            Self::Radians => value,
+        }
+    }
+
+    /// An angle in this unit, in degrees (exactly `value` for degrees).
+    #[must_use]
+    pub fn to_deg(self, value: f64) -> f64 {
+        match self {
+            Self::Degrees => value,
+            Self::Radians => value.to_degrees(),
+        }
+    }
+
+    /// An angle in degrees, in this unit (exactly `deg` for degrees).
+    #[must_use]
+    pub fn from_deg(self, deg: f64) -> f64 {
+        match self {
+            Self::Degrees => deg,
+            Self::Radians => deg.to_radians(),
+        }
+    }
+
+    /// `°` or ` rad`.
+    #[must_use]
+    pub fn suffix(self) -> &'static str {
+        match self {
+            Self::Degrees => "°",
+            Self::Radians => " rad",
+        }
+    }
+}
+
+/// Light, dark, or as the system says.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ThemeChoice {
+    /// Follow the system (the browser's or the desktop's preference).
+    #[default]
+    System,
+    /// Light.
+    Light,
+    /// Dark.
+    Dark,
+}
+
+impl ThemeChoice {
+    /// egui's preference.
+    #[must_use]
+    pub fn preference(self) -> egui::ThemePreference {
+        match self {
+            Self::System => egui::ThemePreference::System,
+            Self::Light => egui::ThemePreference::Light,
+            Self::Dark => egui::ThemePreference::Dark,
+        }
+    }
+}
+
+/// The orbit camera as a link writes it: degrees and world units, so that
+/// state → link → state gives back the very same numbers.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CameraState {
+    /// Around world z, from +x towards +y.
+    pub azimuth_deg: f64,
+    /// Above the ground plane.
+    pub elevation_deg: f64,
+    /// From the target to the eye.
+    pub distance: f64,
+    /// The point looked at.
+    pub target: [f64; 3],
+}
+
+impl CameraState {
+    /// The home view.
+    pub const HOME: Self = Self {
+        azimuth_deg: -55.0,
+        elevation_deg: 22.0,
+        distance: 6.6,
+        target: [0.0, 0.0, 0.35],
+    };
+
+    /// The renderer's camera.
+    #[must_use]
+    pub fn orbit(&self) -> OrbitCamera {
+        if *self == Self::HOME {
+            return OrbitCamera::HOME;
+        }
+        OrbitCamera {
+            target_world: DVec3::from_array(self.target),
+            azimuth_rad: self.azimuth_deg.to_radians(),
+            elevation_rad: self.elevation_deg.to_radians(),
+            distance: self.distance,
+            ..OrbitCamera::HOME
+        }
+    }
+
+    /// The state of `camera` after the user moved it.
+    #[must_use]
+    pub fn of(camera: &OrbitCamera) -> Self {
+        if *camera == OrbitCamera::HOME {
+            return Self::HOME;
+        }
+        Self {
+            azimuth_deg: camera.azimuth_rad.to_degrees(),
+            elevation_deg: camera.elevation_rad.to_degrees(),
+            distance: camera.distance,
+            target: camera.target_world.to_array(),
+        }
+    }
+}
+
+impl Default for CameraState {
+    fn default() -> Self {
+        Self::HOME
+    }
+}
+
+/// Decimals shown unless a link or the user says otherwise.
+pub const DEFAULT_DECIMALS: u8 = 4;
+/// The most decimals a number is shown with.
+pub const MAX_DECIMALS: u8 = 10;
+
+/// Everything a link reproduces, and the desktop app remembers.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct State {
+    /// The lesson's id (`matrix`, `euler`, …).
+    pub lesson: String,
+    /// The rotation every lesson shows.
+    pub rotation: CurrentRotation,
+    /// The Euler convention of the Euler lesson and the representations panel.
+    #[serde(with = "sequence_name")]
+    pub convention: EulerSequence,
+    /// The view.
+    pub camera: CameraState,
+    /// Degrees or radians.
+    pub unit: AngleUnit,
+    /// Digits after the decimal point, 0 to [`MAX_DECIMALS`].
+    pub decimals: u8,
+    /// Presentation mode: large type, thick lines, secondary text hidden.
+    pub present: bool,
+    /// The theme.
+    pub theme: ThemeChoice,
+    /// The size of everything but the 3D view, 1 = normal (not in links: it
+    /// belongs to the screen, not to the view being shared).
+    pub ui_scale: f32,
+    /// The matrix lesson's own settings.
+    pub matrix: matrix::Settings,
+    /// The Euler lesson's own settings.
+    pub euler: euler::Settings,
+}
+
+impl Default for State {
+    fn default() -> Self {
+        Self {
+            lesson: crate::lessons::LESSONS[0].id().to_owned(),
+            rotation: CurrentRotation::default(),
+            convention: EulerSequence::parse("ZYX").expect("a valid sequence"),
+            camera: CameraState::HOME,
+            unit: AngleUnit::Degrees,
+            decimals: DEFAULT_DECIMALS,
+            present: false,
+            theme: ThemeChoice::System,
+            ui_scale: 1.0,
+            matrix: matrix::Settings::default(),
+            euler: euler::Settings::default(),
+        }
+    }
+}
+
+impl State {
+    /// Decimals as a `usize`, clamped.
+    #[must_use]
+    pub fn decimals(&self) -> usize {
+        usize::from(self.decimals.min(MAX_DECIMALS))
+    }
+
+    /// `value` with the decimals shown.
+    #[must_use]
+    pub fn number(&self, value: f64) -> String {
+        gimbal_math::format::fixed(value, self.decimals())
+    }
+
+    /// An angle (radians) in the unit shown, with its unit.
+    #[must_use]
+    pub fn angle(&self, rad: f64) -> String {
+        format!(
+            "{}{}",
+            self.number(self.unit.from_rad(rad)),
+            self.unit.suffix()
+        )
+    }
+}
+
+/// An Euler sequence is stored by its name (`ZYX`, `zxz`).
+mod sequence_name {
+    use gimbal_math::euler::EulerSequence;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(sequence: &EulerSequence, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&sequence.name())
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<EulerSequence, D::Error> {
+        let name = String::deserialize(d)?;
+        EulerSequence::parse(&name).map_err(serde::de::Error::custom)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn camera_home_matches_the_renderer_home() {
+        assert_eq!(CameraState::HOME.orbit(), OrbitCamera::HOME);
+        let moved = CameraState {
+            distance: 7.0,
+            ..CameraState::HOME
+        };
+        assert!((moved.orbit().azimuth_rad - OrbitCamera::HOME.azimuth_rad).abs() < 1e-15);
+        assert_eq!(CameraState::of(&OrbitCamera::HOME), CameraState::HOME);
+    }
+
+    #[test]
+    fn units_convert_both_ways() {
+        assert_eq!(AngleUnit::Degrees.from_rad(std::f64::consts::PI), 180.0);
+        assert_eq!(AngleUnit::Radians.to_deg(std::f64::consts::PI), 180.0);
+        assert_eq!(AngleUnit::Radians.from_deg(180.0), std::f64::consts::PI);
+    }
+}

@@ -1,0 +1,227 @@
+//! Every string the UI shows, in one catalog.
+//!
+//! A plain table rather than an i18n crate: a struct with one field per
+//! string costs nothing in the wasm bundle (fluent and its parser add
+//! hundreds of kilobytes), and a translation is one more `static` of the
+//! same struct, which the compiler refuses until every string is there.
+//! Templates mark their arguments with `{}`, filled in order by [`fill`].
+//! Error messages of gimbal_math's text format are its own (the CLI prints
+//! the same words).
+
+macro_rules! catalog {
+    ($($key:ident: $text:literal,)*) => {
+        /// The UI's strings, one field each.
+        #[derive(Debug)]
+        pub struct Catalog {
+            $(
+                #[doc = $text]
+                pub $key: &'static str,
+            )*
+        }
+
+        /// English.
+        pub static EN: Catalog = Catalog { $($key: $text,)* };
+
+        impl Catalog {
+            /// Every string with its key, for tests and translators.
+            #[must_use]
+            pub fn entries(&self) -> Vec<(&'static str, &'static str)> {
+                vec![$((stringify!($key), self.$key),)*]
+            }
+        }
+    };
+}
+
+catalog! {
+    app_name: "Gimbal",
+    try_this: "Try this:",
+    representations: "Representations",
+    toggle_representations: "Representations",
+    toggle_controls: "Controls",
+    present: "Present",
+    present_hint: "Presentation mode (P): large type and thick lines for a projector",
+    settings: "Settings",
+    copy_link: "Copy link",
+    copy_link_hint: "A link that opens exactly this view",
+    help_title: "Keyboard",
+    close: "Close",
+    dismiss: "Dismiss",
+    unit: "Angles in",
+    degrees: "degrees",
+    radians: "radians",
+    decimals: "decimals",
+    theme: "Theme",
+    theme_system: "System",
+    theme_light: "Light",
+    theme_dark: "Dark",
+    ui_scale: "size of the controls",
+    no_gpu: "The 3D view needs WebGPU or WebGL2, and this device offers neither.",
+    intrinsic: "intrinsic",
+    extrinsic: "extrinsic",
+    tait_bryan: "Tait–Bryan",
+    proper_euler: "proper Euler",
+    image_e1: "R e₁",
+    image_e2: "R e₂",
+    image_e3: "R e₃",
+    copy: "Copy",
+    copy_spec: "as text (Gimbal's format)",
+    copy_latex: "as LaTeX",
+    copy_glam: "as Rust (glam)",
+    copy_scipy: "as Python (scipy)",
+    warn_antipodal: "this quaternion and its negative −q name the same rotation; Gimbal shows the one with w ≥ 0",
+    warn_gimbal_lock: "gimbal lock in {}: the first and third angles turn about the same axis, so only their sum (or difference) is fixed; the third is set to 0",
+    link_whole: "the link",
+    link_too_long: "it is {} bytes long, more than {}: it was not opened",
+    link_no_value: "has no value: write key=value",
+    link_repeated: "is given more than once: the first one was used",
+    link_bad_percent: "has a `%` that is not followed by two hexadecimal digits",
+    link_bad_utf8: "decodes to bytes that are not UTF-8 text",
+    link_one_of: "`{}` is none of: {}",
+    link_decimals: "`{}` is no whole number from 0 to {}",
+    link_unknown_key: "is not a key Gimbal knows; the keys are: {}",
+    link_cam_count: "needs azimuth,elevation,distance (and optionally tx,ty,tz): 3 or 6 numbers, not {}",
+    link_cam_number: "number {} (`{}`) is not a finite number",
+    link_cam_range: "the {} {} is outside {} to {}",
+    link_cam_azimuth: "azimuth",
+    link_cam_elevation: "elevation",
+    link_cam_distance: "distance",
+    link_cam_target: "target coordinate",
+    link_banner: "Parts of this link could not be used; the rest was applied:",
+    rep_matrix: "Matrix R (3 × 3)",
+    rep_matrix4: "Homogeneous 4 × 4",
+    rep_quat: "Quaternion (w, x, y, z)",
+    rep_quat_note: "q and −q are the same rotation; a quaternion that is not unit is normalised.",
+    rep_axis_angle: "Axis and angle",
+    rep_angle: "angle",
+    rep_rotvec: "Rotation vector",
+    rep_rotvec_note: "The axis times the angle, always in radians.",
+    rep_euler: "Euler angles ({})",
+    rep_euler_short: "Euler angle",
+    rep_convention: "Euler convention of this row",
+    lesson_picker: "Lesson",
+    paste_heading: "Paste a rotation",
+    paste_hint: "euler:ZYX:30,20,10 · axis:0,0,1,90 · quat:w,x,y,z",
+    paste_apply: "Apply",
+    paste_note: "Any of Gimbal's text formats: quat:, matrix:, axis:, rotvec:, euler:SEQ:.",
+    matrix_title: "Rotation matrices",
+    matrix_intro: "A rotation matrix's columns are where it sends the basis vectors e₁, e₂, e₃.\nEdit any entry: the object follows, and the report says whether it is still a rotation.",
+    matrix_try: "type 2 into the top-left entry and watch the object stretch, then press \"Nearest rotation\".",
+    matrix_columns_heading: "Columns are the images of the basis",
+    matrix_columns_note: "Column j is R eⱼ: the arrow of the same colour. Hover a column to light its arrow.",
+    matrix_entry_hint: "entry r{}{}",
+    matrix_report_heading: "Is it a rotation?",
+    report_norm_1: "|R e₁|",
+    report_norm_2: "|R e₂|",
+    report_norm_3: "|R e₃|",
+    report_dot_12: "R e₁ · R e₂",
+    report_dot_23: "R e₂ · R e₃",
+    report_dot_31: "R e₃ · R e₁",
+    report_det: "det R",
+    report_error: "‖RᵀR − I‖",
+    matrix_not_rotation: "not a rotation, drawn as it is: {}",
+    matrix_nearest: "Nearest rotation",
+    matrix_nearest_hint: "Replace the matrix by the rotation closest to it (its polar factor)",
+    matrix_transpose_heading: "The inverse is the transpose",
+    matrix_apply_transpose: "Apply Rᵀ after R",
+    matrix_transpose_note: "RᵀR = I, so the object is back home; the ghost shows it at R.",
+    matrix_product_label: "Rᵀ R =",
+    matrix_ghost_label: "at R",
+    matrix_elementary_heading: "Elementary rotations",
+    matrix_elementary_angle: "φ",
+    matrix_use_elementary: "Use it as the rotation",
+    euler_title: "Euler angles",
+    euler_intro: "Three turns about coordinate axes, one after another, make any rotation.\nPick a convention, turn the three rings, and find the angle where two of them lock.",
+    euler_try: "press \"Gimbal lock\", then move θ₁ and θ₃: they turn the object about the same axis.",
+    euler_convention: "convention",
+    euler_equivalence: "Intrinsic and extrinsic are the same turns read backwards: {} with (a, b, c) equals {} with (c, b, a).",
+    euler_slider_intrinsic: "θ{} about {}",
+    euler_slider_extrinsic: "θ{} about fixed {}",
+    euler_play: "Play the sequence",
+    euler_play_hint: "The three turns one after another; the frames already reached stay as ghosts",
+    euler_playing: "Playing turn {} of 3",
+    euler_lock_button: "Gimbal lock: θ₂ = {}",
+    euler_lock_hint: "Set the middle angle to where the outer and inner rings line up",
+    euler_zero: "Zero angles",
+    euler_locked: "Gimbal lock: the outer and inner rings lie in one plane. θ₁ and θ₃ both turn about the axis {}, so only θ₁ ± θ₃ matters.",
+    euler_recovered: "Recovered from the matrix: θ₁ = {}, θ₂ = {}, θ₃ = {}",
+    euler_not_unique: "At lock, infinitely many (θ₁, θ₃) give the same rotation; like scipy, Gimbal reports the one with θ₃ = 0.",
+    euler_show_rings: "Show the gimbal rings",
+    euler_rings_intrinsic: "Intrinsic: the outer ring turns by θ₁ about its fixed axis, the middle ring rides on it (θ₂), the inner ring rides on both (θ₃) and carries the object.",
+    euler_rings_extrinsic: "Extrinsic: each turn is about a fixed axis, so the last turn (θ₃) is the outer ring and the first (θ₁) the inner ring, which carries the object.",
+    euler_compare: "Intrinsic and extrinsic side by side",
+    euler_symbolic_heading: "The matrix of {}, symbol by symbol",
+    euler_formulas_heading: "Recovering the angles from the matrix",
+    euler_formulas_at_lock: "At gimbal lock θ₁'s and θ₃'s formulas read atan2(0, 0): the matrix does not determine them separately.",
+    key_lessons: "switch lesson",
+    key_reset: "reset the rotation and the view",
+    key_present: "presentation mode on or off",
+    key_help: "this help",
+    key_arrows: "nudge the focused number",
+    key_escape: "close this help",
+    key_mouse_name: "drag · scroll · pinch",
+    key_mouse: "orbit (drag), zoom (scroll or pinch), reset the view (double-click)",
+}
+
+/// The catalog in use.
+#[must_use]
+pub fn tr() -> &'static Catalog {
+    &EN
+}
+
+/// `template` with each `{}` replaced by the next of `args`.
+///
+/// ```
+/// # use gimbal_app::text::fill;
+/// assert_eq!(fill("{} of {}", &["1", "3"]), "1 of 3");
+/// ```
+#[must_use]
+pub fn fill(template: &str, args: &[&str]) -> String {
+    let mut out = String::with_capacity(template.len());
+    let mut args = args.iter();
+    let mut rest = template;
+    while let Some(at) = rest.find("{}") {
+        out.push_str(&rest[..at]);
+        out.push_str(args.next().copied().unwrap_or("{}"));
+        rest = &rest[at + 2..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The keyboard help: each key and what it does.
+#[must_use]
+pub fn key_help() -> [(&'static str, &'static str); 7] {
+    let t = tr();
+    [
+        ("1 – 6", t.key_lessons),
+        ("R", t.key_reset),
+        ("P", t.key_present),
+        ("?", t.key_help),
+        ("↑ ↓", t.key_arrows),
+        ("Esc", t.key_escape),
+        (t.key_mouse_name, t.key_mouse),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_string_is_non_empty_and_templates_are_balanced() {
+        for (key, text) in EN.entries() {
+            assert!(!text.trim().is_empty(), "{key} is empty");
+            assert!(!text.contains("{{") && !text.contains("}}"), "{key}");
+            assert_eq!(
+                text.matches('{').count(),
+                text.matches('}').count(),
+                "{key}"
+            );
+        }
+    }
+
+    #[test]
+    fn fill_leaves_missing_arguments_visible() {
+        assert_eq!(fill("a {} b {}", &["1"]), "a 1 b {}");
+    }
+}

@@ -1,0 +1,89 @@
+//! The bar across the top: the lessons, and the settings every lesson shares.
+
+use crate::layout::Layout;
+use crate::lessons::LESSONS;
+use crate::state::{AngleUnit, MAX_DECIMALS, State, ThemeChoice};
+use crate::text::tr;
+
+/// The lesson bar and the settings; `fragment` is the current link.
+pub fn top_bar(
+    ui: &mut egui::Ui,
+    state: &mut State,
+    help_open: &mut bool,
+    panel_open: &mut bool,
+    layout: Layout,
+    fragment: &str,
+) {
+    let t = tr();
+    egui::Panel::top("top-bar").show(ui, |ui| {
+        ui.horizontal_wrapped(|ui| {
+            if layout != Layout::Stacked {
+                ui.strong(t.app_name);
+                ui.separator();
+            }
+            if layout == Layout::Stacked {
+                let current = crate::lessons::by_id(&state.lesson).title();
+                let picker = egui::ComboBox::from_id_salt("lesson-picker")
+                    .selected_text(current)
+                    .show_ui(ui, |ui| lesson_buttons(ui, state));
+                crate::widgets::named(picker.response, t.lesson_picker);
+            } else {
+                lesson_buttons(ui, state);
+            }
+            ui.separator();
+            if layout != Layout::Stacked {
+                let label = if layout == Layout::Wide {
+                    t.toggle_representations
+                } else {
+                    t.toggle_controls
+                };
+                ui.toggle_value(panel_open, label);
+            }
+            ui.toggle_value(&mut state.present, t.present)
+                .on_hover_text(t.present_hint);
+            ui.menu_button(t.settings, |ui| settings_menu(ui, state));
+            if ui
+                .button(t.copy_link)
+                .on_hover_text(t.copy_link_hint)
+                .clicked()
+            {
+                ui.ctx().copy_text(crate::link_text(fragment));
+            }
+            if ui.button("?").on_hover_text(t.help_title).clicked() {
+                *help_open = true;
+            }
+        });
+    });
+}
+
+/// One button per lesson, numbered as their keys.
+fn lesson_buttons(ui: &mut egui::Ui, state: &mut State) {
+    for (index, lesson) in LESSONS.iter().enumerate() {
+        let selected = state.lesson == lesson.id();
+        let label = format!("{} {}", index + 1, lesson.title());
+        if ui.selectable_label(selected, label).clicked() {
+            state.lesson = lesson.id().to_owned();
+        }
+    }
+}
+
+fn settings_menu(ui: &mut egui::Ui, state: &mut State) {
+    let t = tr();
+    ui.horizontal(|ui| {
+        ui.label(t.unit);
+        ui.selectable_value(&mut state.unit, AngleUnit::Degrees, t.degrees);
+        ui.selectable_value(&mut state.unit, AngleUnit::Radians, t.radians);
+    });
+    ui.add(egui::Slider::new(&mut state.decimals, 0..=MAX_DECIMALS).text(t.decimals));
+    ui.horizontal(|ui| {
+        ui.label(t.theme);
+        ui.selectable_value(&mut state.theme, ThemeChoice::System, t.theme_system);
+        ui.selectable_value(&mut state.theme, ThemeChoice::Light, t.theme_light);
+        ui.selectable_value(&mut state.theme, ThemeChoice::Dark, t.theme_dark);
+    });
+    ui.add(
+        egui::Slider::new(&mut state.ui_scale, 0.75..=2.0)
+            .step_by(0.05)
+            .text(t.ui_scale),
+    );
+}

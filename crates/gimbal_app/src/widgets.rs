@@ -1,0 +1,127 @@
+//! Small widgets every panel uses: numbers in the chosen decimals, angles in
+//! the chosen unit, read-only matrices, and the copy menu.
+
+use crate::state::{AngleUnit, State};
+use crate::text::tr;
+use gimbal_math::export::{Representation, glam_code, latex, scipy_code};
+use gimbal_math::rotation::Rotation;
+use gimbal_math::spec::RotationSpec;
+
+/// An editable number shown with the state's decimals (never `-0.000`);
+/// arrow keys nudge it by `speed` when it has keyboard focus. `name` is its
+/// label for screen readers (and the UI tests).
+pub fn number_edit(
+    ui: &mut egui::Ui,
+    value: &mut f64,
+    state: &State,
+    speed: f64,
+    name: &str,
+) -> egui::Response {
+    let decimals = state.decimals();
+    let response = ui.add(
+        egui::DragValue::new(value)
+            .speed(speed)
+            .custom_formatter(move |v, _| gimbal_math::format::fixed(v, decimals)),
+    );
+    named(response, name)
+}
+
+/// Gives `response`'s widget the accessible label `name`.
+pub fn named(response: egui::Response, name: &str) -> egui::Response {
+    response
+        .ctx
+        .accesskit_node_builder(response.id, |node| node.set_label(name));
+    response
+}
+
+/// An editable angle: `rad` is in radians, shown and typed in the state's unit.
+pub fn angle_edit(ui: &mut egui::Ui, rad: &mut f64, state: &State, name: &str) -> egui::Response {
+    let unit = state.unit;
+    let mut shown = unit.from_rad(*rad);
+    let speed = unit.from_deg(0.5);
+    let response = number_edit(ui, &mut shown, state, speed, name);
+    if response.changed() {
+        *rad = unit.to_rad(shown);
+    }
+    response
+}
+
+/// A slider for an angle in degrees, shown in `unit` with `decimals`, from −180° to 180°.
+pub fn angle_slider(
+    ui: &mut egui::Ui,
+    deg: &mut f64,
+    label: &str,
+    unit: AngleUnit,
+    decimals: usize,
+) -> egui::Response {
+    let mut shown = unit.from_deg(*deg);
+    let limit = unit.from_deg(180.0);
+    let response = ui.add(
+        egui::Slider::new(&mut shown, -limit..=limit)
+            .text(label)
+            .suffix(unit.suffix())
+            .custom_formatter(move |v, _| gimbal_math::format::fixed(v, decimals))
+            .clamping(egui::SliderClamping::Never),
+    );
+    if response.changed() {
+        *deg = unit.to_deg(shown);
+    }
+    response
+}
+
+/// Rows of read-only numbers, right-aligned in a monospace grid.
+pub fn number_grid<const C: usize>(ui: &mut egui::Ui, id: &str, rows: &[[f64; C]], state: &State) {
+    egui::Grid::new(id).spacing([10.0, 2.0]).show(ui, |ui| {
+        for row in rows {
+            for value in row {
+                ui.label(egui::RichText::new(state.number(*value)).monospace());
+            }
+            ui.end_row();
+        }
+    });
+}
+
+/// A "Copy" menu for one representation: text spec, LaTeX, glam, scipy.
+pub fn copy_menu(
+    ui: &mut egui::Ui,
+    rotation: &Rotation,
+    spec: RotationSpec,
+    representation: Representation,
+    state: &State,
+) {
+    let t = tr();
+    ui.menu_button(t.copy, |ui| {
+        let choices = [
+            (t.copy_spec, spec.to_string()),
+            (
+                t.copy_latex,
+                latex(rotation, representation, state.decimals()),
+            ),
+            (t.copy_glam, glam_code(rotation, representation)),
+            (t.copy_scipy, scipy_code(rotation, representation)),
+        ];
+        for (label, text) in choices {
+            if ui.button(label).on_hover_text(&text).clicked() {
+                ui.ctx().copy_text(text);
+                ui.close();
+            }
+        }
+    });
+}
+
+/// A coloured note: warnings in the theme's warning colour, errors in red.
+pub fn warning(ui: &mut egui::Ui, text: &str) {
+    ui.colored_label(ui.visuals().warn_fg_color, format!("⚠ {text}"));
+}
+
+/// An error in the theme's error colour.
+pub fn error(ui: &mut egui::Ui, text: &str) {
+    ui.colored_label(ui.visuals().error_fg_color, text);
+}
+
+/// Text that presentation mode hides (explanations, not the numbers).
+pub fn secondary(ui: &mut egui::Ui, state: &State, text: &str) {
+    if !state.present {
+        ui.weak(text);
+    }
+}

@@ -1,0 +1,227 @@
+//! The link grammar: state → fragment → state is the identity, and every
+//! malformed fragment is reported, key by key, without a panic.
+
+use gimbal_app::current_rotation::CurrentRotation;
+use gimbal_app::fragment::{MAX_FRAGMENT_BYTES, state_from_fragment, to_fragment};
+use gimbal_app::lessons::LESSONS;
+use gimbal_app::state::{AngleUnit, CameraState, State, ThemeChoice};
+use gimbal_math::euler::EulerSequence;
+use gimbal_math::spec::RotationSpec;
+use glam::DVec3;
+use proptest::prelude::*;
+
+fn finite(range: std::ops::RangeInclusive<f64>) -> impl Strategy<Value = f64> {
+    range
+}
+
+fn rotation_spec() -> impl Strategy<Value = RotationSpec> {
+    let quat = [
+        finite(-2.0..=2.0),
+        finite(-2.0..=2.0),
+        finite(-2.0..=2.0),
+        finite(-2.0..=2.0),
+    ]
+    .prop_filter("not zero", |q| q.iter().map(|c| c * c).sum::<f64>() > 1e-6)
+    .prop_map(RotationSpec::Quat);
+    let axis = (
+        [finite(-1.0..=1.0), finite(-1.0..=1.0), finite(-1.0..=1.0)],
+        finite(-720.0..=720.0),
+    )
+        .prop_filter("axis not zero", |(a, _)| {
+            a.iter().map(|c| c * c).sum::<f64>() > 1e-6
+        })
+        .prop_map(|(a, angle_deg)| RotationSpec::AxisAngle {
+            axis: DVec3::from_array(a),
+            angle_deg,
+        });
+    let rotvec = [finite(-4.0..=4.0), finite(-4.0..=4.0), finite(-4.0..=4.0)]
+        .prop_map(|v| RotationSpec::RotVec(DVec3::from_array(v)));
+    let euler = (
+        0..24_usize,
+        [
+            finite(-360.0..=360.0),
+            finite(-360.0..=360.0),
+            finite(-360.0..=360.0),
+        ],
+    )
+        .prop_map(|(i, angles_deg)| RotationSpec::Euler {
+            sequence: EulerSequence::ALL[i],
+            angles_deg,
+        });
+    let matrix =
+        [finite(-1.5..=1.5), finite(-1.5..=1.5), finite(-1.5..=1.5)].prop_map(|[a, b, c]| {
+            // Any matrix, rotation or not: the matrix lesson draws it as it is.
+            RotationSpec::Matrix([a, b, c, 0.0, 1.0, 0.0, c, 0.0, a])
+        });
+    prop_oneof![quat, axis, rotvec, euler, matrix]
+}
+
+fn state() -> impl Strategy<Value = State> {
+    (
+        0..LESSONS.len(),
+        rotation_spec(),
+        0..24_usize,
+        (
+            finite(-360.0..=360.0),
+            finite(-89.0..=89.0),
+            finite(1.5..=40.0),
+        ),
+        proptest::option::of([
+            finite(-100.0..=100.0),
+            finite(-100.0..=100.0),
+            finite(-100.0..=100.0),
+        ]),
+        any::<bool>(),
+        0..=10_u8,
+        any::<bool>(),
+        0..3_usize,
+    )
+        .prop_map(
+            |(
+                lesson,
+                spec,
+                convention,
+                (az, el, dist),
+                target,
+                radians,
+                decimals,
+                present,
+                theme,
+            )| State {
+                lesson: LESSONS[lesson].id().to_owned(),
+                rotation: CurrentRotation::from_spec(spec)
+                    .expect("the strategy makes rotations or matrices"),
+                convention: EulerSequence::ALL[convention],
+                camera: CameraState {
+                    azimuth_deg: az,
+                    elevation_deg: el,
+                    distance: dist,
+                    target: target.unwrap_or(CameraState::HOME.target),
+                },
+                unit: if radians {
+                    AngleUnit::Radians
+                } else {
+                    AngleUnit::Degrees
+                },
+                decimals,
+                present,
+                theme: [ThemeChoice::System, ThemeChoice::Light, ThemeChoice::Dark][theme],
+                ..State::default()
+            },
+        )
+}
+
+proptest! {
+    #[test]
+    fn state_to_fragment_to_state_is_the_identity(state in state()) {
+        let fragment = to_fragment(&state);
+        let (back, issues) = state_from_fragment(&State::default(), &fragment);
+        prop_assert!(issues.is_empty(), "{fragment}: {issues:?}");
+        prop_assert_eq!(back, state);
+    }
+
+    #[test]
+    fn any_text_is_handled(text in ".{0,300}") {
+        let _ = state_from_fragment(&State::default(), &text);
+    }
+
+    #[test]
+    fn any_key_value_soup_is_handled(
+        pieces in proptest::collection::vec(("[a-z%=&#]{0,12}", "[-0-9a-zA-Z.,:%eE+]{0,24}"), 0..12)
+    ) {
+        let text: String = pieces.iter().map(|(k, v)| format!("{k}={v}&")).collect();
+        let _ = state_from_fragment(&State::default(), &text);
+    }
+}
+
+/// Each malformed fragment, the key the banner must name, and a word its
+/// message must contain.
+const MALFORMED: &[(&str, &str, &str)] = &[
+    ("lesson=quaternions", "lesson", "none of"),
+    ("lesson=", "lesson", "none of"),
+    ("lesson=MATRIX", "lesson", "none of"),
+    ("rotation=quat:1,0,0", "rotation", "needs 4 numbers"),
+    ("rotation=quat:NaN,0,0,0", "rotation", "finite"),
+    ("rotation=quat:0,0,0,0", "rotation", "zero quaternion"),
+    ("rotation=axis:0,0,0,90", "rotation", "zero vector"),
+    ("rotation=euler:ZQZ:1,2,3", "rotation", "not an axis"),
+    ("rotation=euler:ZYX", "rotation", "euler:SEQ:a,b,c"),
+    ("rotation=spin:90", "rotation", "unknown rotation kind"),
+    ("rotation=quat:1e999,0,0,0", "rotation", "finite"),
+    ("rotation=quat:1,0,0,x", "rotation", "`x`"),
+    ("convention=ZZY", "convention", "same axis twice"),
+    ("convention=XyZ", "convention", "mixes upper and lower case"),
+    ("convention=ABCD", "convention", "three axis letters"),
+    ("cam=1,2", "cam", "3 or 6 numbers"),
+    ("cam=0,0,5,1", "cam", "3 or 6 numbers"),
+    ("cam=NaN,0,5", "cam", "not a finite number"),
+    ("cam=0,0,inf", "cam", "not a finite number"),
+    ("cam=0,95,5", "cam", "elevation"),
+    ("cam=0,0,1e300", "cam", "distance"),
+    ("cam=1e9,0,5", "cam", "azimuth"),
+    ("cam=0,0,5,0,0,1e6", "cam", "target"),
+    ("unit=grad", "unit", "none of"),
+    ("decimals=11", "decimals", "0 to 10"),
+    ("decimals=-1", "decimals", "0 to 10"),
+    ("decimals=2.5", "decimals", "0 to 10"),
+    ("decimals=99999999999999999999", "decimals", "0 to 10"),
+    ("present=yes", "present", "none of"),
+    ("theme=blue", "theme", "none of"),
+    ("zoom=2", "zoom", "not a key"),
+    ("lesson", "lesson", "no value"),
+    ("lesson=matrix;rotation=quat:1,0,0,0", "lesson", "none of"),
+    ("rotation=%zz", "rotation", "hexadecimal"),
+    ("rotation=%E2%82", "rotation", "UTF-8"),
+    ("rot%ation=1", "rot%ation", "hexadecimal"),
+    ("lesson=euler&lesson=matrix", "lesson", "more than once"),
+];
+
+#[test]
+fn every_malformed_fragment_is_reported_by_key() {
+    assert!(MALFORMED.len() >= 30);
+    for (fragment, key, word) in MALFORMED {
+        let (_, issues) = state_from_fragment(&State::default(), fragment);
+        assert_eq!(issues.len(), 1, "{fragment}: {issues:?}");
+        assert_eq!(issues[0].key, *key, "{fragment}");
+        assert!(
+            issues[0].message.contains(word),
+            "{fragment}: `{}` lacks `{word}`",
+            issues[0].message
+        );
+    }
+}
+
+#[test]
+fn the_other_keys_still_apply() {
+    let (state, issues) = state_from_fragment(
+        &State::default(),
+        "lesson=euler&rotation=quat:0,0,0,0&convention=zxz&decimals=77&unit=rad",
+    );
+    assert_eq!(issues.len(), 2, "{issues:?}");
+    assert_eq!(state.lesson, "euler");
+    assert_eq!(state.convention.name(), "zxz");
+    assert_eq!(state.unit, AngleUnit::Radians);
+    assert_eq!(state.rotation, State::default().rotation);
+}
+
+#[test]
+fn a_fragment_over_4_kib_is_refused_whole() {
+    let long = format!("lesson=euler&pad={}", "x".repeat(MAX_FRAGMENT_BYTES));
+    let (state, issues) = state_from_fragment(&State::default(), &long);
+    assert_eq!(issues.len(), 1);
+    assert!(
+        issues[0].message.contains("not opened"),
+        "{}",
+        issues[0].message
+    );
+    assert_eq!(state.lesson, State::default().lesson, "nothing applied");
+}
+
+#[test]
+fn empty_and_hash_only_fragments_are_the_defaults() {
+    for fragment in ["", "#", "&&", "#&"] {
+        let (state, issues) = state_from_fragment(&State::default(), fragment);
+        assert!(issues.is_empty(), "{fragment:?}");
+        assert_eq!(state, State::default());
+    }
+}
