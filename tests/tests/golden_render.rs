@@ -139,8 +139,7 @@ fn two_views_in_one_submission_stay_apart() {
         world_from_object: m,
         ..Scene::default()
     });
-    let separately =
-        scenes
+    let separately = scenes
         .clone()
         .map(|scene| gpu.render_scene(&mut renderer, &scene, &OrbitCamera::HOME, SIZE));
     let mut targets = [

@@ -266,7 +266,8 @@ impl GimbalApp {
         if !self.state.present {
             ui.label(lesson.intro());
             ui.label(
-                egui::RichText::new(format!("{} {}", tr().try_this, lesson.try_this())).italics(),
+                egui::RichText::new(format!("{} {}", tr().try_this_prefix, lesson.try_this()))
+                    .italics(),
             );
         }
         ui.separator();

@@ -34,7 +34,7 @@ macro_rules! catalog {
 
 catalog! {
     app_name: "Gimbal",
-    try_this: "Try this:",
+    try_this_prefix: "Try this:",
     representations: "Representations",
     toggle_representations: "Representations",
     toggle_controls: "Controls",

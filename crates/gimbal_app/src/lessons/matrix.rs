@@ -252,13 +252,13 @@ fn elementary(ui: &mut egui::Ui, state: &mut State) {
     egui::Grid::new("elementary")
         .spacing([14.0, 2.0])
         .show(ui, |ui| {
-            for r in 0..3 {
-                for c in 0..3 {
-                    ui.label(egui::RichText::new(symbolic[r][c]).monospace());
+            for (r, row) in symbolic.iter().enumerate() {
+                for symbol in row {
+                    ui.label(egui::RichText::new(*symbol).monospace());
                 }
                 ui.label("   ");
-                for c in 0..3 {
-                    ui.label(egui::RichText::new(state.number(numeric.row(r)[c])).monospace());
+                for value in numeric.row(r).to_array() {
+                    ui.label(egui::RichText::new(state.number(value)).monospace());
                 }
                 ui.end_row();
             }
