@@ -346,7 +346,8 @@ impl GimbalApp {
     fn layout_ui(&mut self, ui: &mut egui::Ui) {
         let size = ui.ctx().content_rect().size();
         let layout = Layout::of(size, self.state.present);
-        layout.apply_style(ui.ctx());
+        let touched = ui.input(egui::InputState::has_touch_screen);
+        Layout::apply_style(ui.ctx(), layout.is_touch(size, self.state.present, touched));
         crate::top_bar::top_bar(
             ui,
             &mut self.state,

@@ -45,19 +45,22 @@ impl Layout {
         }
     }
 
-    /// Whether this layout is used with fingers: its targets are 44 points.
+    /// Whether a screen of `size` points is used with fingers: phones and
+    /// tablets in either orientation (a stacked layout, or no side longer
+    /// than a tablet's), or any screen that has been touched. A projector
+    /// in presentation mode is not, though it is as few points wide.
     #[must_use]
-    pub fn is_touch(self) -> bool {
-        self == Self::Stacked
+    pub fn is_touch(self, size: egui::Vec2, presenting: bool, touched: bool) -> bool {
+        touched || self == Self::Stacked || (!presenting && size.x.max(size.y) < 1100.0)
     }
 
-    /// Spacing for the layout: touch layouts get 44-point targets.
-    pub fn apply_style(self, ctx: &egui::Context) {
-        let target = if self.is_touch() { TOUCH_TARGET } else { 18.0 };
+    /// Spacing for fingers (44-point targets) or for a mouse.
+    pub fn apply_style(ctx: &egui::Context, touch: bool) {
+        let target = if touch { TOUCH_TARGET } else { 18.0 };
         if ctx.global_style().spacing.interact_size.y != target {
             ctx.all_styles_mut(|style| {
                 style.spacing.interact_size.y = target;
-                style.spacing.button_padding = if self.is_touch() {
+                style.spacing.button_padding = if touch {
                     egui::vec2(12.0, 10.0)
                 } else {
                     egui::vec2(4.0, 1.0)
@@ -101,6 +104,17 @@ mod tests {
             Layout::Narrow,
             "projector at 2×"
         );
+    }
+
+    #[test]
+    fn phones_and_tablets_get_touch_targets_laptops_and_projectors_do_not() {
+        let touch = |w: f32, h: f32, presenting| {
+            let size = egui::vec2(w, h);
+            Layout::of(size, presenting).is_touch(size, presenting, false)
+        };
+        assert!(touch(390.0, 844.0, false) && touch(844.0, 390.0, false));
+        assert!(touch(768.0, 1024.0, false) && touch(1024.0, 768.0, false));
+        assert!(!touch(1280.0, 800.0, false) && !touch(960.0, 540.0, true));
     }
 
     #[test]

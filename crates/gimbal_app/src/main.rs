@@ -2,42 +2,38 @@
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> std::process::ExitCode {
-    use gimbal_app::cli::{Command, USAGE, parse};
+    use gimbal_app::cli::{Command, parse};
     use std::process::ExitCode;
 
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match parse(&args) {
-        Ok(Command::App) => run_app(gimbal_app::AppOptions::default()),
-        Ok(Command::Open(link)) => run_app(gimbal_app::AppOptions {
+    let cli = match parse(std::env::args_os()) {
+        Ok(cli) => cli,
+        Err(err) => {
+            // Help and version go to stdout with code 0; errors to stderr with 2.
+            let _ = err.print();
+            return ExitCode::from(u8::try_from(err.exit_code()).unwrap_or(2));
+        }
+    };
+    match cli.command {
+        None => run_app(gimbal_app::AppOptions::default()),
+        Some(Command::Open { link }) => run_app(gimbal_app::AppOptions {
             link: Some(link),
             ..Default::default()
         }),
-        Ok(Command::Screenshot(path)) => run_app(gimbal_app::AppOptions {
-            screenshot_to: Some(path),
+        Some(Command::Screenshot { file, link }) => run_app(gimbal_app::AppOptions {
+            screenshot_to: Some(file),
+            link,
             ..Default::default()
         }),
-        Ok(Command::Help) => {
-            print!("{USAGE}");
-            ExitCode::SUCCESS
-        }
-        Ok(Command::Version) => {
-            println!("gimbal {}", env!("CARGO_PKG_VERSION"));
-            ExitCode::SUCCESS
-        }
-        Ok(Command::Convert(args)) => {
+        Some(Command::Convert(args)) => {
             let stdin = std::io::stdin();
             let result =
                 gimbal_app::cli::convert::run(&args, &mut stdin.lock(), &mut std::io::stdout());
             json_exit(result.map(|()| None))
         }
-        Ok(Command::Interpolate(args)) => {
+        Some(Command::Interpolate(args)) => {
             json_exit(gimbal_app::cli::interpolate::run(&args).map(Some))
         }
-        Ok(Command::Affine(args)) => json_exit(gimbal_app::cli::affine::run(&args).map(Some)),
-        Err(err) => {
-            eprintln!("gimbal: {err}");
-            ExitCode::from(2)
-        }
+        Some(Command::Affine(args)) => json_exit(gimbal_app::cli::affine::run(&args).map(Some)),
     }
 }
 

@@ -107,5 +107,49 @@ fn interpolate_and_affine_answer_in_json() {
 fn unknown_subcommand_exits_2() {
     let out = gimbal(&["rotate"], "");
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("unknown subcommand `rotate`"));
+    assert!(out.stdout.is_empty());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("unrecognized subcommand 'rotate'"));
+}
+
+#[test]
+fn help_lists_open_and_the_formats_and_exits_0() {
+    let out = gimbal(&["--help"], "");
+    assert_eq!(out.status.code(), Some(0));
+    let help = String::from_utf8_lossy(&out.stdout);
+    for word in [
+        "open",
+        "screenshot",
+        "convert",
+        "interpolate",
+        "affine",
+        "euler:SEQ:a,b,c",
+        "lesson=matrix|euler",
+    ] {
+        assert!(help.contains(word), "help lacks {word}");
+    }
+}
+
+#[test]
+fn a_bad_value_names_the_option_and_exits_2() {
+    let out = gimbal(
+        &[
+            "interpolate",
+            "--from",
+            "quat:1,0",
+            "--to",
+            "quat:1,0,0,0",
+            "--method",
+            "slerp",
+            "--t",
+            "0",
+        ],
+        "",
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--from <SPEC>") && err.contains("quat needs 4 numbers"),
+        "{err}"
+    );
 }

@@ -143,7 +143,9 @@ fn a_phone_in_landscape_folds_its_panel() {
     h.run();
     assert_eq!(h.state().viewport_rects().1, "narrow");
     let before = h.state().viewport_rects().0[0];
-    h.get_by_label("Controls").click();
+    let toggle = h.get_by_label("Controls");
+    assert!(toggle.rect().height() >= 43.5, "a touch target on a phone");
+    toggle.click();
     h.run();
     h.run();
     let after = h.state().viewport_rects().0[0];

@@ -1,50 +1,35 @@
 //! `gimbal affine EXPR [--apply x,y,z,w]…`.
 
-use super::{UsageError, json, take_options, usage_error};
+use super::json;
 use gimbal_math::affine::try_inverse;
 use gimbal_math::decompose::AffineDecomposition;
-use gimbal_math::spec::{SpecError, TransformSpec};
+use gimbal_math::spec::TransformSpec;
 use glam::DVec4;
 use serde_json::{Value, json};
 
-/// The parsed arguments.
-#[derive(Clone, Debug, PartialEq)]
+/// A transform and the vectors to apply it to.
+#[derive(Clone, Debug, PartialEq, clap::Args)]
 pub struct AffineArgs {
+    /// The transform, e.g. 'translate:1,2,3 * rotz:90' (quote it: it has spaces)
+    #[arg(value_name = "EXPR")]
     expression: TransformSpec,
+    /// A homogeneous vector x,y,z,w to transform (w = 1 a point, 0 a direction); repeatable
+    #[arg(long, value_name = "x,y,z,w", value_parser = homogeneous_vector)]
     apply: Vec<DVec4>,
 }
 
-impl AffineArgs {
-    pub(super) fn parse(args: &[String]) -> Result<Self, UsageError> {
-        let (options, positional) = take_options(args, &["apply"])?;
-        let expression = match positional[..] {
-            [expression] => expression
-                .parse()
-                .map_err(|e: SpecError| usage_error(e.to_string()))?,
-            [] => {
-                return Err(usage_error(
-                    "`gimbal affine` needs a transform, e.g. `gimbal affine 'translate:1,2,3 * rotz:90'`",
-                ));
-            }
-            _ => {
-                return Err(usage_error(
-                    "`gimbal affine` takes one transform: quote it if it has spaces",
-                ));
-            }
-        };
-        let apply = options
-            .iter()
-            .map(|(_, text)| {
-                let numbers: Vec<f64> = text.split(',').filter_map(|p| p.trim().parse().ok()).filter(|v: &f64| v.is_finite()).collect();
-                match numbers[..] {
-                    [x, y, z, w] if text.split(',').count() == 4 => Ok(DVec4::new(x, y, z, w)),
-                    _ => Err(usage_error(format!(
-                        "--apply needs four finite numbers x,y,z,w (w = 1 for a point, 0 for a direction), not `{text}`"
-                    ))),
-                }
-            })
-            .collect::<Result<_, _>>()?;
-        Ok(Self { expression, apply })
+/// Four finite numbers `x,y,z,w`.
+fn homogeneous_vector(text: &str) -> Result<DVec4, String> {
+    let numbers: Vec<f64> = text
+        .split(',')
+        .filter_map(|p| p.trim().parse().ok())
+        .filter(|v: &f64| v.is_finite())
+        .collect();
+    match numbers[..] {
+        [x, y, z, w] if text.split(',').count() == 4 => Ok(DVec4::new(x, y, z, w)),
+        _ => Err(format!(
+            "needs four finite numbers x,y,z,w (w = 1 for a point, 0 for a direction), not `{text}`"
+        )),
     }
 }
 
@@ -77,16 +62,25 @@ pub fn run(args: &AffineArgs) -> Result<Value, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cli::tests::args;
+    use crate::cli::Command;
+
+    fn parse(list: &[&str]) -> Result<AffineArgs, clap::Error> {
+        let mut all = vec!["affine"];
+        all.extend_from_slice(list);
+        match crate::cli::tests::cli(&all)?.command {
+            Some(Command::Affine(args)) => Ok(args),
+            other => panic!("not affine: {other:?}"),
+        }
+    }
 
     #[test]
     fn points_move_and_directions_do_not() {
-        let a = AffineArgs::parse(&args(&[
+        let a = parse(&[
             "translate:1,2,3 * rotz:90",
             "--apply",
             "1,0,0,1",
             "--apply=1,0,0,0",
-        ]))
+        ])
         .expect("valid");
         let v = run(&a).expect("runs");
         let applied = &v["applied"];
@@ -100,7 +94,7 @@ mod tests {
 
     #[test]
     fn singular_transforms_have_no_inverse() {
-        let v = run(&AffineArgs::parse(&args(&["scale:1,0,1"])).expect("valid")).expect("runs");
+        let v = run(&parse(&["scale:1,0,1"]).expect("valid")).expect("runs");
         assert_eq!(v["singular"], json!(true));
         assert_eq!(v["inverse"], Value::Null);
         assert_eq!(v["decomposition"], Value::Null);
@@ -108,9 +102,9 @@ mod tests {
 
     #[test]
     fn bad_apply_vectors_are_named() {
-        let e =
-            AffineArgs::parse(&args(&["rotx:1", "--apply", "1,2,3"])).expect_err("three numbers");
-        assert!(e.0.contains("`1,2,3`"));
-        assert!(AffineArgs::parse(&args(&["rotx:1", "--apply", "1,2,inf,1"])).is_err());
+        let e = parse(&["rotx:1", "--apply", "1,2,3"]).expect_err("three numbers");
+        assert!(e.to_string().contains("`1,2,3`"), "{e}");
+        assert_eq!(e.exit_code(), 2);
+        assert!(parse(&["rotx:1", "--apply", "1,2,inf,1"]).is_err());
     }
 }

@@ -1,33 +1,24 @@
 //! `gimbal convert SPEC` and `gimbal convert --batch`.
 
-use super::{UsageError, json, usage_error};
+use super::json;
 use gimbal_math::euler::EulerSequence;
 use gimbal_math::spec::RotationSpec;
 use serde_json::{Map, Value, json};
 use std::io::BufRead;
 
 /// One spec, or many from standard input.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum ConvertArgs {
-    /// `gimbal convert SPEC`.
-    One(String),
-    /// `gimbal convert --batch`.
-    Batch,
-}
-
-impl ConvertArgs {
-    pub(super) fn parse(args: &[String]) -> Result<Self, UsageError> {
-        match args {
-            [flag] if flag == "--batch" => Ok(Self::Batch),
-            [spec] if !spec.starts_with("--") => Ok(Self::One(spec.clone())),
-            [] => Err(usage_error(
-                "`gimbal convert` needs a rotation SPEC, e.g. `gimbal convert axis:0,0,1,90`, or --batch",
-            )),
-            _ => Err(usage_error(
-                "`gimbal convert` takes one SPEC (quote it if it has spaces) or --batch",
-            )),
-        }
-    }
+#[derive(Clone, Debug, PartialEq, Eq, clap::Args)]
+pub struct ConvertArgs {
+    /// The rotation, e.g. axis:0,0,1,90 (see the formats below)
+    #[arg(
+        value_name = "SPEC",
+        required_unless_present = "batch",
+        conflicts_with = "batch"
+    )]
+    pub spec: Option<String>,
+    /// Read one SPEC per line from standard input; write one JSON line per line
+    #[arg(long)]
+    pub batch: bool,
 }
 
 /// A rotation in every representation, or the reason it is none.
@@ -70,12 +61,12 @@ pub fn run(
     input: &mut dyn BufRead,
     output: &mut dyn std::io::Write,
 ) -> Result<(), String> {
-    match args {
-        ConvertArgs::One(spec) => {
+    match &args.spec {
+        Some(spec) if !args.batch => {
             let value = convert(spec)?;
             writeln!(output, "{value}").map_err(|e| e.to_string())
         }
-        ConvertArgs::Batch => {
+        _ => {
             for (number, line) in input.lines().enumerate() {
                 let line = line.map_err(|e| format!("reading standard input: {e}"))?;
                 let value = if line.trim().is_empty() {
@@ -112,7 +103,15 @@ mod tests {
     fn batch_answers_every_line_in_order() {
         let input = "quat:1,0,0,0\n\nnonsense\neuler:ZXZ:0,0,0\n";
         let mut out = Vec::new();
-        run(&ConvertArgs::Batch, &mut input.as_bytes(), &mut out).expect("batch runs");
+        run(
+            &ConvertArgs {
+                spec: None,
+                batch: true,
+            },
+            &mut input.as_bytes(),
+            &mut out,
+        )
+        .expect("batch runs");
         let lines: Vec<Value> = String::from_utf8(out)
             .expect("utf-8")
             .lines()

@@ -1,59 +1,34 @@
 //! `gimbal interpolate --from SPEC --to SPEC --method M --t T`.
 
-use super::{UsageError, json, take_options, usage_error};
+use super::json;
 use gimbal_math::interpolate::{Endpoint, Method, angular_speed, interpolate};
 use gimbal_math::spec::RotationSpec;
 use serde_json::{Value, json};
 
-/// The parsed options.
-#[derive(Clone, Debug, PartialEq)]
+/// The options: two endpoints, a method and a parameter.
+#[derive(Clone, Debug, PartialEq, clap::Args)]
 pub struct InterpolateArgs {
+    /// The start rotation (a SPEC)
+    #[arg(long, value_name = "SPEC")]
     from: RotationSpec,
+    /// The end rotation (a SPEC)
+    #[arg(long, value_name = "SPEC")]
     to: RotationSpec,
+    /// mlerp, mlerp-orth, euler:SEQ, qlerp, nlerp, slerp or slerp-long
+    #[arg(long, value_name = "METHOD", value_parser = Method::parse)]
     method: Method,
+    /// Where between the two, from 0 to 1
+    #[arg(long, value_name = "T", value_parser = parameter)]
     t: f64,
 }
 
-impl InterpolateArgs {
-    pub(super) fn parse(args: &[String]) -> Result<Self, UsageError> {
-        let (options, positional) = take_options(args, &["from", "to", "method", "t"])?;
-        if let Some(extra) = positional.first() {
-            return Err(usage_error(format!(
-                "`gimbal interpolate` takes only options; what is `{extra}`?"
-            )));
-        }
-        let get = |name: &str| {
-            options
-                .iter()
-                .rev()
-                .find(|(n, _)| n == name)
-                .map(|(_, v)| *v)
-                .ok_or_else(|| usage_error(format!("`gimbal interpolate` needs --{name}")))
-        };
-        let spec = |name: &str| -> Result<RotationSpec, UsageError> {
-            get(name)?
-                .parse()
-                .map_err(|e: gimbal_math::spec::SpecError| usage_error(format!("--{name}: {e}")))
-        };
-        let (from, to) = (spec("from")?, spec("to")?);
-        let method =
-            Method::parse(get("method")?).map_err(|e| usage_error(format!("--method: {e}")))?;
-        let t_text = get("t")?;
-        let t: f64 = t_text
-            .trim()
-            .parse()
-            .ok()
-            .filter(|t: &f64| (0.0..=1.0).contains(t))
-            .ok_or_else(|| {
-                usage_error(format!("--t must be a number from 0 to 1, not `{t_text}`"))
-            })?;
-        Ok(Self {
-            from,
-            to,
-            method,
-            t,
-        })
-    }
+/// A number from 0 to 1.
+fn parameter(text: &str) -> Result<f64, String> {
+    text.trim()
+        .parse()
+        .ok()
+        .filter(|t: &f64| (0.0..=1.0).contains(t))
+        .ok_or_else(|| format!("must be a number from 0 to 1, not `{text}`"))
 }
 
 fn endpoint(spec: &RotationSpec, name: &str) -> Result<(Endpoint, Vec<String>), String> {
@@ -96,10 +71,15 @@ pub fn run(args: &InterpolateArgs) -> Result<Value, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cli::tests::args;
+    use crate::cli::Command;
 
-    fn parse(list: &[&str]) -> Result<InterpolateArgs, UsageError> {
-        InterpolateArgs::parse(&args(list))
+    fn parse(list: &[&str]) -> Result<InterpolateArgs, clap::Error> {
+        let mut all = vec!["interpolate"];
+        all.extend_from_slice(list);
+        match crate::cli::tests::cli(&all)?.command {
+            Some(Command::Interpolate(args)) => Ok(args),
+            other => panic!("not interpolate: {other:?}"),
+        }
     }
 
     #[test]
@@ -144,8 +124,8 @@ mod tests {
         assert!(
             parse(&["--from", "quat:1,0,0,0"])
                 .expect_err("missing")
-                .0
-                .contains("needs --to")
+                .to_string()
+                .contains("--to <SPEC>")
         );
         let bad_t = parse(&[
             "--from",
@@ -157,7 +137,7 @@ mod tests {
             "--t",
             "2",
         ]);
-        assert!(bad_t.expect_err("t").0.contains("from 0 to 1"));
+        assert!(bad_t.expect_err("t").to_string().contains("from 0 to 1"));
         let bad_m = parse(&[
             "--from",
             "quat:1,0,0,0",
@@ -168,7 +148,12 @@ mod tests {
             "--t",
             "0",
         ]);
-        assert!(bad_m.expect_err("method").0.contains("unknown method"));
+        assert!(
+            bad_m
+                .expect_err("method")
+                .to_string()
+                .contains("unknown method")
+        );
         let bad_spec = parse(&[
             "--from",
             "quat:1,0",
@@ -179,11 +164,10 @@ mod tests {
             "--t",
             "0",
         ]);
+        let message = bad_spec.expect_err("spec").to_string();
         assert!(
-            bad_spec
-                .expect_err("spec")
-                .0
-                .contains("--from: quat needs 4 numbers")
+            message.contains("--from <SPEC>") && message.contains("quat needs 4 numbers"),
+            "{message}"
         );
     }
 }

@@ -1,197 +1,147 @@
-//! The `gimbal` command line: without arguments it opens the app; the
-//! subcommands are tools that print JSON (full-precision numbers) and exit.
+//! The `gimbal` command line (clap, derived): without a subcommand it opens
+//! the app; `open` opens it on a link; the other subcommands are tools that
+//! print JSON (full-precision numbers) and exit. Bad input exits with code 2
+//! and a message that names the argument and what is wrong with it.
 
 pub mod affine;
 pub mod convert;
 pub mod interpolate;
 mod json;
 
+use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
 pub use affine::AffineArgs;
 pub use convert::ConvertArgs;
 pub use interpolate::InterpolateArgs;
 
-/// What the command line asks for.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Command {
-    /// Open the desktop app.
-    App,
-    /// Open the app on a link (`lesson=euler&rotation=…`).
-    Open(String),
-    /// Open the app, save a PNG of its first settled frame, close.
-    Screenshot(PathBuf),
-    /// Print [`USAGE`].
-    Help,
-    /// Print the version.
-    Version,
-    /// `gimbal convert`.
-    Convert(ConvertArgs),
-    /// `gimbal interpolate`.
-    Interpolate(InterpolateArgs),
-    /// `gimbal affine`.
-    Affine(AffineArgs),
-}
-
-/// Usage text for `gimbal --help`.
-pub const USAGE: &str = "\
-Gimbal: an interactive lab for 3D affine transformations and rotations.
-
-Usage:
-  gimbal                       open the desktop app
-  gimbal open LINK             open the app on a link: the part after # of a
-                               Gimbal web address, e.g. 'lesson=euler&rotation=euler:ZYX:30,20,10'
-  gimbal screenshot FILE.png   open the app, save a picture of its window, close
-  gimbal convert SPEC          a rotation in every representation, as JSON
-  gimbal convert --batch       one SPEC per line on stdin, one JSON line out each
-  gimbal interpolate --from SPEC --to SPEC --method M --t T
-                               one point of an interpolation, with its metrics
-                               (M: mlerp, mlerp-orth, euler:SEQ, qlerp, nlerp,
-                               slerp, slerp-long; T from 0 to 1)
-  gimbal affine EXPR [--apply x,y,z,w]...
-                               a transform's 4x4 matrix, inverse, and images
-  gimbal --help | --version
-
+/// The text formats, shown after `gimbal --help`.
+const FORMATS: &str = "\
 Rotation SPECs (degrees, except rotvec's radians):
   quat:w,x,y,z   matrix:r11,r12,r13,r21,r22,r23,r31,r32,r33   axis:nx,ny,nz,deg
   rotvec:x,y,z   euler:SEQ:a,b,c (SEQ as scipy: ZXZ intrinsic, zxz extrinsic)
 Transform EXPRs: factors joined by *, the rightmost applied first:
   translate:x,y,z  scale:x,y,z  shearx:dy,dz  sheary:dx,dz  shearz:dx,dy
   rotx:deg  roty:deg  rotz:deg  or any rotation SPEC
-";
+Links (gimbal open): key=value pairs joined by &, as after # in a Gimbal web address:
+  lesson=matrix|euler  rotation=SPEC  convention=SEQ  cam=azimuth,elevation,distance
+  unit=deg|rad  decimals=0-10  present=0|1  theme=light|dark|system";
 
-/// A command line that means nothing to `gimbal`, or input it cannot use.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct UsageError(pub String);
+/// Gimbal: an interactive lab for 3D affine transformations and rotations.
+///
+/// Without a subcommand, opens the desktop app.
+#[derive(Clone, Debug, PartialEq, Parser)]
+#[command(name = "gimbal", version, after_help = FORMATS)]
+pub struct Cli {
+    /// What to do; none opens the desktop app.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
 
-impl std::fmt::Display for UsageError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
+/// The subcommands.
+#[derive(Clone, Debug, PartialEq, Subcommand)]
+pub enum Command {
+    /// Open the app on a link, e.g. 'lesson=euler&rotation=euler:ZYX:30,20,10'
+    Open {
+        /// The link: the part after # of a Gimbal web address (quote it: it holds `&`)
+        link: String,
+    },
+    /// Open the app, save a picture of its window, close
+    Screenshot {
+        /// The PNG file to write
+        #[arg(value_parser = png_path)]
+        file: PathBuf,
+        /// Open this link first
+        #[arg(long)]
+        link: Option<String>,
+    },
+    /// A rotation in every representation, as JSON
+    Convert(ConvertArgs),
+    /// One point of an interpolation between two rotations, with its metrics
+    Interpolate(InterpolateArgs),
+    /// A transform's 4×4 matrix, inverse, decomposition, and images of vectors
+    Affine(AffineArgs),
+}
+
+/// A path that ends in `.png`.
+fn png_path(text: &str) -> Result<PathBuf, String> {
+    if text.len() > 4 && text.ends_with(".png") {
+        Ok(PathBuf::from(text))
+    } else {
+        Err(format!(
+            "screenshots are PNG files: `{text}` does not end in .png"
+        ))
     }
 }
 
-fn usage_error(message: impl Into<String>) -> UsageError {
-    UsageError(format!(
-        "{}\nRun `gimbal --help` for the usage.",
-        message.into()
-    ))
-}
-
-/// Reads the arguments after the program name.
+/// Reads the command line (the program name first).
 ///
 /// # Errors
-/// An unknown subcommand or option, or a missing or malformed value, named
-/// in the message.
-pub fn parse(args: &[String]) -> Result<Command, UsageError> {
-    let Some((first, rest)) = args.split_first() else {
-        return Ok(Command::App);
-    };
-    match first.as_str() {
-        "--help" | "-h" | "help" => Ok(Command::Help),
-        "--version" | "-V" => Ok(Command::Version),
-        "screenshot" => match rest {
-            [path] if path.ends_with(".png") && path.len() > 4 => {
-                Ok(Command::Screenshot(path.into()))
-            }
-            [path] => Err(usage_error(format!(
-                "`gimbal screenshot` writes PNG files: `{path}` does not end in .png"
-            ))),
-            _ => Err(usage_error(
-                "`gimbal screenshot` takes one argument, the PNG file to write",
-            )),
-        },
-        "open" => match rest {
-            [link] => Ok(Command::Open(link.clone())),
-            _ => Err(usage_error(
-                "`gimbal open` takes one argument, the link (quote it: it holds `&`)",
-            )),
-        },
-        "convert" => ConvertArgs::parse(rest).map(Command::Convert),
-        "interpolate" => InterpolateArgs::parse(rest).map(Command::Interpolate),
-        "affine" => AffineArgs::parse(rest).map(Command::Affine),
-        other if other.starts_with('-') => Err(usage_error(format!("unknown option `{other}`"))),
-        other => Err(usage_error(format!("unknown subcommand `{other}`"))),
-    }
-}
-
-/// `(name, value)` of each option, in order.
-pub(crate) type Options<'a> = Vec<(String, &'a str)>;
-
-/// Splits `--name value` and `--name=value` options from the other arguments.
-pub(crate) fn take_options<'a>(
-    args: &'a [String],
-    names: &[&str],
-) -> Result<(Options<'a>, Vec<&'a str>), UsageError> {
-    let mut options = Vec::new();
-    let mut positional = Vec::new();
-    let mut iter = args.iter();
-    while let Some(arg) = iter.next() {
-        if let Some(flag) = arg.strip_prefix("--") {
-            let (name, inline) = match flag.split_once('=') {
-                Some((name, value)) => (name, Some(value)),
-                None => (flag, None),
-            };
-            if !names.contains(&name) {
-                return Err(usage_error(format!(
-                    "unknown option `--{name}`; this subcommand takes {}",
-                    names
-                        .iter()
-                        .map(|n| format!("--{n}"))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                )));
-            }
-            let value = match inline {
-                Some(value) => value,
-                None => iter
-                    .next()
-                    .map(String::as_str)
-                    .ok_or_else(|| usage_error(format!("`--{name}` needs a value")))?,
-            };
-            options.push((name.to_owned(), value));
-        } else {
-            positional.push(arg.as_str());
-        }
-    }
-    Ok((options, positional))
+/// clap's error: an unknown subcommand or option, a missing or malformed
+/// value (named in the message), or a request for help or the version.
+pub fn parse<I, T>(args: I) -> Result<Cli, clap::Error>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    Cli::try_parse_from(args)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    pub(crate) fn args(list: &[&str]) -> Vec<String> {
-        list.iter().map(|s| (*s).to_owned()).collect()
+    pub(crate) fn cli(list: &[&str]) -> Result<Cli, clap::Error> {
+        parse(std::iter::once("gimbal").chain(list.iter().copied()))
     }
 
     #[test]
     fn no_arguments_open_the_app() {
-        assert_eq!(parse(&[]), Ok(Command::App));
+        assert_eq!(cli(&[]).expect("valid").command, None);
     }
 
     #[test]
-    fn help_and_version() {
-        assert_eq!(parse(&args(&["--help"])), Ok(Command::Help));
-        assert_eq!(parse(&args(&["-V"])), Ok(Command::Version));
+    fn help_and_version_are_not_errors() {
+        for flag in ["--help", "--version"] {
+            assert_eq!(cli(&[flag]).expect_err("prints").exit_code(), 0, "{flag}");
+        }
     }
 
     #[test]
-    fn screenshot_takes_one_png_path() {
+    fn open_takes_the_link() {
+        let parsed = cli(&["open", "lesson=euler&decimals=2"]).expect("valid");
         assert_eq!(
-            parse(&args(&["screenshot", "out/a.png"])),
-            Ok(Command::Screenshot("out/a.png".into()))
+            parsed.command,
+            Some(Command::Open {
+                link: "lesson=euler&decimals=2".into()
+            })
         );
-        assert!(parse(&args(&["screenshot", "a.jpg"])).is_err());
-        assert!(parse(&args(&["screenshot"])).is_err());
+        assert_eq!(cli(&["open"]).expect_err("no link").exit_code(), 2);
+    }
+
+    #[test]
+    fn screenshot_takes_one_png_path_and_a_link() {
+        assert_eq!(
+            cli(&["screenshot", "out/a.png", "--link", "lesson=euler"])
+                .expect("valid")
+                .command,
+            Some(Command::Screenshot {
+                file: "out/a.png".into(),
+                link: Some("lesson=euler".into())
+            })
+        );
+        let e = cli(&["screenshot", "a.jpg"]).expect_err("not png");
+        assert!(e.to_string().contains("does not end in .png"), "{e}");
+        assert_eq!(e.exit_code(), 2);
     }
 
     #[test]
     fn unknown_words_are_named() {
-        let err = parse(&args(&["frobnicate"])).expect_err("unknown");
-        assert!(err.to_string().contains("`frobnicate`"));
-        let err = parse(&args(&["--fast"])).expect_err("unknown");
-        assert!(err.to_string().contains("`--fast`"));
-        let err = parse(&args(&["interpolate", "--speed", "3"])).expect_err("unknown");
-        assert!(err.to_string().contains("`--speed`"));
+        let err = cli(&["frobnicate"]).expect_err("unknown");
+        assert!(err.to_string().contains("'frobnicate'"), "{err}");
+        let err = cli(&["--fast"]).expect_err("unknown");
+        assert!(err.to_string().contains("'--fast'"), "{err}");
+        let err = cli(&["interpolate", "--speed", "3"]).expect_err("unknown");
+        assert!(err.to_string().contains("'--speed'"), "{err}");
     }
 }

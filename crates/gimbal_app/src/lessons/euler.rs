@@ -10,7 +10,7 @@ use gimbal_math::euler_formulas::RecoveryFormulas;
 use gimbal_math::gimbal::{equivalent, lock_angles_rad, other_frame, rings};
 use gimbal_math::spec::RotationSpec;
 use gimbal_math::symbolic::SymbolicMatrix;
-use gimbal_render::{Ghost, Ring};
+use gimbal_render::{Arc, Ghost, Ring};
 use glam::{DMat4, DQuat, DVec3};
 use serde::{Deserialize, Serialize};
 
@@ -86,8 +86,8 @@ fn play_shares(live: &Live) -> [f64; 3] {
 }
 
 /// The ring frame: z along `axis`, then `world_from_ring`'s orientation.
-fn ring_frame(world_from_ring: glam::DMat3, axis: DVec3) -> DMat4 {
-    homogeneous(world_from_ring) * DMat4::from_quat(DQuat::from_rotation_arc(DVec3::Z, axis))
+fn ring_frame(world_from_ring: impl Into<DMat4>, axis: DVec3) -> DMat4 {
+    world_from_ring.into() * DMat4::from_quat(DQuat::from_rotation_arc(DVec3::Z, axis))
 }
 
 /// One view of `sequence` at `angles_deg`: the object, the gimbal, and
@@ -107,6 +107,10 @@ fn gimbal_view(
     let mut scene = base_scene(state, object, dark_mode);
     let mut labels = Vec::new();
     if live.playing_since.is_some() {
+        // The turn in progress sweeps an arc about its axis.
+        if let Some(k) = (0..3).find(|&k| shares[k] > 0.0 && shares[k] < 1.0) {
+            scene.arcs.push(turn_arc(sequence, angles, k));
+        }
         // The frames after each finished turn stay behind as ghosts.
         for k in 0..3 {
             if shares[k] >= 1.0 && shares.get(k + 1).is_some_and(|s| *s > 0.0) {
@@ -131,7 +135,7 @@ fn gimbal_view(
             } else {
                 [r, g, b, a]
             };
-            let world_from_ring = ring_frame(ring.world_from_ring, axis);
+            let world_from_ring = ring_frame(homogeneous(ring.world_from_ring), axis);
             scene.rings.push(Ring {
                 world_from_ring,
                 radius,
@@ -163,6 +167,29 @@ fn gimbal_view(
         caption,
         scene,
         labels,
+    }
+}
+
+/// The arc of turn `k` (in the order the turns are made) so far: about the
+/// turned body's axis for an intrinsic sequence, the fixed axis for an
+/// extrinsic one.
+fn turn_arc(sequence: EulerSequence, angles: [f64; 3], k: usize) -> Arc {
+    let axis = sequence.axes()[k];
+    let world_from_turn = match sequence.frame() {
+        Frame::Intrinsic => {
+            let mut before = [0.0; 3];
+            before[..k].copy_from_slice(&angles[..k]);
+            homogeneous(sequence.matrix(before))
+        }
+        Frame::Extrinsic => DMat4::IDENTITY,
+    };
+    let [r, g, b, _] = gimbal_render::gizmo::AXIS_COLORS[axis.index()];
+    Arc {
+        world_from_arc: ring_frame(world_from_turn, axis.unit()),
+        radius: 1.0,
+        angle_rad: angles[k],
+        tube_radius: 0.022,
+        color: [r * 0.7 + 0.3, g * 0.7 + 0.3, b * 0.7 + 0.3, 1.0],
     }
 }
 
@@ -505,8 +532,23 @@ mod tests {
         );
         let done = Live {
             now: 5.0 + 3.0 * SECONDS_PER_TURN,
-            ..start
+            ..start.clone()
         };
+        let halfway = Live {
+            now: 5.0 + 1.5 * SECONDS_PER_TURN,
+            ..start.clone()
+        };
+        let mid = &EulerLesson.views(&state, &halfway, false)[0].scene;
+        assert_eq!(mid.arcs.len(), 1, "the second turn sweeps its arc");
+        assert!(
+            (mid.arcs[0].angle_rad - 10_f64.to_radians()).abs() < 1e-12,
+            "half of θ₂ = 20°"
+        );
+        assert_eq!(
+            mid.ghosts.len(),
+            1,
+            "the frame after the first turn stays as a ghost"
+        );
         let at_end = &EulerLesson.views(&state, &done, false)[0].scene;
         let expected = homogeneous(state.rotation.rotation().matrix());
         assert!(at_end.world_from_object.abs_diff_eq(expected, 1e-12));

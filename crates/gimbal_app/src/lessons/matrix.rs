@@ -76,7 +76,8 @@ impl Lesson for MatrixLesson {
         let t = tr();
         ui.label(egui::RichText::new(t.matrix_columns_heading).strong());
         secondary(ui, state, t.matrix_columns_note);
-        live.hovered_column = None;
+        // Last frame's hover: its column's cells are outlined in its colour.
+        let outlined = live.hovered_column.take();
         let mut m = state.rotation.written_matrix();
         let mut changed = false;
         egui::Grid::new("matrix-entries")
@@ -101,6 +102,14 @@ impl Lesson for MatrixLesson {
                             number_edit(ui, &mut value, state, 0.005, &name).on_hover_text(&name);
                         if response.hovered() || response.has_focus() {
                             live.hovered_column = Some(c);
+                        }
+                        if outlined == Some(c) {
+                            ui.painter().rect_stroke(
+                                response.rect.expand(1.5),
+                                3.0,
+                                egui::Stroke::new(2.0, axis_color(c)),
+                                egui::StrokeKind::Outside,
+                            );
                         }
                         if response.changed() {
                             m.col_mut(c)[r] = value;
