@@ -361,6 +361,24 @@ describe('phones and tablets (touch, pixel ratio 1), webgpu', () => {
   });
 });
 
+describe('presentation mode on a 1920×1080 projector, webgpu', () => {
+  test('the viewport keeps at least half the window', async () => {
+    const session = await openPage('webgpu', '/#lesson=euler&present=1&theme=dark', { width: 1920, height: 1080 });
+    try {
+      await waitForFirstFrame(session.page);
+      await settle(session.page);
+      const probe = await session.page.evaluate(() => window.__gimbal);
+      assert.equal(probe.layout, 'narrow');
+      const area = probe.viewports.reduce((sum, [, , w, h]) => sum + w * h, 0);
+      assert.ok(area >= 0.5 * 1920 * 1080, `the viewport has ${(100 * area / (1920 * 1080)).toFixed(0)}% of the window`);
+      await screenshot(session.page, 'present-1920x1080');
+      assert.deepEqual(session.errors, []);
+    } finally {
+      await session.close();
+    }
+  });
+});
+
 describe('embed page at 400×300, webgpu', () => {
   let session;
   before(async () => {

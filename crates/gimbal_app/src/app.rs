@@ -219,8 +219,16 @@ impl GimbalApp {
         self.live.playing_since = None;
     }
 
-    /// Theme and size follow the state.
+    /// Theme, size and contrast follow the state.
     fn apply_look(&self, ctx: &egui::Context) {
+        // Presentation mode: text at full strength, for a washed-out projector.
+        let contrast = self.state.present;
+        if ctx.global_style().visuals.override_text_color.is_some() != contrast {
+            ctx.all_styles_mut(|style| {
+                style.visuals.override_text_color =
+                    contrast.then(|| style.visuals.strong_text_color());
+            });
+        }
         let preference = self.state.theme.preference();
         if ctx.options(|o| o.theme_preference) != preference {
             ctx.set_theme(preference);
@@ -410,6 +418,9 @@ impl eframe::App for GimbalApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         self.probe.begin_frame();
         let ctx = ui.ctx().clone();
+        // Panels drawn before an edit show last frame's numbers: a change
+        // earns one more frame, so that everything agrees when drawing stops.
+        let state_before = self.state.clone();
         self.live.now = ctx.input(|i| i.time);
         #[cfg(target_arch = "wasm32")]
         if let Some(link) = self
@@ -441,10 +452,14 @@ impl eframe::App for GimbalApp {
         if lesson.is_animating(&self.state, &self.live) {
             ctx.request_repaint();
         }
+        if self.state != state_before {
+            ctx.request_repaint();
+        }
         self.publish_link();
         self.probe.lesson = self.state.lesson.clone();
         self.probe.slider_rails = self.live.slider_rails.clone();
         self.probe.link_issues = self.link_issues.len();
+        self.probe.zoom = ctx.zoom_factor();
         self.probe.end_frame();
         #[cfg(not(target_arch = "wasm32"))]
         if let Some(screenshot) = &mut self.screenshot {

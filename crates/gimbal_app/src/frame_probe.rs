@@ -18,6 +18,8 @@ pub struct FrameProbe {
     pub lesson: String,
     /// How many link issues the banner shows.
     pub link_issues: usize,
+    /// CSS pixels per point: the UI's zoom (2 in presentation mode).
+    pub zoom: f32,
     /// When the first frame was drawn (`performance.now()`, ms).
     #[cfg(target_arch = "wasm32")]
     pub first_frame_ms: Option<f64>,
@@ -35,6 +37,7 @@ impl FrameProbe {
             layout: "",
             lesson: String::new(),
             link_issues: 0,
+            zoom: 1.0,
             #[cfg(target_arch = "wasm32")]
             first_frame_ms: None,
         }

@@ -10,13 +10,44 @@ use gimbal_math::export::Representation;
 use gimbal_math::spec::RotationSpec;
 use glam::{DMat3, DVec3};
 
-/// What the panel keeps between frames: the paste box.
+/// The panel's rows, to show an edit's error beside the row it came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Row {
+    /// The 3×3 matrix.
+    Matrix,
+    /// The quaternion.
+    Quaternion,
+    /// Axis and angle.
+    AxisAngle,
+    /// The rotation vector.
+    RotationVector,
+    /// The Euler angles.
+    Euler,
+    /// The paste box.
+    Paste,
+}
+
+/// What the panel keeps between frames: the paste box, and why the last
+/// edit was refused.
 #[derive(Clone, Debug, Default)]
 pub struct PasteBox {
     /// The text being typed.
     pub text: String,
-    /// Why the last paste was refused.
-    pub error: Option<String>,
+    /// The row whose edit was refused, and why.
+    pub error: Option<(Row, String)>,
+}
+
+/// Makes `spec` the rotation; on an error (a typed zero quaternion or zero
+/// axis) the last rotation stays and the row says why.
+fn apply_edit(state: &mut State, paste: &mut PasteBox, row: Row, spec: RotationSpec) {
+    paste.error = state.rotation.set(spec).err().map(|e| (row, e.to_string()));
+}
+
+/// The refused edit's message, under its row.
+fn row_error(ui: &mut egui::Ui, paste: &PasteBox, row: Row) {
+    if let Some((_, message)) = paste.error.as_ref().filter(|(r, _)| *r == row) {
+        error(ui, message);
+    }
 }
 
 /// The whole panel.
@@ -27,7 +58,6 @@ pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut P
     }
     let rotation = *state.rotation.rotation();
     let spec = *state.rotation.spec();
-    let mut edited: Option<RotationSpec> = None;
 
     heading(ui, t.rep_matrix, |ui| {
         copy_menu(
@@ -57,8 +87,9 @@ pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut P
             }
         });
     if changed {
-        edited = Some(RotationSpec::Matrix(entries));
+        apply_edit(state, paste, Row::Matrix, RotationSpec::Matrix(entries));
     }
+    row_error(ui, paste, Row::Matrix);
     egui::CollapsingHeader::new(t.rep_matrix4)
         .id_salt("rep-matrix4")
         .show(ui, |ui| {
@@ -92,8 +123,9 @@ pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut P
         _ => [q.w, q.x, q.y, q.z],
     };
     if edit_row(ui, t.rep_quat, &["w", "x", "y", "z"], &mut wxyz, state) {
-        edited = Some(RotationSpec::Quat(wxyz));
+        apply_edit(state, paste, Row::Quaternion, RotationSpec::Quat(wxyz));
     }
+    row_error(ui, paste, Row::Quaternion);
     secondary(ui, state, t.rep_quat_note);
 
     ui.add_space(4.0);
@@ -121,11 +153,13 @@ pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut P
         changed |= angle_edit(ui, &mut angle_rad, state, &name).changed();
     });
     if changed {
-        edited = Some(RotationSpec::AxisAngle {
+        let spec = RotationSpec::AxisAngle {
             axis: DVec3::from_array(axis),
             angle_deg: angle_rad.to_degrees(),
-        });
+        };
+        apply_edit(state, paste, Row::AxisAngle, spec);
     }
+    row_error(ui, paste, Row::AxisAngle);
 
     ui.add_space(4.0);
     let v = rotation.rotvec();
@@ -143,8 +177,14 @@ pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut P
         _ => v.to_array(),
     };
     if edit_row(ui, t.rep_rotvec, &["x", "y", "z"], &mut xyz, state) {
-        edited = Some(RotationSpec::RotVec(DVec3::from_array(xyz)));
+        apply_edit(
+            state,
+            paste,
+            Row::RotationVector,
+            RotationSpec::RotVec(DVec3::from_array(xyz)),
+        );
     }
+    row_error(ui, paste, Row::RotationVector);
     secondary(ui, state, t.rep_rotvec_note);
 
     ui.add_space(4.0);
@@ -179,25 +219,23 @@ pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut P
         }
     });
     if changed {
-        edited = Some(RotationSpec::Euler {
+        let spec = RotationSpec::Euler {
             sequence,
             angles_deg: angles.map(f64::to_degrees),
-        });
+        };
+        apply_edit(state, paste, Row::Euler, spec);
     }
+    row_error(ui, paste, Row::Euler);
     if euler.gimbal_lock {
         warning(ui, &fill(t.warn_gimbal_lock, &[&sequence.name()]));
     }
     sequence_picker(ui, &mut state.convention);
-
-    if let Some(spec) = edited {
-        // Only a typed zero quaternion or zero axis can fail; the last
-        // rotation then stays and the message says why.
-        if let Err(e) = state.rotation.set(spec) {
-            paste.error = Some(e.to_string());
-        } else {
-            paste.error = None;
-        }
-    }
+    let twin = gimbal_math::gimbal::equivalent(sequence);
+    secondary(
+        ui,
+        state,
+        &fill(t.euler_equivalence, &[&sequence.name(), &twin.name()]),
+    );
 
     ui.add_space(6.0);
     ui.separator();
@@ -267,11 +305,9 @@ fn paste_box(ui: &mut egui::Ui, state: &mut State, paste: &mut PasteBox) {
             .trim()
             .parse::<RotationSpec>()
             .and_then(|spec| state.rotation.set(spec));
-        paste.error = result.err().map(|e| e.to_string());
+        paste.error = result.err().map(|e| (Row::Paste, e.to_string()));
     }
-    if let Some(message) = &paste.error {
-        error(ui, message);
-    }
+    row_error(ui, paste, Row::Paste);
     secondary(ui, state, t.paste_note);
 }
 

@@ -256,6 +256,39 @@ mod tests {
     }
 
     #[test]
+    fn the_whole_state_survives_serialisation() {
+        // What the desktop app saves between runs (eframe writes RON; JSON
+        // exercises the same derives).
+        let mut state = State {
+            lesson: "euler".into(),
+            convention: EulerSequence::parse("zxz").expect("valid"),
+            unit: AngleUnit::Radians,
+            decimals: 7,
+            present: true,
+            theme: ThemeChoice::Dark,
+            ui_scale: 1.25,
+            camera: CameraState {
+                azimuth_deg: 12.5,
+                ..CameraState::HOME
+            },
+            ..State::default()
+        };
+        state
+            .rotation
+            .set("euler:ZYX:30,20,10".parse().expect("spec"))
+            .expect("valid");
+        state.matrix.apply_transpose = true;
+        state.euler.compare_frames = true;
+        let text = serde_json::to_string(&state).expect("serialises");
+        let back: State = serde_json::from_str(&text).expect("deserialises");
+        assert_eq!(back, state);
+        // A file from an older version, with fields missing, still loads.
+        let partial: State =
+            serde_json::from_str(r#"{"lesson":"matrix"}"#).expect("defaults fill in");
+        assert_eq!(partial, State::default());
+    }
+
+    #[test]
     fn units_convert_both_ways() {
         assert_eq!(AngleUnit::Degrees.from_rad(std::f64::consts::PI), 180.0);
         assert_eq!(AngleUnit::Radians.to_deg(std::f64::consts::PI), 180.0);

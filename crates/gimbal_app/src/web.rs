@@ -90,10 +90,11 @@ pub(crate) fn page_url(fragment: &str) -> String {
     format!("{base}#{fragment}")
 }
 
-fn rect_array(rect: &egui::Rect) -> js_sys::Array {
+/// `[x, y, width, height]` in CSS pixels of a rectangle in points.
+fn rect_array(rect: &egui::Rect, zoom: f32) -> js_sys::Array {
     [rect.min.x, rect.min.y, rect.width(), rect.height()]
         .iter()
-        .map(|&v| JsValue::from_f64(v.into()))
+        .map(|&v| JsValue::from_f64((v * zoom).into()))
         .collect()
 }
 
@@ -114,7 +115,7 @@ pub(crate) fn publish_probe(probe: &mut FrameProbe) {
     let rects = |rects: &[egui::Rect]| -> JsValue {
         rects
             .iter()
-            .map(rect_array)
+            .map(|r| rect_array(r, probe.zoom))
             .collect::<js_sys::Array>()
             .into()
     };

@@ -104,6 +104,42 @@ fn paste_applies_a_spec_and_a_bad_paste_explains_itself() {
 }
 
 #[test]
+fn copy_menus_put_latex_and_code_on_the_clipboard() {
+    let mut h = open("matrix", egui::Theme::Light);
+    h.state_mut()
+        .state_mut()
+        .rotation
+        .set("axis:0,0,1,90".parse().expect("spec"))
+        .expect("valid");
+    h.run();
+    let copied = |h: &mut egui_kittest::Harness<'_, gimbal_app::GimbalApp>, entry: &str| {
+        // The quaternion row's menu is the second "Copy" (after the matrix's).
+        let buttons: Vec<_> = h.get_all_by_label("Copy").collect();
+        buttons[1].click();
+        h.run();
+        h.get_by_label(entry).click();
+        h.step();
+        h.output()
+            .platform_output
+            .commands
+            .iter()
+            .find_map(|c| match c {
+                egui::OutputCommand::CopyText(text) => Some(text.clone()),
+                _ => None,
+            })
+            .expect("something was copied")
+    };
+    let scipy = copied(&mut h, "as Python (scipy)");
+    assert!(
+        scipy.contains("R.from_quat([0.0, 0.0, 0.7071067811865475, 0.7071067811865476])"),
+        "scalar last: {scipy}"
+    );
+    h.run();
+    let latex = copied(&mut h, "as LaTeX");
+    assert!(latex.starts_with("q = 0.7071 + 0.0000"), "{latex}");
+}
+
+#[test]
 fn euler_gimbal_lock_button_warns_and_makes_rings_coplanar() {
     let mut h = open("euler", egui::Theme::Dark);
     assert!(!rings_coplanar(&h.state().views(true)[0]));
