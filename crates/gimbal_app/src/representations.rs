@@ -60,13 +60,7 @@ pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut P
     let spec = *state.rotation.spec();
 
     heading(ui, t.rep_matrix, |ui| {
-        copy_menu(
-            ui,
-            &rotation,
-            RotationSpec::Matrix(row_major(&rotation.matrix())),
-            Representation::Matrix,
-            state,
-        );
+        copy_menu(ui, &rotation, Representation::Matrix, state);
     });
     let m = match spec {
         RotationSpec::Matrix(_) => state.rotation.written_matrix(),
@@ -97,26 +91,14 @@ pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut P
             let rows: Vec<[f64; 4]> = (0..4).map(|r| h.row(r).to_array()).collect();
             number_grid(ui, "rep-matrix4-grid", &rows, state);
             ui.horizontal(|ui| {
-                copy_menu(
-                    ui,
-                    &rotation,
-                    RotationSpec::Matrix(row_major(&rotation.matrix())),
-                    Representation::Matrix4,
-                    state,
-                );
+                copy_menu(ui, &rotation, Representation::Matrix4, state);
             });
         });
 
     ui.add_space(4.0);
     let q = rotation.quat();
     heading(ui, t.rep_quat, |ui| {
-        copy_menu(
-            ui,
-            &rotation,
-            RotationSpec::Quat([q.w, q.x, q.y, q.z]),
-            Representation::Quaternion,
-            state,
-        );
+        copy_menu(ui, &rotation, Representation::Quaternion, state);
     });
     let mut wxyz = match spec {
         RotationSpec::Quat(written) => written,
@@ -131,16 +113,7 @@ pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut P
     ui.add_space(4.0);
     let aa = rotation.axis_angle();
     heading(ui, t.rep_axis_angle, |ui| {
-        copy_menu(
-            ui,
-            &rotation,
-            RotationSpec::AxisAngle {
-                axis: aa.axis,
-                angle_deg: aa.angle_rad.to_degrees(),
-            },
-            Representation::AxisAngle,
-            state,
-        );
+        copy_menu(ui, &rotation, Representation::AxisAngle, state);
     });
     let (mut axis, mut angle_rad) = match spec {
         RotationSpec::AxisAngle { axis, angle_deg } => (axis.to_array(), angle_deg.to_radians()),
@@ -164,13 +137,7 @@ pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut P
     ui.add_space(4.0);
     let v = rotation.rotvec();
     heading(ui, t.rep_rotvec, |ui| {
-        copy_menu(
-            ui,
-            &rotation,
-            RotationSpec::RotVec(v),
-            Representation::RotationVector,
-            state,
-        );
+        copy_menu(ui, &rotation, Representation::RotationVector, state);
     });
     let mut xyz = match spec {
         RotationSpec::RotVec(written) => written.to_array(),
@@ -191,16 +158,7 @@ pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut P
     let sequence = state.convention;
     let euler = rotation.euler(sequence);
     heading(ui, &fill(t.rep_euler, &[&sequence.name()]), |ui| {
-        copy_menu(
-            ui,
-            &rotation,
-            RotationSpec::Euler {
-                sequence,
-                angles_deg: euler.angles_rad.map(f64::to_degrees),
-            },
-            Representation::Euler(sequence),
-            state,
-        );
+        copy_menu(ui, &rotation, Representation::Euler(sequence), state);
     });
     let mut angles = match spec {
         RotationSpec::Euler {

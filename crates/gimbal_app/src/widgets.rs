@@ -3,9 +3,8 @@
 
 use crate::state::{AngleUnit, State};
 use crate::text::tr;
-use gimbal_math::export::{Representation, glam_code, latex, scipy_code};
+use gimbal_math::export::{Representation, glam_code, latex, scipy_code, spec};
 use gimbal_math::rotation::Rotation;
-use gimbal_math::spec::RotationSpec;
 
 /// An editable number shown with the state's decimals (never `-0.000`);
 /// arrow keys nudge it by `speed` when it has keyboard focus. `name` is its
@@ -85,14 +84,13 @@ pub fn number_grid<const C: usize>(ui: &mut egui::Ui, id: &str, rows: &[[f64; C]
 pub fn copy_menu(
     ui: &mut egui::Ui,
     rotation: &Rotation,
-    spec: RotationSpec,
     representation: Representation,
     state: &State,
 ) {
     let t = tr();
     ui.menu_button(t.copy, |ui| {
         let choices = [
-            (t.copy_spec, spec.to_string()),
+            (t.copy_spec, spec(rotation, representation).to_string()),
             (
                 t.copy_latex,
                 latex(rotation, representation, state.decimals()),

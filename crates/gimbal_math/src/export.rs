@@ -9,6 +9,7 @@
 use crate::euler::{EulerSequence, Frame};
 use crate::format::fixed;
 use crate::rotation::Rotation;
+use crate::spec::RotationSpec;
 
 /// Which representation to write.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -25,6 +26,41 @@ pub enum Representation {
     RotationVector,
     /// Euler angles in a convention.
     Euler(EulerSequence),
+}
+
+/// `rotation` in Gimbal's text format, written as `representation`
+/// (`quat:…`, `matrix:…`, `axis:…`, `rotvec:…`, `euler:SEQ:…`; the 4×4 form
+/// is written as its 3×3 rotation). Every digit is kept, so it parses back
+/// to the same rotation.
+///
+/// ```
+/// # use gimbal_math::export::{spec, Representation};
+/// # use gimbal_math::rotation::Rotation;
+/// assert_eq!(spec(&Rotation::IDENTITY, Representation::Quaternion).to_string(), "quat:1,0,0,0");
+/// ```
+#[must_use]
+pub fn spec(rotation: &Rotation, representation: Representation) -> RotationSpec {
+    match representation {
+        Representation::Quaternion => {
+            let q = rotation.quat();
+            RotationSpec::Quat([q.w, q.x, q.y, q.z])
+        }
+        Representation::Matrix | Representation::Matrix4 => {
+            RotationSpec::Matrix(rotation.matrix().transpose().to_cols_array())
+        }
+        Representation::AxisAngle => {
+            let aa = rotation.axis_angle();
+            RotationSpec::AxisAngle {
+                axis: aa.axis,
+                angle_deg: aa.angle_rad.to_degrees(),
+            }
+        }
+        Representation::RotationVector => RotationSpec::RotVec(rotation.rotvec()),
+        Representation::Euler(sequence) => RotationSpec::Euler {
+            sequence,
+            angles_deg: rotation.euler(sequence).angles_rad.map(f64::to_degrees),
+        },
+    }
 }
 
 /// Every digit of `v`, with `-0` written as `0`, and a `.0` on whole numbers
@@ -254,6 +290,28 @@ pub fn scipy_code(rotation: &Rotation, representation: Representation) -> String
 mod tests {
     use super::*;
     use glam::{DQuat, EulerRot};
+
+    #[test]
+    fn specs_parse_back_to_the_same_rotation() {
+        let rotation =
+            Rotation::from_axis_angle(glam::DVec3::new(1.0, -2.0, 0.5), 2.0).expect("valid");
+        let mut kinds = vec![
+            Representation::Quaternion,
+            Representation::Matrix,
+            Representation::AxisAngle,
+            Representation::RotationVector,
+        ];
+        kinds.extend(EulerSequence::ALL.map(Representation::Euler));
+        for kind in kinds {
+            let text = spec(&rotation, kind).to_string();
+            let (back, _) = text
+                .parse::<RotationSpec>()
+                .expect("parses")
+                .rotation()
+                .expect("a rotation");
+            assert!(back.angle_to(&rotation) < 1e-12, "{text}");
+        }
+    }
 
     #[test]
     fn literals_are_floats_with_every_digit() {
