@@ -16,7 +16,10 @@
 //! | `present` | `0` or `1` |
 //! | `theme` | `light`, `dark` or `system` |
 //!
-//! A bad or unknown key is reported and skipped; the others still apply.
+//! Each lesson adds keys of its own settings, written only where they
+//! differ from the defaults: `transpose=1` and `elementary=z,30` (matrix),
+//! `rings=0` and `compare=1` (Euler). A bad or unknown key is reported and
+//! skipped; the others still apply.
 
 use crate::current_rotation::CurrentRotation;
 use crate::state::{AngleUnit, CameraState, MAX_DECIMALS, State, ThemeChoice};
@@ -100,11 +103,38 @@ pub fn to_fragment(state: &State) -> String {
             ThemeChoice::Dark => "dark".into(),
         },
     ];
+    // Then the lessons' own settings, where they differ from the defaults.
+    let lesson_keys = crate::lessons::LESSONS
+        .iter()
+        .flat_map(|lesson| lesson.link_keys(state));
     KEYS.iter()
+        .copied()
         .zip(values)
+        .chain(lesson_keys)
         .map(|(key, value)| format!("{key}={}", utf8_percent_encode(&value, VALUE_SET)))
         .collect::<Vec<_>>()
         .join("&")
+}
+
+/// `0` or `1`.
+///
+/// # Errors
+/// Anything else, named in the message.
+pub fn flag(value: &str) -> Result<bool, String> {
+    match value {
+        "0" => Ok(false),
+        "1" => Ok(true),
+        _ => Err(fill(tr().link_one_of, &[value, "0, 1"])),
+    }
+}
+
+/// Every key a link may hold: the frame's, then each lesson's own.
+#[must_use]
+pub fn all_key_names() -> Vec<&'static str> {
+    let lessons = crate::lessons::LESSONS
+        .iter()
+        .flat_map(|lesson| lesson.link_key_names().iter().copied());
+    KEYS.iter().copied().chain(lessons).collect()
 }
 
 /// The state a link describes: the defaults, with each good key applied (and
@@ -231,13 +261,7 @@ fn apply_key(state: &mut State, key: &str, value: &str) -> Result<(), String> {
                 .filter(|d| *d <= MAX_DECIMALS)
                 .ok_or_else(|| fill(t.link_decimals, &[value, &MAX_DECIMALS.to_string()]))?;
         }
-        "present" => {
-            state.present = match value {
-                "0" => false,
-                "1" => true,
-                _ => return Err(one_of(&["0", "1"])),
-            }
-        }
+        "present" => state.present = flag(value)?,
         "theme" => {
             state.theme = match value {
                 "system" => ThemeChoice::System,
@@ -246,7 +270,14 @@ fn apply_key(state: &mut State, key: &str, value: &str) -> Result<(), String> {
                 _ => return Err(one_of(&["light", "dark", "system"])),
             }
         }
-        _ => return Err(fill(t.link_unknown_key, &[&KEYS.join(", ")])),
+        _ => {
+            for lesson in crate::lessons::LESSONS {
+                if let Some(result) = lesson.apply_link_key(state, key, value) {
+                    return result;
+                }
+            }
+            return Err(fill(t.link_unknown_key, &[&all_key_names().join(", ")]));
+        }
     }
     Ok(())
 }

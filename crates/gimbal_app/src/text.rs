@@ -78,6 +78,7 @@ catalog! {
     link_bad_utf8: "decodes to bytes that are not UTF-8 text",
     link_one_of: "`{}` is none of: {}",
     link_decimals: "`{}` is no whole number from 0 to {}",
+    link_elementary: "`{}` is no axis and angle: write x, y or z, a comma, and an angle in degrees (z,30)",
     link_unknown_key: "is not a key Gimbal knows; the keys are: {}",
     link_cam_count: "needs azimuth,elevation,distance (and optionally tx,ty,tz): 3 or 6 numbers, not {}",
     link_cam_number: "number {} (`{}`) is not a finite number",

@@ -174,6 +174,12 @@ const MALFORMED: &[(&str, &str, &str)] = &[
     ("rotation=%E2%82", "rotation", "UTF-8"),
     ("rot%ation=1", "rot%ation", "hexadecimal"),
     ("lesson=euler&lesson=matrix", "lesson", "more than once"),
+    ("compare=2", "compare", "none of"),
+    ("rings=yes", "rings", "none of"),
+    ("transpose=on", "transpose", "none of"),
+    ("elementary=w,30", "elementary", "no axis and angle"),
+    ("elementary=z", "elementary", "no axis and angle"),
+    ("elementary=z,1e400", "elementary", "no axis and angle"),
 ];
 
 #[test]
@@ -202,6 +208,27 @@ fn the_other_keys_still_apply() {
     assert_eq!(state.convention.name(), "zxz");
     assert_eq!(state.unit, AngleUnit::Radians);
     assert_eq!(state.rotation, State::default().rotation);
+}
+
+#[test]
+fn lesson_settings_travel_in_the_link_only_when_changed() {
+    assert!(!to_fragment(&State::default()).contains("compare"));
+    let (state, issues) = state_from_fragment(
+        &State::default(),
+        "lesson=euler&compare=1&rings=0&transpose=1&elementary=x,-45",
+    );
+    assert!(issues.is_empty(), "{issues:?}");
+    assert!(state.euler.compare_frames && !state.euler.show_rings);
+    assert!(state.matrix.apply_transpose);
+    assert_eq!(
+        (state.matrix.elementary_axis, state.matrix.elementary_deg),
+        (0, -45.0)
+    );
+    let again = to_fragment(&state);
+    assert!(
+        again.ends_with("&transpose=1&elementary=x,-45&rings=0&compare=1"),
+        "{again}"
+    );
 }
 
 #[test]

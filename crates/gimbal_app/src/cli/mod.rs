@@ -25,7 +25,8 @@ Transform EXPRs: factors joined by *, the rightmost applied first:
   rotx:deg  roty:deg  rotz:deg  or any rotation SPEC
 Links (gimbal open): key=value pairs joined by &, as after # in a Gimbal web address:
   lesson=matrix|euler  rotation=SPEC  convention=SEQ  cam=azimuth,elevation,distance
-  unit=deg|rad  decimals=0-10  present=0|1  theme=light|dark|system";
+  unit=deg|rad  decimals=0-10  present=0|1  theme=light|dark|system
+  and the lessons' own: transpose=0|1  elementary=x|y|z,deg  rings=0|1  compare=0|1";
 
 /// Gimbal: an interactive lab for 3D affine transformations and rotations.
 ///

@@ -297,6 +297,36 @@ impl Lesson for EulerLesson {
         live.playing_since.is_some()
     }
 
+    fn link_keys(&self, state: &State) -> Vec<(&'static str, String)> {
+        let defaults = Settings::default();
+        let mut keys = Vec::new();
+        if state.euler.show_rings != defaults.show_rings {
+            keys.push(("rings", u8::from(state.euler.show_rings).to_string()));
+        }
+        if state.euler.compare_frames != defaults.compare_frames {
+            keys.push(("compare", u8::from(state.euler.compare_frames).to_string()));
+        }
+        keys
+    }
+
+    fn link_key_names(&self) -> &'static [&'static str] {
+        &["rings", "compare"]
+    }
+
+    fn apply_link_key(
+        &self,
+        state: &mut State,
+        key: &str,
+        value: &str,
+    ) -> Option<Result<(), String>> {
+        let target = match key {
+            "rings" => &mut state.euler.show_rings,
+            "compare" => &mut state.euler.compare_frames,
+            _ => return None,
+        };
+        Some(crate::fragment::flag(value).map(|on| *target = on))
+    }
+
     fn advance(&self, live: &mut Live) {
         // Hold the last frame a moment, then stop drawing.
         if live

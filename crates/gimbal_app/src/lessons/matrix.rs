@@ -72,6 +72,43 @@ impl Lesson for MatrixLesson {
         tr().matrix_try
     }
 
+    fn link_keys(&self, state: &State) -> Vec<(&'static str, String)> {
+        let (settings, defaults) = (&state.matrix, Settings::default());
+        let mut keys = Vec::new();
+        if settings.apply_transpose != defaults.apply_transpose {
+            keys.push(("transpose", u8::from(settings.apply_transpose).to_string()));
+        }
+        if (settings.elementary_axis, settings.elementary_deg)
+            != (defaults.elementary_axis, defaults.elementary_deg)
+        {
+            let axis = Axis::ALL[settings.elementary_axis.min(2)].name();
+            keys.push(("elementary", format!("{axis},{}", settings.elementary_deg)));
+        }
+        keys
+    }
+
+    fn link_key_names(&self) -> &'static [&'static str] {
+        &["transpose", "elementary"]
+    }
+
+    fn apply_link_key(
+        &self,
+        state: &mut State,
+        key: &str,
+        value: &str,
+    ) -> Option<Result<(), String>> {
+        match key {
+            "transpose" => {
+                Some(crate::fragment::flag(value).map(|on| state.matrix.apply_transpose = on))
+            }
+            "elementary" => Some(elementary_key(value).map(|(axis, deg)| {
+                state.matrix.elementary_axis = axis;
+                state.matrix.elementary_deg = deg;
+            })),
+            _ => None,
+        }
+    }
+
     fn panel(&self, ui: &mut egui::Ui, state: &mut State, live: &mut Live) {
         let t = tr();
         ui.label(egui::RichText::new(t.matrix_columns_heading).strong());
@@ -178,6 +215,25 @@ impl Lesson for MatrixLesson {
             labels,
         }]
     }
+}
+
+/// `x,30`: the elementary rotation's axis letter and angle in degrees.
+fn elementary_key(value: &str) -> Result<(usize, f64), String> {
+    let t = tr();
+    let (axis, angle) = value
+        .split_once(',')
+        .ok_or_else(|| fill(t.link_elementary, &[value]))?;
+    let axis = ["x", "y", "z"]
+        .iter()
+        .position(|a| *a == axis.trim())
+        .ok_or_else(|| fill(t.link_elementary, &[value]))?;
+    let deg = angle
+        .trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|d: &f64| d.is_finite())
+        .ok_or_else(|| fill(t.link_elementary, &[value]))?;
+    Ok((axis, deg))
 }
 
 /// Row-major rows of `m`.

@@ -74,6 +74,24 @@ pub trait Lesson: Sync {
     }
     /// Called every frame before drawing: ends animations that are over.
     fn advance(&self, _live: &mut Live) {}
+    /// The lesson's own link keys that differ from their defaults, with
+    /// their values (`compare=1`), so that a link reproduces its view.
+    fn link_keys(&self, _state: &State) -> Vec<(&'static str, String)> {
+        Vec::new()
+    }
+    /// The names of the lesson's own link keys.
+    fn link_key_names(&self) -> &'static [&'static str] {
+        &[]
+    }
+    /// Applies one of the lesson's own link keys; `None` if `key` is not one.
+    fn apply_link_key(
+        &self,
+        _state: &mut State,
+        _key: &str,
+        _value: &str,
+    ) -> Option<Result<(), String>> {
+        None
+    }
 }
 
 /// Every lesson that is built, in the lesson bar's order.
