@@ -168,48 +168,23 @@ impl GimbalApp {
         self.written_fragment = to_fragment(&self.state);
     }
 
-    /// The keyboard shortcuts; none fire while a text field has focus.
+    /// The keyboard shortcuts ([`crate::keys`]).
     fn handle_keys(&mut self, ctx: &egui::Context) {
-        if ctx.text_edit_focused() {
-            return;
-        }
-        use egui::{Key, Modifiers};
-        let digits = [
-            Key::Num1,
-            Key::Num2,
-            Key::Num3,
-            Key::Num4,
-            Key::Num5,
-            Key::Num6,
-        ];
-        ctx.input_mut(|input| {
-            for (index, key) in digits.into_iter().enumerate() {
-                if input.consume_key(Modifiers::NONE, key)
-                    && let Some(lesson) = LESSONS.get(index)
-                {
-                    self.state.lesson = lesson.id().to_owned();
-                    self.live.playing_since = None;
+        use crate::keys::KeyAction;
+        for action in crate::keys::actions(ctx) {
+            match action {
+                KeyAction::Lesson(index) => {
+                    if let Some(lesson) = LESSONS.get(index) {
+                        self.state.lesson = lesson.id().to_owned();
+                        self.live.playing_since = None;
+                    }
                 }
+                KeyAction::Reset => self.reset(),
+                KeyAction::TogglePresent => self.state.present = !self.state.present,
+                KeyAction::ToggleHelp => self.help_open = !self.help_open,
+                KeyAction::CloseHelp => self.help_open = false,
             }
-            if input.consume_key(Modifiers::NONE, Key::R) {
-                self.reset();
-            }
-            if input.consume_key(Modifiers::NONE, Key::P) {
-                self.state.present = !self.state.present;
-            }
-            let question = input.consume_key(Modifiers::SHIFT, Key::Questionmark)
-                || input.consume_key(Modifiers::NONE, Key::Questionmark)
-                || input
-                    .events
-                    .iter()
-                    .any(|e| matches!(e, egui::Event::Text(t) if t == "?"));
-            if question {
-                self.help_open = !self.help_open;
-            }
-            if input.consume_key(Modifiers::NONE, Key::Escape) {
-                self.help_open = false;
-            }
-        });
+        }
     }
 
     /// `R`: the identity rotation, the home view, the lesson's animations stopped.
@@ -315,30 +290,6 @@ impl GimbalApp {
                     ui.label(issue.to_string());
                 }
             });
-    }
-
-    fn help(&mut self, ctx: &egui::Context) {
-        if !self.help_open {
-            return;
-        }
-        let t = tr();
-        let modal = egui::Modal::new(egui::Id::unique("help")).show(ctx, |ui| {
-            ui.heading(t.help_title);
-            egui::Grid::new("keys").spacing([16.0, 4.0]).show(ui, |ui| {
-                for (key, what) in crate::text::key_help() {
-                    ui.label(egui::RichText::new(key).monospace().strong());
-                    ui.label(what);
-                    ui.end_row();
-                }
-            });
-            ui.add_space(6.0);
-            if ui.button(t.close).clicked() {
-                self.help_open = false;
-            }
-        });
-        if modal.should_close() {
-            self.help_open = false;
-        }
     }
 
     /// Writes the link into the address bar when it changed.
@@ -448,7 +399,7 @@ impl eframe::App for GimbalApp {
         } else {
             self.layout_ui(ui);
         }
-        self.help(&ctx);
+        crate::keys::help_window(&ctx, &mut self.help_open);
         if lesson.is_animating(&self.state, &self.live) {
             ctx.request_repaint();
         }

@@ -13,6 +13,7 @@ pub mod current_rotation;
 mod fonts;
 pub mod fragment;
 mod frame_probe;
+mod keys;
 mod layout;
 pub mod lessons;
 mod representations;
