@@ -2,7 +2,7 @@
 //! printed as ratios) and the sizes of the web bundle (raw, gzip, brotli).
 //! Numbers to compare, never asserted.
 
-use crate::process::{self, cargo, root};
+use crate::process::{self, cargo};
 use crate::web;
 use std::io::Write as _;
 
@@ -41,7 +41,7 @@ pub fn run() -> Result<(), String> {
 
 /// Reads criterion's estimates and prints `gimbal / glam` for each pair.
 fn print_ratios() -> Result<(), String> {
-    let dir = root().join("target/criterion");
+    let dir = process::target_dir().join("criterion");
     let mean_ns = |group: &str, id: &str| -> Option<f64> {
         let text =
             std::fs::read_to_string(dir.join(group).join(id).join("new/estimates.json")).ok()?;

@@ -72,7 +72,7 @@ pub fn smoke_test() -> Result<(), String> {
         .map_err(|err| format!("creating {}: {err}", out_dir.display()))?;
     let shot = out_dir.join("desktop.png");
     let _ = std::fs::remove_file(&shot);
-    let mut command = Command::new(root().join("target/debug/gimbal"));
+    let mut command = Command::new(process::target_dir().join("debug/gimbal"));
     command
         .arg("screenshot")
         .arg(&shot)

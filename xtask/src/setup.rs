@@ -93,6 +93,11 @@ const APT_NEEDS: &[AptNeed] = &[
         package: "xauth",
         present: || process::have("xauth"),
     },
+    // Every bundle that ships is optimised: wasm-opt saves about 0.25 MB gzip.
+    AptNeed {
+        package: "binaryen",
+        present: || process::have("wasm-opt"),
+    },
 ];
 
 /// Installs the missing Debian packages with apt-get (as root), or explains.

@@ -28,7 +28,7 @@ pub fn build() -> Result<PathBuf, String> {
         "--profile",
         "web",
     ]))?;
-    let wasm = root().join("target/wasm32-unknown-unknown/web/gimbal_app.wasm");
+    let wasm = process::target_dir().join("wasm32-unknown-unknown/web/gimbal_app.wasm");
     let dist = dist_dir();
     if dist.exists() {
         std::fs::remove_dir_all(&dist)
@@ -61,7 +61,9 @@ pub fn build() -> Result<PathBuf, String> {
         }
         &optimised
     } else {
-        println!("xtask: wasm-opt not found, bundle left unoptimised (apt-get install binaryen)");
+        println!(
+            "xtask: WARNING: wasm-opt not found: the bundle is left unoptimised, about 0.25 MB gzip larger (apt-get install binaryen)"
+        );
         &wasm
     };
     wasm_bindgen_cli_support::Bindgen::new()

@@ -1,46 +1,33 @@
-//! Fonts: egui's defaults (Ubuntu Light, Hack) lack many of the lecture's
-//! symbols (subscripts, primes, ᵀ, ‖, arrows, ∈, ⚠), and egui refuses to draw
-//! a glyph it has no font for. Two small subsets of DejaVu Sans and DejaVu
-//! Sans Mono (`fonts/make_symbol_fonts.sh`, about 56 KB gzipped together)
-//! are added behind them as fallbacks.
+//! Gimbal's fonts: DejaVu Sans and DejaVu Sans Mono, cut to what a
+//! mathematics lab shows (Latin with German, Greek, super- and subscripts,
+//! arrows, operators; `fonts/make_fonts.sh`), about 117 KB gzipped together.
+//! egui's own fonts (0.78 MB with their emoji) are not shipped: they lack
+//! much of the lecture's notation (ᵀ ‖ ′ ⱼ ∈ …), and egui refuses to draw
+//! a glyph no font has.
 
 use std::sync::Arc;
 
-const SANS_SYMBOLS: &[u8] = include_bytes!("../fonts/DejaVuSans-symbols.ttf");
-const MONO_SYMBOLS: &[u8] = include_bytes!("../fonts/DejaVuSansMono-symbols.ttf");
+const SANS: &[u8] = include_bytes!("../fonts/DejaVuSans-gimbal.ttf");
+const MONO: &[u8] = include_bytes!("../fonts/DejaVuSansMono-gimbal.ttf");
 
-/// egui's default fonts, each family with its symbol fallback.
+/// The two faces: proportional, and monospace falling back to proportional.
 #[must_use]
 pub fn definitions() -> egui::FontDefinitions {
-    let mut fonts = egui::FontDefinitions::default();
-    for (name, bytes, family) in [
-        (
-            "dejavu-sans-symbols",
-            SANS_SYMBOLS,
-            egui::FontFamily::Proportional,
-        ),
-        (
-            "dejavu-mono-symbols",
-            MONO_SYMBOLS,
-            egui::FontFamily::Monospace,
-        ),
-    ] {
+    let mut fonts = egui::FontDefinitions::empty();
+    for (name, bytes) in [("dejavu-sans", SANS), ("dejavu-sans-mono", MONO)] {
         fonts.font_data.insert(
             name.to_owned(),
             Arc::new(egui::FontData::from_static(bytes)),
         );
-        fonts
-            .families
-            .entry(family)
-            .or_default()
-            .push(name.to_owned());
     }
-    // The monospace numbers sit next to proportional symbols in formulas.
-    fonts
-        .families
-        .entry(egui::FontFamily::Monospace)
-        .or_default()
-        .push("dejavu-sans-symbols".to_owned());
+    fonts.families.insert(
+        egui::FontFamily::Proportional,
+        vec!["dejavu-sans".to_owned()],
+    );
+    fonts.families.insert(
+        egui::FontFamily::Monospace,
+        vec!["dejavu-sans-mono".to_owned(), "dejavu-sans".to_owned()],
+    );
     fonts
 }
 

@@ -10,7 +10,7 @@ mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod current_rotation;
-mod fonts;
+pub mod fonts;
 pub mod fragment;
 mod frame_probe;
 mod keys;

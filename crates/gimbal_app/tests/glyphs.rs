@@ -1,0 +1,135 @@
+//! No tofu: every character of every string the UI can show has a glyph in
+//! the fonts Gimbal ships, in both families (text and formulas).
+
+use egui::FontId;
+use gimbal_app::fragment::state_from_fragment;
+use gimbal_app::state::State;
+use gimbal_math::euler::EulerSequence;
+use gimbal_math::euler_formulas::RecoveryFormulas;
+use gimbal_math::export::{Representation, glam_code, latex, scipy_code};
+use gimbal_math::rotation::Rotation;
+use gimbal_math::spec::{RotationSpec, TransformSpec};
+use gimbal_math::symbolic::SymbolicMatrix;
+
+/// Text that reaches the screen: the catalog, and what is built at run time.
+fn every_ui_string() -> Vec<String> {
+    let mut all: Vec<String> = gimbal_app::text::EN
+        .entries()
+        .into_iter()
+        .map(|(_, text)| text.to_owned())
+        .collect();
+    all.extend(
+        gimbal_app::text::key_help()
+            .iter()
+            .map(|(key, _)| (*key).to_owned()),
+    );
+    // Numbers in any unit and decimals, the axis names and the primes of
+    // turned axes, ring and slider labels.
+    all.push("-0123456789.,:° rad θ₁θ₂θ₃ xyzXYZ ′″ w nx ny nz φ Rx Ry Rz r₁₁ r₃₃".into());
+    for sequence in EulerSequence::ALL {
+        all.push(sequence.name());
+        all.push(gimbal_app::lessons::euler::product_text(sequence));
+        let symbolic = SymbolicMatrix::of(sequence);
+        all.extend(symbolic.rows.iter().flatten().map(ToString::to_string));
+        all.extend(RecoveryFormulas::of(sequence).texts());
+    }
+    let rotation = Rotation::from_axis_angle(glam::DVec3::new(1.0, -2.0, 0.5), 2.0).expect("valid");
+    let mut kinds = vec![
+        Representation::Quaternion,
+        Representation::Matrix,
+        Representation::Matrix4,
+        Representation::AxisAngle,
+        Representation::RotationVector,
+    ];
+    kinds.extend(EulerSequence::ALL.map(Representation::Euler));
+    for kind in kinds {
+        // The copy menu shows each as a tooltip.
+        all.push(latex(&rotation, kind, 4));
+        all.push(glam_code(&rotation, kind));
+        all.push(scipy_code(&rotation, kind));
+    }
+    // Typed errors and warnings, as the paste box and the panels show them.
+    for text in [
+        "",
+        "quat 1,0,0,0",
+        "quaternion:1",
+        "quat:1,0,0",
+        "quat:1,x,0,0",
+        "quat:1,,0,0",
+        "quat:NaN,0,0,0",
+        "euler:ZQZ:1,2,3",
+        "euler:ZxZ:1,2,3",
+        "euler:XXY:1,2,3",
+        "euler:ZYX",
+        "euler:ABCD:1,2,3",
+        "matrix:1,0,0,0,1,0,0,0,-1",
+        "matrix:0,0,0,0,0,0,0,0,0",
+        "matrix:2,0,0,0,1,0,0,0,1",
+        "matrix:0.707,-0.707,0,0.707,0.707,0,0,0,1",
+        "quat:0,0,0,0",
+        "quat:2,0,0,0",
+        "quat:-1,0,0,0",
+        "axis:0,0,0,1",
+    ] {
+        match text.parse::<RotationSpec>() {
+            Err(e) => all.push(e.to_string()),
+            Ok(spec) => match spec.rotation() {
+                Err(e) => all.push(e.to_string()),
+                Ok((_, warnings)) => all.extend(warnings),
+            },
+        }
+    }
+    for text in ["spin:1", "rotx:1 * ", "scale:1,2,3 * shearz:1"] {
+        if let Err(e) = text.parse::<TransformSpec>() {
+            all.push(e.to_string());
+        }
+    }
+    // The link banner.
+    let (_, issues) = state_from_fragment(
+        &State::default(),
+        "lesson=x&rotation=%zz&cam=0,95,5&decimals=99&zoom=1&elementary=w&compare=2&present",
+    );
+    all.extend(issues.iter().map(ToString::to_string));
+    all
+}
+
+#[test]
+fn every_character_has_a_glyph_in_both_families() {
+    let ctx = egui::Context::default();
+    gimbal_app::fonts::install(&ctx);
+    let mut output = ctx.run_ui(Default::default(), |_| {});
+    output.textures_delta.clear();
+    let strings = every_ui_string();
+    assert!(strings.len() > 300, "only {} strings", strings.len());
+    let mut missing = std::collections::BTreeSet::new();
+    ctx.fonts_mut(|fonts| {
+        for text in &strings {
+            for c in text.chars().filter(|c| !c.is_control()) {
+                for font in [FontId::proportional(14.0), FontId::monospace(14.0)] {
+                    if !fonts.has_glyph(&font, c) {
+                        missing.insert((c, format!("{:?}", font.family), text.clone()));
+                    }
+                }
+            }
+        }
+    });
+    assert!(missing.is_empty(), "no glyph for: {missing:#?}");
+}
+
+#[test]
+fn the_lecture_notation_is_covered() {
+    let ctx = egui::Context::default();
+    gimbal_app::fonts::install(&ctx);
+    let mut output = ctx.run_ui(Default::default(), |_| {});
+    output.textures_delta.clear();
+    // The issue's list, German, and what the later lessons will need.
+    let notation = "ω ∥ ⊥ × ᵀ ⁻¹ ₁₂₃ ‖·‖ √ ≈ ä ö ü ß Ä Ö Ü αβγδεθλμπσφψΩΔΣ ∈ ∉ ⊂ ∘ ⊗ ∑ ∏ ∫ ∞ ≠ ≤ ≥ ± ∓ ° → ↦ ⇒ ⟨⟩ ℝ ⚠ ✓";
+    ctx.fonts_mut(|fonts| {
+        for c in notation.chars().filter(|c| !c.is_whitespace()) {
+            assert!(
+                fonts.has_glyph(&FontId::proportional(14.0), c),
+                "no glyph for {c}"
+            );
+        }
+    });
+}
