@@ -1,6 +1,10 @@
 // Loads Gimbal's wasm and starts it on the page's canvas, or says clearly why
 // it cannot. The app removes #gimbal-loading after its first frame.
-import init, { start } from './gimbal.js';
+//
+// Two bundles from one source: `webgpu/` (WebGPU only, the smaller) when the
+// browser gives a WebGPU adapter, else the top one, which also carries the
+// WebGL2 fallback. `navigator.gpu` alone is not enough: Chromium can offer
+// it and still have no adapter.
 
 const canvas = document.getElementById('gimbal-canvas');
 const embed = document.documentElement.dataset.embed === 'true'
@@ -33,17 +37,32 @@ function hasWebGl2() {
   }
 }
 
+async function webGpuAdapterAvailable() {
+  if (!('gpu' in navigator)) return false;
+  try {
+    return (await navigator.gpu.requestAdapter()) !== null;
+  } catch {
+    return false;
+  }
+}
+
 async function main() {
   if (typeof WebAssembly !== 'object') {
     fail('This browser cannot run WebAssembly, which Gimbal is written in. Try a current Chrome, Edge, Firefox or Safari.');
     return;
   }
-  if (!('gpu' in navigator) && !hasWebGl2()) {
+  const webGpu = await webGpuAdapterAvailable();
+  if (!webGpu && !hasWebGl2()) {
     fail('Gimbal draws in 3D with WebGPU or WebGL2, and this browser offers neither. Turn on hardware acceleration, or try a current Chrome, Edge, Firefox or Safari.');
     return;
   }
+  const bundle = webGpu ? 'webgpu' : 'webgl2';
+  window.__gimbalBundle = bundle;
+  let start;
   try {
-    await init();
+    const glue = await import(bundle === 'webgpu' ? './webgpu/gimbal.js' : './gimbal.js');
+    await glue.default();
+    start = glue.start;
   } catch (error) {
     fail(`The Gimbal program could not be loaded (${describe(error)}). Check the connection and reload the page.`);
     return;

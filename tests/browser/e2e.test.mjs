@@ -169,8 +169,10 @@ for (const mode of Object.keys(MODES)) {
       await session?.close();
     });
 
-    test('uses the expected graphics backend', () => {
+    test('uses the expected graphics backend and bundle', async () => {
       assert.equal(info.backend, MODES[mode].backend);
+      const bundle = await session.page.evaluate(() => window.__gimbalBundle);
+      assert.equal(bundle, mode, 'WebGPU loads the WebGPU-only bundle, the fallback the other');
     });
 
     test('shows the object and the axes', async () => {

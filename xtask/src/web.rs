@@ -1,6 +1,8 @@
-//! Builds the web bundle into `dist/`: wasm (size-oriented `web` profile),
-//! its JS glue (wasm-bindgen, as a library), `wasm-opt -Oz` when installed
-//! (`GIMBAL_WASM_OPT=off` skips it, for quicker rebuilds), and the page's files.
+//! Builds the web bundles into `dist/`: for each, wasm (size-oriented `web`
+//! profile), its JS glue (wasm-bindgen, as a library) and `wasm-opt -Oz`
+//! (`GIMBAL_WASM_OPT=off` skips it, for quicker rebuilds); then the page's
+//! files. `dist/` holds the bundle with WebGL2 (and WebGPU) and
+//! `dist/webgpu/` the smaller WebGPU-only one.
 
 use crate::process::{self, cargo, root};
 use crate::setup;
@@ -12,11 +14,61 @@ pub fn dist_dir() -> PathBuf {
     root().join("dist")
 }
 
+/// One of the two web bundles, built from the same source.
+struct Bundle {
+    /// `webgl2` or `webgpu`: the name of its wasm in `target/` and in messages.
+    name: &'static str,
+    /// Its folder in `dist/` (`""`: the top).
+    dir: &'static str,
+    /// Whether it carries the WebGL2 fallback (gimbal_app's default `webgl`
+    /// feature); the WebGPU-only bundle leaves out naga and wgpu-core.
+    webgl: bool,
+}
+
+/// The page loads `webgpu/` when the browser gives it a WebGPU adapter, the
+/// top bundle (WebGPU and WebGL2) otherwise (`web/loader.js`).
+const BUNDLES: [Bundle; 2] = [
+    Bundle {
+        name: "webgl2",
+        dir: "",
+        webgl: true,
+    },
+    Bundle {
+        name: "webgpu",
+        dir: "webgpu",
+        webgl: false,
+    },
+];
+
 /// Builds everything into `dist/` and returns its path.
 pub fn build() -> Result<PathBuf, String> {
     setup::ensure_wasm_target()?;
-    println!("xtask: building the wasm (profile `web`)…");
-    process::run(cargo().args([
+    let dist = dist_dir();
+    if dist.exists() {
+        std::fs::remove_dir_all(&dist)
+            .map_err(|err| format!("clearing {}: {err}", dist.display()))?;
+    }
+    for bundle in &BUNDLES {
+        build_bundle(bundle, &dist.join(bundle.dir))?;
+    }
+    for (from, to) in [
+        ("index.html", "index.html"),
+        ("web/embed.html", "embed.html"),
+        ("web/loader.js", "loader.js"),
+        ("web/gimbal.css", "gimbal.css"),
+        ("web/favicon.svg", "favicon.svg"),
+    ] {
+        std::fs::copy(root().join(from), dist.join(to))
+            .map_err(|err| format!("copying {from}: {err}"))?;
+    }
+    Ok(dist)
+}
+
+/// One bundle's wasm, optimised, and its JS glue, into `out`.
+fn build_bundle(bundle: &Bundle, out: &std::path::Path) -> Result<(), String> {
+    println!("xtask: building the {} wasm (profile `web`)…", bundle.name);
+    let mut build = cargo();
+    build.args([
         "rustc",
         "--package",
         "gimbal_app",
@@ -27,14 +79,19 @@ pub fn build() -> Result<PathBuf, String> {
         "wasm32-unknown-unknown",
         "--profile",
         "web",
-    ]))?;
-    let wasm = process::target_dir().join("wasm32-unknown-unknown/web/gimbal_app.wasm");
-    let dist = dist_dir();
-    if dist.exists() {
-        std::fs::remove_dir_all(&dist)
-            .map_err(|err| format!("clearing {}: {err}", dist.display()))?;
+    ]);
+    if !bundle.webgl {
+        build.arg("--no-default-features");
     }
-    std::fs::create_dir_all(&dist).map_err(|err| format!("creating {}: {err}", dist.display()))?;
+    process::run(&mut build)?;
+    // Both builds write the same file: keep each under its own name.
+    let built = process::target_dir().join("wasm32-unknown-unknown/web/gimbal_app.wasm");
+    let wasm = built.with_file_name(format!("gimbal_app-{}.wasm", bundle.name));
+    if !is_newer(&wasm, &built) {
+        std::fs::copy(&built, &wasm)
+            .map_err(|err| format!("copying {}: {err}", built.display()))?;
+    }
+    std::fs::create_dir_all(out).map_err(|err| format!("creating {}: {err}", out.display()))?;
     // wasm-opt runs on rustc's output, before wasm-bindgen adds its externref
     // table: Debian's binaryen 108 corrupts that table when it optimises
     // after ("WebAssembly.Table.set(): Argument 1 is invalid for table").
@@ -74,26 +131,18 @@ pub fn build() -> Result<PathBuf, String> {
         // Keep `init()`'s default URL of the wasm file (the CLI's default too).
         .omit_default_module_path(false)
         .typescript(false)
-        .generate(&dist)
+        .generate(out)
         .map_err(|err| format!("wasm-bindgen on {}: {err}", bindgen_input.display()))?;
-    let bundle = dist.join("gimbal_bg.wasm");
-    for (from, to) in [
-        ("index.html", "index.html"),
-        ("web/embed.html", "embed.html"),
-        ("web/loader.js", "loader.js"),
-        ("web/gimbal.css", "gimbal.css"),
-        ("web/favicon.svg", "favicon.svg"),
-    ] {
-        std::fs::copy(root().join(from), dist.join(to))
-            .map_err(|err| format!("copying {from}: {err}"))?;
-    }
-    let size = std::fs::metadata(&bundle).map(|m| m.len()).unwrap_or(0);
+    let size = std::fs::metadata(out.join("gimbal_bg.wasm"))
+        .map(|m| m.len())
+        .unwrap_or(0);
     println!(
-        "xtask: web bundle in {} ({:.2} MB of wasm)",
-        dist.display(),
+        "xtask: {} bundle in {} ({:.2} MB of wasm)",
+        bundle.name,
+        out.display(),
         size as f64 / 1e6
     );
-    Ok(dist)
+    Ok(())
 }
 
 /// Whether `a` exists and was written after `b`.
