@@ -6,6 +6,12 @@
 // WebGL2 fallback. `navigator.gpu` alone is not enough: Chromium can offer
 // it and still have no adapter.
 
+// Where the first frame's time goes: `gimbal:*` marks on the page's
+// performance timeline (loader → adapter-checked → glue-loaded → wasm-ready
+// here; device-ready → app-ready → first-frame from the app).
+const mark = (name) => performance.mark(`gimbal:${name}`);
+mark('loader');
+
 const canvas = document.getElementById('gimbal-canvas');
 const embed = document.documentElement.dataset.embed === 'true'
   || new URLSearchParams(window.location.search).has('embed');
@@ -52,6 +58,7 @@ async function main() {
     return;
   }
   const webGpu = await webGpuAdapterAvailable();
+  mark('adapter-checked');
   if (!webGpu && !hasWebGl2()) {
     fail('Gimbal draws in 3D with WebGPU or WebGL2, and this browser offers neither. Turn on hardware acceleration, or try a current Chrome, Edge, Firefox or Safari.');
     return;
@@ -61,7 +68,11 @@ async function main() {
   let start;
   try {
     const glue = await import(bundle === 'webgpu' ? './webgpu/gimbal.js' : './gimbal.js');
+    mark('glue-loaded');
+    // Fetches, compiles (streaming, as the server says application/wasm) and
+    // instantiates the wasm.
     await glue.default();
+    mark('wasm-ready');
     start = glue.start;
   } catch (error) {
     fail(`The Gimbal program could not be loaded (${describe(error)}). Check the connection and reload the page.`);

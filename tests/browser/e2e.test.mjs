@@ -164,6 +164,20 @@ for (const mode of Object.keys(MODES)) {
       info = await waitForFirstFrame(session.page);
       const firstFrameS = (info.firstFrameMs / 1000).toFixed(2);
       console.log(`# ${mode}: backend ${info.backend}, first frame ${firstFrameS} s after navigation`);
+      // Where the time went: the loader's and the app's marks, each step's share.
+      const marks = await session.page.evaluate(() => performance.getEntriesByType('mark')
+        .filter((m) => m.name.startsWith('gimbal:'))
+        .map((m) => [m.name.slice('gimbal:'.length), m.startTime]));
+      let previous = 0;
+      const steps = marks.map(([name, at]) => {
+        const step = `${name} +${Math.round(at - previous)} ms`;
+        previous = at;
+        return step;
+      });
+      console.log(`# ${mode}: ${steps.join(', ')}`);
+      for (const name of ['loader', 'adapter-checked', 'glue-loaded', 'wasm-ready', 'device-ready', 'app-ready', 'first-frame']) {
+        assert.ok(marks.some(([n]) => n === name), `the timeline lacks gimbal:${name}`);
+      }
     });
     after(async () => {
       await session?.close();

@@ -19,22 +19,31 @@ pub fn run() -> Result<(), String> {
     ]))?;
     print_ratios()?;
     let dist = web::build()?;
-    let wasm = std::fs::read(dist.join("gimbal_bg.wasm"))
-        .map_err(|err| format!("reading the bundle: {err}"))?;
-    let js =
-        std::fs::read(dist.join("gimbal.js")).map_err(|err| format!("reading the glue: {err}"))?;
-    println!("\nweb bundle sizes (bytes):");
+    println!("\nweb bundle sizes (bytes; the WebGPU bundle's budget is 1.1 MB gzip, wasm + JS):");
     println!(
-        "{:<16} {:>10} {:>10} {:>10}",
+        "{:<24} {:>10} {:>10} {:>10}",
         "file", "raw", "gzip -9", "brotli 11"
     );
-    for (name, bytes) in [("gimbal_bg.wasm", &wasm), ("gimbal.js", &js)] {
-        println!(
-            "{name:<16} {:>10} {:>10} {:>10}",
-            bytes.len(),
-            gzip_len(bytes),
-            brotli_len(bytes)
-        );
+    for bundle in ["webgpu/", ""] {
+        let mut gzip_total = 0;
+        for file in ["gimbal_bg.wasm", "gimbal.js"] {
+            let path = format!("{bundle}{file}");
+            let bytes =
+                std::fs::read(dist.join(&path)).map_err(|err| format!("reading {path}: {err}"))?;
+            let gzip = gzip_len(&bytes);
+            gzip_total += gzip;
+            println!(
+                "{path:<24} {:>10} {gzip:>10} {:>10}",
+                bytes.len(),
+                brotli_len(&bytes)
+            );
+        }
+        let name = if bundle.is_empty() {
+            "WebGPU + WebGL2"
+        } else {
+            "WebGPU only"
+        };
+        println!("{:<24} {:>21}", format!("  {name}, gzip total"), gzip_total);
     }
     Ok(())
 }

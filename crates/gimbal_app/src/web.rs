@@ -35,6 +35,8 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, embed: bool) -> Result<()
             canvas,
             options,
             Box::new(move |cc| {
+                // eframe has its adapter and device by now.
+                mark("device-ready");
                 let mut app = GimbalApp::new(
                     cc,
                     AppOptions {
@@ -44,10 +46,19 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, embed: bool) -> Result<()
                     },
                 );
                 app.link_inbox = Some(listen_for_links(cc.egui_ctx.clone()));
+                // Pipelines, fonts and state are set up.
+                mark("app-ready");
                 Ok(Box::new(app))
             }),
         )
         .await
+}
+
+/// A `gimbal:NAME` mark on the page's performance timeline.
+fn mark(name: &str) {
+    if let Some(performance) = web_sys::window().and_then(|w| w.performance()) {
+        let _ = performance.mark(&format!("gimbal:{name}"));
+    }
 }
 
 /// `location.hash` without its `#`.
@@ -132,6 +143,7 @@ pub(crate) fn publish_probe(probe: &mut FrameProbe) {
             loading.remove();
         }
         probe.first_frame_ms = window.performance().map(|p| p.now());
+        mark("first-frame");
     }
     let first_frame_ms = probe
         .first_frame_ms
