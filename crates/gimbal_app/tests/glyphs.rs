@@ -34,15 +34,7 @@ fn every_ui_string() -> Vec<String> {
         all.extend(RecoveryFormulas::of(sequence).texts());
     }
     let rotation = Rotation::from_axis_angle(glam::DVec3::new(1.0, -2.0, 0.5), 2.0).expect("valid");
-    let mut kinds = vec![
-        Representation::Quaternion,
-        Representation::Matrix,
-        Representation::Matrix4,
-        Representation::AxisAngle,
-        Representation::RotationVector,
-    ];
-    kinds.extend(EulerSequence::ALL.map(Representation::Euler));
-    for kind in kinds {
+    for kind in Representation::all() {
         // The copy menu shows each as a tooltip.
         all.push(latex(&rotation, kind, 4));
         all.push(glam_code(&rotation, kind));
@@ -93,12 +85,18 @@ fn every_ui_string() -> Vec<String> {
     all
 }
 
-#[test]
-fn every_character_has_a_glyph_in_both_families() {
+/// A context with Gimbal's fonts loaded (they load at the first pass).
+fn context_with_fonts() -> egui::Context {
     let ctx = egui::Context::default();
     gimbal_app::fonts::install(&ctx);
     let mut output = ctx.run_ui(Default::default(), |_| {});
     output.textures_delta.clear();
+    ctx
+}
+
+#[test]
+fn every_character_has_a_glyph_in_both_families() {
+    let ctx = context_with_fonts();
     let strings = every_ui_string();
     assert!(strings.len() > 300, "only {} strings", strings.len());
     let mut missing = std::collections::BTreeSet::new();
@@ -118,10 +116,7 @@ fn every_character_has_a_glyph_in_both_families() {
 
 #[test]
 fn the_lecture_notation_is_covered() {
-    let ctx = egui::Context::default();
-    gimbal_app::fonts::install(&ctx);
-    let mut output = ctx.run_ui(Default::default(), |_| {});
-    output.textures_delta.clear();
+    let ctx = context_with_fonts();
     // The list, German, and what the later lessons will need.
     let notation = "ω ∥ ⊥ × ᵀ ⁻¹ ₁₂₃ ‖·‖ √ ≈ ä ö ü ß Ä Ö Ü αβγδεθλμπσφψΩΔΣ ∈ ∉ ⊂ ∘ ⊗ ∑ ∏ ∫ ∞ ≠ ≤ ≥ ± ∓ ° → ↦ ⇒ ⟨⟩ ℝ ⚠ ✓";
     ctx.fonts_mut(|fonts| {

@@ -7,7 +7,7 @@
 //! `Rotation.from_quat` takes `[x, y, z, w]`, scalar last.
 
 use crate::euler::{EulerSequence, Frame};
-use crate::format::fixed;
+use crate::format::{fixed, rows3};
 use crate::rotation::Rotation;
 use crate::spec::RotationSpec;
 
@@ -63,6 +63,22 @@ pub fn spec(rotation: &Rotation, representation: Representation) -> RotationSpec
     }
 }
 
+impl Representation {
+    /// Every representation, the Euler angles in all 24 conventions.
+    #[must_use]
+    pub fn all() -> Vec<Self> {
+        let mut all = vec![
+            Self::Quaternion,
+            Self::Matrix,
+            Self::Matrix4,
+            Self::AxisAngle,
+            Self::RotationVector,
+        ];
+        all.extend(EulerSequence::ALL.map(Self::Euler));
+        all
+    }
+}
+
 /// Every digit of `v`, with `-0` written as `0`, and a `.0` on whole numbers
 /// so the text is a float literal in Rust and Python.
 fn literal(v: f64) -> String {
@@ -94,11 +110,6 @@ pub fn latex_matrix<const C: usize>(rows: &[[f64; C]], decimals: usize) -> Strin
     format!("\\begin{{pmatrix}}\n  {body}\n\\end{{pmatrix}}")
 }
 
-fn matrix_rows(rotation: &Rotation) -> [[f64; 3]; 3] {
-    let m = rotation.matrix();
-    std::array::from_fn(|r| m.row(r).to_array())
-}
-
 /// The LaTeX of `rotation` in `representation`; angles in degrees.
 ///
 /// ```
@@ -128,7 +139,9 @@ pub fn latex(rotation: &Rotation, representation: Representation, decimals: usiz
                 sign(q.z)
             )
         }
-        Representation::Matrix => format!("R = {}", latex_matrix(&matrix_rows(rotation), decimals)),
+        Representation::Matrix => {
+            format!("R = {}", latex_matrix(&rows3(&rotation.matrix()), decimals))
+        }
         Representation::Matrix4 => {
             let m = rotation.matrix();
             let rows: Vec<[f64; 4]> = (0..4)
@@ -255,7 +268,7 @@ pub fn scipy_code(rotation: &Rotation, representation: Representation) -> String
             )
         }
         Representation::Matrix | Representation::Matrix4 => {
-            let rows = matrix_rows(rotation);
+            let rows = rows3(&rotation.matrix());
             let rows = rows
                 .iter()
                 .map(|row| format!("[{}]", literals(row)))
@@ -295,14 +308,7 @@ mod tests {
     fn specs_parse_back_to_the_same_rotation() {
         let rotation =
             Rotation::from_axis_angle(glam::DVec3::new(1.0, -2.0, 0.5), 2.0).expect("valid");
-        let mut kinds = vec![
-            Representation::Quaternion,
-            Representation::Matrix,
-            Representation::AxisAngle,
-            Representation::RotationVector,
-        ];
-        kinds.extend(EulerSequence::ALL.map(Representation::Euler));
-        for kind in kinds {
+        for kind in Representation::all() {
             let text = spec(&rotation, kind).to_string();
             let (back, _) = text
                 .parse::<RotationSpec>()

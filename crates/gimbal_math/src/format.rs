@@ -1,6 +1,6 @@
 //! Numbers as the UI shows them: fixed decimals, aligned, never `-0.000`.
 
-use glam::DMat4;
+use glam::{DMat3, DMat4};
 
 /// `value` with exactly `decimals` digits after the point, rounded to
 /// nearest; a value that rounds to zero is written without a minus sign.
@@ -18,6 +18,19 @@ pub fn fixed(value: f64, decimals: usize) -> String {
         Some(unsigned) if unsigned.bytes().all(|b| b == b'0' || b == b'.') => unsigned.to_owned(),
         _ => text,
     }
+}
+
+/// The rows of `m` as arrays, top to bottom: `rows3(m)[r][c]` is row r,
+/// column c, as a slide writes it (glam stores columns).
+///
+/// ```
+/// # use gimbal_math::format::rows3;
+/// let m = glam::DMat3::from_cols_array(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
+/// assert_eq!(rows3(&m)[0], [1.0, 4.0, 7.0]);
+/// ```
+#[must_use]
+pub fn rows3(m: &DMat3) -> [[f64; 3]; 3] {
+    std::array::from_fn(|r| m.row(r).to_array())
 }
 
 /// The rows of `m`, each entry as [`fixed`] and right-aligned to the widest

@@ -65,10 +65,8 @@ mod tests {
     use crate::cli::Command;
 
     fn parse(list: &[&str]) -> Result<AffineArgs, clap::Error> {
-        let mut all = vec!["affine"];
-        all.extend_from_slice(list);
-        match crate::cli::tests::cli(&all)?.command {
-            Some(Command::Affine(args)) => Ok(args),
+        match crate::cli::tests::subcommand("affine", list)? {
+            Command::Affine(args) => Ok(args),
             other => panic!("not affine: {other:?}"),
         }
     }

@@ -74,10 +74,8 @@ mod tests {
     use crate::cli::Command;
 
     fn parse(list: &[&str]) -> Result<InterpolateArgs, clap::Error> {
-        let mut all = vec!["interpolate"];
-        all.extend_from_slice(list);
-        match crate::cli::tests::cli(&all)?.command {
-            Some(Command::Interpolate(args)) => Ok(args),
+        match crate::cli::tests::subcommand("interpolate", list)? {
+            Command::Interpolate(args) => Ok(args),
             other => panic!("not interpolate: {other:?}"),
         }
     }

@@ -96,6 +96,12 @@ mod tests {
         parse(std::iter::once("gimbal").chain(list.iter().copied()))
     }
 
+    /// `gimbal NAME ARGS…`'s subcommand, for the subcommands' own tests.
+    pub(crate) fn subcommand(name: &str, args: &[&str]) -> Result<Command, clap::Error> {
+        let all: Vec<&str> = std::iter::once(name).chain(args.iter().copied()).collect();
+        Ok(cli(&all)?.command.expect("a subcommand was given"))
+    }
+
     #[test]
     fn no_arguments_open_the_app() {
         assert_eq!(cli(&[]).expect("valid").command, None);

@@ -1,7 +1,7 @@
 //! Lesson `matrix`: a rotation matrix's columns are the images of e₁, e₂, e₃;
 //! RᵀR = I; the elementary rotations about x, y and z.
 
-use super::{Label, Lesson, Live, View, axis_color, base_scene, basis_labels, homogeneous};
+use super::{Label, Lesson, Live, View, axis_color, base_scene, basis_labels};
 use crate::state::State;
 use crate::text::{fill, tr};
 use crate::widgets::{number_edit, number_grid, secondary, warning};
@@ -9,7 +9,7 @@ use gimbal_math::euler::Axis;
 use gimbal_math::matrix_check::{MAX_PROJECTED_ERROR, OrthonormalityReport, nearest_rotation};
 use gimbal_math::spec::RotationSpec;
 use gimbal_render::Ghost;
-use glam::{DMat3, DVec3};
+use glam::{DMat3, DMat4, DVec3};
 use serde::{Deserialize, Serialize};
 
 /// The lesson's own settings.
@@ -173,7 +173,7 @@ impl Lesson for MatrixLesson {
             let product = m.transpose() * m;
             secondary(ui, state, t.matrix_transpose_note);
             ui.label(t.matrix_product_label);
-            number_grid(ui, "rt-r", &rows(&product), state);
+            number_grid(ui, "rt-r", &gimbal_math::format::rows3(&product), state);
         }
 
         ui.add_space(6.0);
@@ -184,10 +184,10 @@ impl Lesson for MatrixLesson {
     fn views(&self, state: &State, live: &Live, dark_mode: bool) -> Vec<View> {
         let t = tr();
         let m = state.rotation.written_matrix();
-        let at_r = homogeneous(m);
+        let at_r = DMat4::from_mat3(m);
         let (object, ghosts) = if state.matrix.apply_transpose {
             (
-                homogeneous(m.transpose() * m),
+                DMat4::from_mat3(m.transpose() * m),
                 vec![Ghost {
                     world_from_object: at_r,
                     alpha: 0.3,
@@ -234,11 +234,6 @@ fn elementary_key(value: &str) -> Result<(usize, f64), String> {
         .filter(|d: &f64| d.is_finite())
         .ok_or_else(|| fill(t.link_elementary, &[value]))?;
     Ok((axis, deg))
-}
-
-/// Row-major rows of `m`.
-pub fn rows(m: &DMat3) -> [[f64; 3]; 3] {
-    std::array::from_fn(|r| m.row(r).to_array())
 }
 
 /// Column norms, dot products, det and ‖RᵀR − I‖, each coloured by how far

@@ -11,7 +11,7 @@ pub mod matrix;
 
 use crate::state::State;
 use gimbal_render::Scene;
-use glam::{DMat3, DMat4, DVec3};
+use glam::{DMat4, DVec3};
 
 /// What the app keeps between frames that is not part of the state: hover,
 /// animation clocks, the paste box.
@@ -143,10 +143,4 @@ pub fn basis_labels(world_from_object: &DMat4, names: [&str; 3]) -> Vec<Label> {
 pub fn axis_color(i: usize) -> egui::Color32 {
     let [r, g, b, _] = gimbal_render::gizmo::AXIS_COLORS[i.min(2)];
     egui::Color32::from_rgb((r * 255.0) as u8, (g * 255.0) as u8, (b * 255.0) as u8)
-}
-
-/// A 3×3 matrix as the 4×4 transform that applies it at the origin.
-#[must_use]
-pub fn homogeneous(m: DMat3) -> DMat4 {
-    DMat4::from_mat3(m)
 }

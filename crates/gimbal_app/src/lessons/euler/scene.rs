@@ -2,7 +2,7 @@
 //! the sequence plays, the turn's arc and the frames already reached.
 
 use super::{SECONDS_PER_TURN, State};
-use crate::lessons::{Label, Live, View, axis_color, base_scene, homogeneous};
+use crate::lessons::{Label, Live, View, axis_color, base_scene};
 use gimbal_math::euler::{EulerSequence, Frame};
 use gimbal_math::gimbal::{lock_angles_rad, rings};
 use gimbal_render::{Arc, Ghost, Ring};
@@ -27,8 +27,8 @@ pub(super) fn play_shares(live: &Live) -> [f64; 3] {
 }
 
 /// The ring frame: z along `axis`, then `world_from_ring`'s orientation.
-fn ring_frame(world_from_ring: impl Into<DMat4>, axis: DVec3) -> DMat4 {
-    world_from_ring.into() * DMat4::from_quat(DQuat::from_rotation_arc(DVec3::Z, axis))
+fn ring_frame(world_from_ring: DMat4, axis: DVec3) -> DMat4 {
+    world_from_ring * DMat4::from_quat(DQuat::from_rotation_arc(DVec3::Z, axis))
 }
 
 /// One view of `sequence` at `angles_deg`: the object, the gimbal, and
@@ -44,7 +44,7 @@ pub(super) fn gimbal_view(
 ) -> View {
     let shares = play_shares(live);
     let angles = [0, 1, 2].map(|i| angles_deg[i].to_radians() * shares[i]);
-    let object = homogeneous(sequence.matrix(angles));
+    let object = DMat4::from_mat3(sequence.matrix(angles));
     let mut scene = base_scene(state, object, dark_mode);
     let mut labels = Vec::new();
     if live.playing_since.is_some() {
@@ -58,7 +58,7 @@ pub(super) fn gimbal_view(
                 let mut reached = [0.0; 3];
                 reached[..=k].copy_from_slice(&angles[..=k]);
                 scene.ghosts.push(Ghost {
-                    world_from_object: homogeneous(sequence.matrix(reached)),
+                    world_from_object: DMat4::from_mat3(sequence.matrix(reached)),
                     alpha: 0.28,
                 });
             }
@@ -76,7 +76,7 @@ pub(super) fn gimbal_view(
             } else {
                 [r, g, b, a]
             };
-            let world_from_ring = ring_frame(homogeneous(ring.world_from_ring), axis);
+            let world_from_ring = ring_frame(DMat4::from_mat3(ring.world_from_ring), axis);
             scene.rings.push(Ring {
                 world_from_ring,
                 radius,
@@ -120,7 +120,7 @@ fn turn_arc(sequence: EulerSequence, angles: [f64; 3], k: usize) -> Arc {
         Frame::Intrinsic => {
             let mut before = [0.0; 3];
             before[..k].copy_from_slice(&angles[..k]);
-            homogeneous(sequence.matrix(before))
+            DMat4::from_mat3(sequence.matrix(before))
         }
         Frame::Extrinsic => DMat4::IDENTITY,
     };
@@ -216,7 +216,7 @@ mod tests {
             "the frame after the first turn stays as a ghost"
         );
         let at_end = &EulerLesson.views(&state, &done, false)[0].scene;
-        let expected = homogeneous(state.rotation.rotation().matrix());
+        let expected = DMat4::from_mat3(state.rotation.rotation().matrix());
         assert!(at_end.world_from_object.abs_diff_eq(expected, 1e-12));
     }
 }
