@@ -7,50 +7,20 @@
 
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
+import { launch, MODES } from './chromium.mjs';
 import { serveDirectory } from './static_server.mjs';
 
 const dist = process.env.GIMBAL_DIST ?? new URL('../../dist', import.meta.url).pathname;
 const artifacts = process.env.GIMBAL_ARTIFACTS ?? new URL('../artifacts/browser', import.meta.url).pathname;
-const chromiumPath = process.env.GIMBAL_CHROMIUM ?? '/usr/bin/chromium';
 mkdirSync(artifacts, { recursive: true });
-
-const BASE_FLAGS = [
-  '--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
-  '--disable-component-update', '--disable-sync', '--use-angle=swiftshader',
-];
-const MODES = {
-  webgpu: {
-    backend: 'WebGPU',
-    // These make SwiftShader's WebGPU canvas show up in screenshots too.
-    flags: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader'],
-    initScript: null,
-  },
-  webgl2: {
-    backend: 'WebGL2',
-    flags: [],
-    // Force the fallback: a browser without WebGPU.
-    initScript: () => { delete Navigator.prototype.gpu; },
-  },
-};
 
 /// A page on a fresh browser profile, with its console errors collected.
 /// `prepare(page)` runs before navigation (init scripts, routes).
 async function openPage(mode, path, viewport, prepare = async () => {}) {
-  const profile = mkdtempSync(join(tmpdir(), 'gimbal-chromium-'));
-  const context = await chromium.launchPersistentContext(profile, {
-    executablePath: chromiumPath,
-    headless: true,
-    args: [...BASE_FLAGS, ...MODES[mode].flags],
-    viewport,
-    hasTouch: true,
-  });
-  const page = context.pages()[0] ?? await context.newPage();
-  if (MODES[mode].initScript) await page.addInitScript(MODES[mode].initScript);
+  const { page, close } = await launch(mode, viewport, { hasTouch: true });
   const errors = [];
   page.on('console', (message) => {
     if (message.type() === 'error') errors.push(`${message.text()} (${message.location().url})`);
@@ -62,10 +32,6 @@ async function openPage(mode, path, viewport, prepare = async () => {}) {
   await prepare(page);
   const navigationStart = Date.now();
   await page.goto(`${server.url}${path}`);
-  const close = async () => {
-    await context.close();
-    rmSync(profile, { recursive: true, force: true });
-  };
   return { page, errors, navigationStart, close };
 }
 
@@ -175,7 +141,7 @@ for (const mode of Object.keys(MODES)) {
         return step;
       });
       console.log(`# ${mode}: ${steps.join(', ')}`);
-      for (const name of ['loader', 'adapter-checked', 'glue-loaded', 'wasm-ready', 'device-ready', 'app-ready', 'first-frame']) {
+      for (const name of ['loader', 'wasm-fetch-started', 'gpu-checked', 'glue-loaded', 'wasm-ready', 'device-ready', 'app-ready', 'first-frame']) {
         assert.ok(marks.some(([n]) => n === name), `the timeline lacks gimbal:${name}`);
       }
     });
@@ -476,4 +442,32 @@ describe('failures are explained, not blank', () => {
       await session.close();
     }
   });
+});
+
+describe('the loader picks the bundle the browser can run', () => {
+  // What Chromium does where WebGPU is offered but no GPU qualifies: at once
+  // (the WebGPU download stops), or late (the WebGPU bundle has started and
+  // failed, and the fallback needs a new canvas).
+  for (const [when, delayMs] of [['at once', 0], ['after the WebGPU bundle started', 1500]]) {
+    test(`navigator.gpu without an adapter (${when}) falls back to the WebGL2 bundle`, async () => {
+      const session = await openPage('webgl2', '/', { width: 800, height: 500 }, (page) => page.addInitScript((delay) => {
+        const noAdapter = () => new Promise((resolve) => setTimeout(() => resolve(null), delay));
+        Object.defineProperty(Navigator.prototype, 'gpu', {
+          configurable: true,
+          get: () => ({ requestAdapter: noAdapter, getPreferredCanvasFormat: () => 'bgra8unorm' }),
+        });
+      }, delayMs));
+      try {
+        const info = await waitForFirstFrame(session.page);
+        assert.equal(info.backend, 'WebGL2');
+        assert.equal(await session.page.evaluate(() => window.__gimbalBundle), 'webgl2');
+        assert.equal(await session.page.locator('canvas').count(), 1, 'one canvas on the page');
+        await settle(session.page);
+        const png = await screenshot(session.page, `no-adapter-fallback-${delayMs}`);
+        assert.ok(share(png, isAmber) > 0.005, 'the object is drawn');
+      } finally {
+        await session.close();
+      }
+    });
+  }
 });

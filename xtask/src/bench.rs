@@ -1,12 +1,59 @@
 //! `cargo xtask bench`: the speed of gimbal_math against raw glam (criterion,
-//! printed as ratios) and the sizes of the web bundle (raw, gzip, brotli).
-//! Numbers to compare, never asserted.
+//! printed as ratios), the sizes of the web bundles (raw, gzip, brotli) and
+//! where their first frame's time goes in headless Chromium, side by side
+//! with a baseline build. Numbers to compare, never asserted.
 
-use crate::process::{self, cargo};
-use crate::web;
+use crate::process::{self, cargo, root};
+use crate::{setup, web};
 use std::io::Write as _;
+use std::path::PathBuf;
+use std::process::Command;
 
-pub fn run() -> Result<(), String> {
+/// The build the first frame is compared with: the last commit before the
+/// WebGPU-first bundles and the font subsets (one bundle, egui's fonts).
+const BASELINE_REV: &str = "bec4f0d";
+
+const USAGE: &str = "cargo xtask bench [--baseline REV|none] [--runs N]";
+
+/// What `bench` was asked to compare.
+struct Options {
+    /// The commit whose page is loaded beside today's, if any.
+    baseline: Option<String>,
+    /// Cold loads per bundle and graphics path.
+    runs: u32,
+}
+
+fn parse(args: &[String]) -> Result<Options, String> {
+    let mut options = Options {
+        baseline: Some(BASELINE_REV.to_owned()),
+        runs: 5,
+    };
+    let mut args = args.iter();
+    while let Some(arg) = args.next() {
+        let mut value = || {
+            args.next()
+                .ok_or_else(|| format!("{arg} needs a value: {USAGE}"))
+        };
+        match arg.as_str() {
+            "--baseline" => {
+                let rev = value()?;
+                options.baseline = (rev != "none").then(|| rev.clone());
+            }
+            "--runs" => {
+                options.runs = value()?
+                    .parse()
+                    .ok()
+                    .filter(|&n| n > 0)
+                    .ok_or_else(|| format!("--runs takes a count of 1 or more: {USAGE}"))?;
+            }
+            other => return Err(format!("unknown option `{other}`: {USAGE}")),
+        }
+    }
+    Ok(options)
+}
+
+pub fn run(args: &[String]) -> Result<(), String> {
+    let options = parse(args)?;
     println!("xtask: criterion benchmarks of gimbal_math against glam…");
     process::run(cargo().args([
         "bench",
@@ -19,33 +66,101 @@ pub fn run() -> Result<(), String> {
     ]))?;
     print_ratios()?;
     let dist = web::build()?;
+    let baseline = options.baseline.as_deref().map(baseline_dist).transpose()?;
     println!("\nweb bundle sizes (bytes; the WebGPU bundle's budget is 1.1 MB gzip, wasm + JS):");
     println!(
-        "{:<24} {:>10} {:>10} {:>10}",
+        "{:<52} {:>10} {:>10} {:>10}",
         "file", "raw", "gzip -9", "brotli 11"
     );
-    for bundle in ["webgpu/", ""] {
+    let mut bundles = vec![
+        ("WebGPU only".to_owned(), dist.join("webgpu")),
+        ("WebGPU + WebGL2".to_owned(), dist.clone()),
+    ];
+    if let (Some(rev), Some(dir)) = (&options.baseline, &baseline) {
+        bundles.push((format!("{rev} (one bundle)"), dir.clone()));
+    }
+    for (name, dir) in bundles {
         let mut gzip_total = 0;
         for file in ["gimbal_bg.wasm", "gimbal.js"] {
-            let path = format!("{bundle}{file}");
+            let path = dir.join(file);
             let bytes =
-                std::fs::read(dist.join(&path)).map_err(|err| format!("reading {path}: {err}"))?;
+                std::fs::read(&path).map_err(|err| format!("reading {}: {err}", path.display()))?;
             let gzip = gzip_len(&bytes);
             gzip_total += gzip;
+            let shown = path
+                .strip_prefix(root())
+                .unwrap_or(&path)
+                .display()
+                .to_string();
             println!(
-                "{path:<24} {:>10} {gzip:>10} {:>10}",
+                "{shown:<52} {:>10} {gzip:>10} {:>10}",
                 bytes.len(),
                 brotli_len(&bytes)
             );
         }
-        let name = if bundle.is_empty() {
-            "WebGPU + WebGL2"
-        } else {
-            "WebGPU only"
-        };
-        println!("{:<24} {:>21}", format!("  {name}, gzip total"), gzip_total);
+        println!("{:<52} {:>21}", format!("  {name}, gzip total"), gzip_total);
     }
-    Ok(())
+    let baseline = options.baseline.as_deref().zip(baseline.as_deref());
+    first_frame(&dist, baseline, options.runs)
+}
+
+/// Prints the first-frame breakdown of today's page and the baseline's.
+fn first_frame(
+    dist: &std::path::Path,
+    baseline: Option<(&str, &std::path::Path)>,
+    runs: u32,
+) -> Result<(), String> {
+    setup::ensure_apt_packages()?;
+    setup::ensure_npm_packages()?;
+    let mut builds = Vec::new();
+    if let Some((rev, dir)) = baseline {
+        builds.push(format!("{rev}={}", dir.display()));
+    }
+    builds.push(format!("today={}", dist.display()));
+    println!();
+    process::run(
+        Command::new("node")
+            .arg("first_frame.mjs")
+            .args(["--runs", &runs.to_string()])
+            .args(&builds)
+            .current_dir(setup::browser_tests_dir()),
+    )
+}
+
+/// The web page as commit `rev` built it, in a git worktree under
+/// `target/bench-baseline/` (built once, then reused). It builds with its
+/// own xtask and its own target folder: older xtasks ignore
+/// `CARGO_TARGET_DIR`, and sharing would rebuild both sides in turn.
+fn baseline_dist(rev: &str) -> Result<PathBuf, String> {
+    let tree = process::target_dir().join("bench-baseline").join(rev);
+    let dist = tree.join("dist");
+    if dist.join("gimbal_bg.wasm").exists() {
+        println!("xtask: reusing {rev}'s web page in {}", dist.display());
+        return Ok(dist);
+    }
+    if !tree.join("Cargo.toml").exists() {
+        println!("xtask: checking out {rev} into {}…", tree.display());
+        process::run(
+            Command::new("git")
+                .args(["worktree", "prune"])
+                .current_dir(root()),
+        )?;
+        process::run(
+            Command::new("git")
+                .args(["worktree", "add", "--force", "--detach"])
+                .arg(&tree)
+                .arg(rev)
+                .current_dir(root()),
+        )?;
+    }
+    println!("xtask: building {rev}'s web page (once; a cold build takes minutes)…");
+    process::run(
+        Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
+            .args(["xtask", "build-web"])
+            .current_dir(&tree)
+            .env_remove("CARGO_TARGET_DIR"),
+    )?;
+    Ok(dist)
 }
 
 /// Reads criterion's estimates and prints `gimbal / glam` for each pair.

@@ -16,7 +16,10 @@ Usage: cargo xtask <command>
   serve [--port N]   build the web bundle into dist/ and serve it on http://127.0.0.1:8080/
   build-web          build the web bundle into dist/ only
   test               install what is missing, then run every check and test
-  bench              print the benchmarks: speed ratios and bundle sizes
+  bench [--baseline REV|none] [--runs N]
+                     print the benchmarks: speed ratios, bundle sizes, and the
+                     first frame of N cold loads (default 5) beside REV's
+                     (default bec4f0d, built once into target/bench-baseline/)
   help               print this help
 ";
 
@@ -26,7 +29,7 @@ fn main() -> ExitCode {
         Some("serve") => serve::run(&args[1..]),
         Some("build-web") => web::build().map(|_| ()),
         Some("test") => test::run(),
-        Some("bench") => bench::run(),
+        Some("bench") => bench::run(&args[1..]),
         Some("help" | "--help" | "-h") | None => {
             print!("{USAGE}");
             Ok(())

@@ -2,7 +2,8 @@
 //! profile), its JS glue (wasm-bindgen, as a library) and `wasm-opt -Oz`
 //! (`GIMBAL_WASM_OPT=off` skips it, for quicker rebuilds); then the page's
 //! files. `dist/` holds the bundle with WebGL2 (and WebGPU) and
-//! `dist/webgpu/` the smaller WebGPU-only one.
+//! `dist/webgpu/` the smaller WebGPU-only one, which is also built with wasm
+//! SIMD.
 
 use crate::process::{self, cargo, root};
 use crate::setup;
@@ -23,6 +24,12 @@ struct Bundle {
     /// Whether it carries the WebGL2 fallback (gimbal_app's default `webgl`
     /// feature); the WebGPU-only bundle leaves out naga and wgpu-core.
     webgl: bool,
+    /// Whether it is built with wasm SIMD (`+simd128`). Every browser with
+    /// WebGPU runs SIMD, and with it epaint's glyph rasteriser (vello_cpu on
+    /// fearless_simd) drops its scalar fallback: 1.3 MB of code, about
+    /// 0.23 MB gzip. The fallback bundle stays without, for browsers from
+    /// before SIMD (Safari before 16.4); the loader checks for SIMD too.
+    simd: bool,
 }
 
 /// The page loads `webgpu/` when the browser gives it a WebGPU adapter, the
@@ -32,11 +39,13 @@ const BUNDLES: [Bundle; 2] = [
         name: "webgl2",
         dir: "",
         webgl: true,
+        simd: false,
     },
     Bundle {
         name: "webgpu",
         dir: "webgpu",
         webgl: false,
+        simd: true,
     },
 ];
 
@@ -83,14 +92,15 @@ fn build_bundle(bundle: &Bundle, out: &std::path::Path) -> Result<(), String> {
     if !bundle.webgl {
         build.arg("--no-default-features");
     }
-    process::run(&mut build)?;
-    // Both builds write the same file: keep each under its own name.
-    let built = process::target_dir().join("wasm32-unknown-unknown/web/gimbal_app.wasm");
-    let wasm = built.with_file_name(format!("gimbal_app-{}.wasm", bundle.name));
-    if !is_newer(&wasm, &built) {
-        std::fs::copy(&built, &wasm)
-            .map_err(|err| format!("copying {}: {err}", built.display()))?;
+    // Each bundle builds in a folder of its own: other compiler flags, and
+    // neither relinks when only the other's inputs changed.
+    let target = process::target_dir().join(format!("web-{}", bundle.name));
+    build.arg("--target-dir").arg(&target);
+    if bundle.simd {
+        build.env("CARGO_ENCODED_RUSTFLAGS", with_simd_flag());
     }
+    process::run(&mut build)?;
+    let wasm = target.join("wasm32-unknown-unknown/web/gimbal_app.wasm");
     std::fs::create_dir_all(out).map_err(|err| format!("creating {}: {err}", out.display()))?;
     // wasm-opt runs on rustc's output, before wasm-bindgen adds its externref
     // table: Debian's binaryen 108 corrupts that table when it optimises
@@ -108,6 +118,7 @@ fn build_bundle(bundle: &Bundle, out: &std::path::Path) -> Result<(), String> {
         command
             .arg("-Oz")
             .args(WASM_FEATURES)
+            .args(bundle.simd.then_some("--enable-simd"))
             .arg(&wasm)
             .arg("-o")
             .arg(&optimised);
@@ -143,6 +154,21 @@ fn build_bundle(bundle: &Bundle, out: &std::path::Path) -> Result<(), String> {
         size as f64 / 1e6
     );
     Ok(())
+}
+
+/// The rustflags of the environment with `-Ctarget-feature=+simd128` added,
+/// as `CARGO_ENCODED_RUSTFLAGS` (which takes precedence over `RUSTFLAGS`).
+fn with_simd_flag() -> String {
+    let mut flags: Vec<String> = match std::env::var("CARGO_ENCODED_RUSTFLAGS") {
+        Ok(encoded) if !encoded.is_empty() => encoded.split('\x1f').map(str::to_owned).collect(),
+        _ => std::env::var("RUSTFLAGS")
+            .unwrap_or_default()
+            .split_whitespace()
+            .map(str::to_owned)
+            .collect(),
+    };
+    flags.push("-Ctarget-feature=+simd128".to_owned());
+    flags.join("\x1f")
 }
 
 /// Whether `a` exists and was written after `b`.
