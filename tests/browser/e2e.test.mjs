@@ -206,9 +206,11 @@ const hashOf = (page) => page.evaluate(() => window.location.hash.replace(/^#/, 
 
 for (const mode of Object.keys(MODES)) {
   describe(`links, ${mode}`, () => {
-    for (const lesson of ['matrix', 'euler']) {
+    for (const lesson of ['matrix', 'euler', 'affine', 'rodrigues']) {
       test(`lesson ${lesson} opens from a link and draws`, async () => {
-        const link = `lesson=${lesson}&rotation=euler:ZYX:30,0,0&theme=dark`;
+        // The affine lesson draws its own stack, here a turn that shows the F's front.
+        const own = lesson === 'affine' ? '&stack=rotz:30' : '';
+        const link = `lesson=${lesson}&rotation=euler:ZYX:30,0,0&theme=dark${own}`;
         const session = await openPage(mode, `/#${link}`, { width: 1280, height: 800 });
         try {
           const info = await waitForFirstFrame(session.page);

@@ -92,6 +92,73 @@ fn gizmos_rings_arc_ghost_emphasis() {
     assert_matches_golden("gizmos", &image, Tolerance::RENDER);
 }
 
+/// The gizmos of the affine and Rodrigues lessons: arrows (bold and thin,
+/// a path of steps), balls for points and for a handle, a circle path and
+/// numbered ghosts' translucent copies.
+#[test]
+fn gizmos_arrows_points_handle_path() {
+    use gimbal_render::{Ghost, Ring, SceneArrow, ScenePoint};
+    use glam::DVec3;
+    let gpu = gimbal_tests::gpu();
+    let mut renderer = SceneRenderer::new(&gpu.device);
+    let orange = [0.95, 0.55, 0.10, 1.0];
+    let scene = Scene {
+        world_from_object: DMat4::from_translation(DVec3::new(0.8, 0.4, 0.0)),
+        style: SceneStyle::DARK,
+        arrows: vec![
+            SceneArrow {
+                tail_world: DVec3::new(1.0, 0.0, 0.0),
+                vector_world: DVec3::new(-1.0, 1.0, 0.0),
+                color: orange,
+                thin: true,
+            },
+            SceneArrow {
+                tail_world: DVec3::new(0.0, 1.0, 0.0),
+                vector_world: DVec3::new(0.8, 0.4, 0.0),
+                color: orange,
+                thin: true,
+            },
+            SceneArrow {
+                tail_world: DVec3::new(0.8, 1.4, 0.0),
+                vector_world: DVec3::new(-1.0, 0.0, 0.6),
+                color: [0.70, 0.35, 0.90, 1.0],
+                thin: false,
+            },
+        ],
+        points: vec![
+            ScenePoint {
+                position_world: DVec3::new(0.8, 1.4, 0.0),
+                color: orange,
+                radius: 0.07,
+            },
+            ScenePoint {
+                position_world: DVec3::new(0.0, 0.0, 1.9),
+                color: [0.35, 0.88, 0.90, 1.0],
+                radius: 0.11,
+            },
+        ],
+        rings: vec![Ring {
+            world_from_ring: DMat4::from_translation(DVec3::new(0.0, 0.0, 0.6)),
+            radius: 1.1,
+            tube_radius: 0.008,
+            color: [0.6, 0.6, 0.6, 1.0],
+        }],
+        ghosts: vec![
+            Ghost {
+                world_from_object: DMat4::IDENTITY,
+                alpha: 0.22,
+            },
+            Ghost {
+                world_from_object: rotation_zyx(0.0, 0.0, 90_f64.to_radians()),
+                alpha: 0.22,
+            },
+        ],
+        ..Scene::default()
+    };
+    let image = gpu.render_scene(&mut renderer, &scene, &OrbitCamera::HOME, SIZE);
+    assert_matches_golden("gizmos_points_arrows", &image, Tolerance::RENDER);
+}
+
 /// Two renders of the same scene are identical: the goldens can be strict.
 #[test]
 fn rendering_is_deterministic() {

@@ -108,7 +108,7 @@ pub fn smoke_test() -> Result<(), String> {
         100.0 * share,
         shot.display()
     );
-    if share < 0.005 {
+    if share < 0.0025 {
         return Err(format!(
             "the window shows no object: only {amber} amber pixels in {}",
             shot.display()

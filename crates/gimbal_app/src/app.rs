@@ -228,7 +228,8 @@ impl GimbalApp {
         let rects = split(rect, views.len());
         self.probe.viewports = rects.clone();
         for (view, rect) in views.into_iter().zip(rects) {
-            viewport(
+            let view_id = view.id;
+            let (_, moved) = viewport(
                 ui,
                 rect,
                 view,
@@ -236,6 +237,9 @@ impl GimbalApp {
                 self.gpu_available,
                 self.probe.frames,
             );
+            if let Some(direction) = moved {
+                lesson.drag_handle(&mut self.state, view_id, direction);
+            }
         }
         if camera != before {
             self.state.camera = CameraState::of(&camera);

@@ -1,6 +1,6 @@
 //! Gimbal's fonts: DejaVu Sans and DejaVu Sans Mono, cut to what a
 //! mathematics lab shows (Latin with German, Greek, super- and subscripts,
-//! arrows, operators; `fonts/make_fonts.sh`), about 98 KB gzipped together.
+//! arrows, operators; `fonts/make_fonts.sh`), about 79 KB gzipped together.
 //! egui's own fonts (0.78 MB with their emoji) are not shipped: they lack
 //! much of the lecture's notation (ᵀ ‖ ′ ⱼ ∈ …), and egui refuses to draw
 //! a glyph no font has.

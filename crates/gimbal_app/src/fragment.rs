@@ -165,6 +165,7 @@ pub fn apply(state: &mut State, fragment: &str) -> Vec<LinkIssue> {
     }
     let mut issues = Vec::new();
     let mut seen: Vec<String> = Vec::new();
+    let mut pairs = Vec::new();
     for piece in fragment.split('&').filter(|p| !p.is_empty()) {
         let Some((raw_key, raw_value)) = piece.split_once('=') else {
             issues.push(LinkIssue {
@@ -191,6 +192,13 @@ pub fn apply(state: &mut State, fragment: &str) -> Vec<LinkIssue> {
             continue;
         }
         seen.push(key.clone());
+        pairs.push((key, value));
+    }
+    // In the grammar's order, whatever the link's: a key that refers to
+    // another (a stack's `off` to its `stack`) finds it applied already.
+    let order = all_key_names();
+    pairs.sort_by_key(|(key, _)| order.iter().position(|k| k == key).unwrap_or(order.len()));
+    for (key, value) in pairs {
         if let Err(message) = apply_key(state, &key, value.trim()) {
             issues.push(LinkIssue {
                 key: shorten(&key),

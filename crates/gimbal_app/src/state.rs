@@ -2,7 +2,7 @@
 //! between runs. Transient things (hover, animation clocks) are not here.
 
 use crate::current_rotation::CurrentRotation;
-use crate::lessons::{euler, matrix};
+use crate::lessons::{affine, euler, matrix, rodrigues};
 use gimbal_math::euler::EulerSequence;
 use gimbal_render::OrbitCamera;
 use glam::DVec3;
@@ -181,6 +181,10 @@ pub struct State {
     pub matrix: matrix::Settings,
     /// The Euler lesson's own settings.
     pub euler: euler::Settings,
+    /// The affine lesson's own settings.
+    pub affine: affine::Settings,
+    /// The Rodrigues lesson's own settings.
+    pub rodrigues: rodrigues::Settings,
 }
 
 impl Default for State {
@@ -197,6 +201,8 @@ impl Default for State {
             ui_scale: 1.0,
             matrix: matrix::Settings::default(),
             euler: euler::Settings::default(),
+            affine: affine::Settings::default(),
+            rodrigues: rodrigues::Settings::default(),
         }
     }
 }
@@ -279,6 +285,8 @@ mod tests {
             .expect("valid");
         state.matrix.apply_transpose = true;
         state.euler.compare_frames = true;
+        state.affine.stack[1].enabled = false;
+        state.affine.point = [0.5, -1.0, 2.0];
         let text = serde_json::to_string(&state).expect("serialises");
         let back: State = serde_json::from_str(&text).expect("deserialises");
         assert_eq!(back, state);

@@ -16,12 +16,16 @@ pub fn top_bar(
 ) {
     let t = tr();
     egui::Panel::top("top-bar").show(ui, |ui| {
+        // The lessons as a row of buttons when the whole bar fits on one
+        // line, else as a drop-down: a wrapped bar would eat the viewport,
+        // and a clipped one would hide lessons.
+        let one_line = layout != Layout::Stacked && bar_width(ui, layout) <= ui.available_width();
         ui.horizontal_wrapped(|ui| {
             if layout != Layout::Stacked {
                 ui.strong(t.app_name);
                 ui.separator();
             }
-            if layout == Layout::Stacked {
+            if !one_line {
                 let current = crate::lessons::by_id(&state.lesson).title();
                 let picker = egui::ComboBox::from_id_salt("lesson-picker")
                     .selected_text(current)
@@ -54,6 +58,36 @@ pub fn top_bar(
             }
         });
     });
+}
+
+/// The width of the bar on one line with a button per lesson, in points.
+fn bar_width(ui: &egui::Ui, layout: Layout) -> f32 {
+    let t = tr();
+    let spacing = ui.spacing();
+    let button = |text: String| {
+        let galley = ui.painter().layout_no_wrap(
+            text,
+            egui::TextStyle::Button.resolve(ui.style()),
+            egui::Color32::WHITE,
+        );
+        galley.size().x + 2.0 * spacing.button_padding.x + spacing.item_spacing.x
+    };
+    let lessons: f32 = LESSONS
+        .iter()
+        .enumerate()
+        .map(|(i, lesson)| button(format!("{} {}", i + 1, lesson.title())))
+        .sum();
+    let toggle = if layout == Layout::Wide {
+        t.toggle_representations
+    } else {
+        t.toggle_controls
+    };
+    let rest: f32 = [t.app_name, toggle, t.present, t.settings, t.copy_link, "?"]
+        .into_iter()
+        .map(|text| button(text.to_owned()))
+        .sum();
+    let separators = 2.0 * (2.0 * spacing.item_spacing.x + 1.0);
+    lessons + rest + separators
 }
 
 /// One button per lesson, numbered as their keys.

@@ -4,14 +4,17 @@
 use crate::lessons::View;
 use crate::viewport_callback::ViewportCallback;
 use gimbal_render::OrbitCamera;
-use glam::DVec2;
+use glam::{DVec2, DVec3};
 
 /// Scroll: points of wheel travel per e-fold of zoom.
 const SCROLL_POINTS_PER_E: f64 = 400.0;
+/// A press this close to a view's handle (points) drags the handle, not the camera.
+const HANDLE_GRAB_POINTS: f64 = 22.0;
 
-/// Fills `rect` with `view` seen through `camera`: drag orbits, scroll or
-/// pinch zooms, double-click resets the camera. `frame` is the app's frame
-/// counter (the GPU side drops targets of views no longer shown).
+/// Fills `rect` with `view` seen through `camera`: drag orbits (or, from
+/// the view's handle, moves the handle: its new direction is returned),
+/// scroll or pinch zooms, double-click resets the camera. `frame` is the
+/// app's frame counter (the GPU side drops targets of views no longer shown).
 pub fn viewport(
     ui: &mut egui::Ui,
     rect: egui::Rect,
@@ -19,14 +22,42 @@ pub fn viewport(
     camera: &mut OrbitCamera,
     gpu_available: bool,
     frame: u64,
-) -> egui::Response {
+) -> (egui::Response, Option<DVec3>) {
     let id = ui.scope_id().with(("viewport", view.id));
     let response = ui.interact(rect, id, egui::Sense::click_and_drag());
+    let size = DVec2::new(rect.width().into(), rect.height().into());
+    let local = |p: egui::Pos2| DVec2::new((p.x - rect.min.x).into(), (p.y - rect.min.y).into());
+    let grab_id = id.with("handle");
+    if response.drag_started()
+        && let (Some(handle), Some(press)) = (view.handle, ui.input(|i| i.pointer.press_origin()))
+        && let Some(on_screen) = camera.viewport_from_world(handle, size)
+        && on_screen.distance(local(press)) <= HANDLE_GRAB_POINTS
+    {
+        ui.data_mut(|d| d.insert_temp(grab_id, handle.length()));
+    }
+    let grabbed: Option<f64> = ui.data(|d| d.get_temp(grab_id));
+    let mut moved = None;
     if response.double_clicked() {
         camera.reset();
+    } else if let (Some(radius), true) = (grabbed, response.dragged()) {
+        moved = response
+            .interact_pointer_pos()
+            .and_then(|p| camera.sphere_direction_under(local(p), size, radius));
     } else if response.dragged() {
         let delta = response.drag_delta();
         camera.orbit(DVec2::new(delta.x.into(), delta.y.into()));
+    }
+    if response.drag_stopped() {
+        ui.data_mut(|d| d.remove::<f64>(grab_id));
+    }
+    if let Some(handle) = view.handle
+        && (grabbed.is_some() || response.hovered())
+        && let Some(p) = ui.input(|i| i.pointer.hover_pos())
+        && camera
+            .viewport_from_world(handle, size)
+            .is_some_and(|h| h.distance(local(p)) <= HANDLE_GRAB_POINTS)
+    {
+        ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
     }
     if response.contains_pointer() {
         // Without a wheel or pinch these factors are 1: no change.
@@ -57,7 +88,6 @@ pub fn viewport(
             ui.visuals().warn_fg_color,
         );
     }
-    let size = DVec2::new(rect.width().into(), rect.height().into());
     let font = egui::FontId::proportional(16.0);
     let backdrop = ui.visuals().extreme_bg_color.gamma_multiply(0.75);
     for label in &view.labels {
@@ -89,7 +119,7 @@ pub fn viewport(
             ui.visuals().strong_text_color(),
         );
     }
-    response
+    (response, moved)
 }
 
 /// `n` side-by-side (or, in a tall area, stacked) parts of `rect`.

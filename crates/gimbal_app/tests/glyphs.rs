@@ -128,3 +128,51 @@ fn the_lecture_notation_is_covered() {
         }
     });
 }
+
+/// Every text each lesson's panels and views show, as the accessibility
+/// tree (one node per label, button and field) and the 3D labels carry it,
+/// in light and presentation mode, with the lesson's sections open.
+#[test]
+#[cfg(not(target_arch = "wasm32"))]
+fn every_text_each_lesson_shows_has_a_glyph() {
+    use egui_kittest::kittest::{NodeT as _, Queryable as _};
+    let mut missing = std::collections::BTreeSet::new();
+    for lesson in gimbal_app::lessons::LESSONS {
+        for present in [false, true] {
+            let mut h = egui_kittest::Harness::builder()
+                .with_size(egui::vec2(1280.0, 2400.0))
+                .build_eframe(|cc| gimbal_app::GimbalApp::new(cc, Default::default()));
+            h.state_mut().state_mut().lesson = lesson.id().to_owned();
+            h.state_mut().state_mut().present = present;
+            h.run();
+            let mut texts: Vec<String> = h
+                .query_all_by(|_| true)
+                .flat_map(|node| {
+                    let node = node.accesskit_node();
+                    [node.label(), node.value()]
+                })
+                .flatten()
+                .collect();
+            for view in h.state().views(true) {
+                texts.extend(view.labels.iter().map(|l| l.text.clone()));
+                texts.extend(view.caption);
+            }
+            assert!(
+                texts.len() > 40,
+                "{}: only {} texts",
+                lesson.id(),
+                texts.len()
+            );
+            h.ctx.fonts_mut(|fonts| {
+                for text in &texts {
+                    for c in text.chars().filter(|c| !c.is_control()) {
+                        if !fonts.has_glyph(&FontId::proportional(14.0), c) {
+                            missing.insert((lesson.id(), c, text.clone()));
+                        }
+                    }
+                }
+            });
+        }
+    }
+    assert!(missing.is_empty(), "no glyph for: {missing:#?}");
+}

@@ -252,3 +252,177 @@ fn empty_and_hash_only_fragments_are_the_defaults() {
         assert_eq!(state, State::default());
     }
 }
+
+mod affine {
+    //! The affine lesson's keys: `stack`, `off`, `step`, `p`, `d`,
+    //! `reversed`, `inverse`.
+
+    use super::*;
+    use gimbal_app::lessons::Lesson as _;
+    use gimbal_app::lessons::affine::stack::{Entry, MAX_FACTORS};
+    use gimbal_math::spec::TransformFactor;
+
+    fn factor() -> impl Strategy<Value = TransformFactor> {
+        let v = || [finite(-5.0..=5.0), finite(-5.0..=5.0), finite(-5.0..=5.0)];
+        prop_oneof![
+            v().prop_map(|a| TransformFactor::Translate(DVec3::from_array(a))),
+            v().prop_map(|a| TransformFactor::Scale(DVec3::from_array(a))),
+            (finite(-2.0..=2.0), finite(-2.0..=2.0))
+                .prop_map(|(a, b)| TransformFactor::ShearX(a, b)),
+            (finite(-2.0..=2.0), finite(-2.0..=2.0))
+                .prop_map(|(a, b)| TransformFactor::ShearY(a, b)),
+            (finite(-2.0..=2.0), finite(-2.0..=2.0))
+                .prop_map(|(a, b)| TransformFactor::ShearZ(a, b)),
+            finite(-360.0..=360.0).prop_map(TransformFactor::RotX),
+            finite(-360.0..=360.0).prop_map(TransformFactor::RotY),
+            finite(-360.0..=360.0).prop_map(TransformFactor::RotZ),
+            rotation_spec()
+                .prop_filter("a rotation", |s| s.rotation().is_ok())
+                .prop_map(TransformFactor::Rotation),
+        ]
+    }
+
+    proptest! {
+        #[test]
+        fn affine_settings_round_trip(
+            factors in proptest::collection::vec((factor(), any::<bool>()), 1..8),
+            step in proptest::option::of(0..8_usize),
+            p in [finite(-9.0..=9.0), finite(-9.0..=9.0), finite(-9.0..=9.0)],
+            d in [finite(-9.0..=9.0), finite(-9.0..=9.0), finite(-9.0..=9.0)],
+            reversed in any::<bool>(),
+            inverse in any::<bool>(),
+        ) {
+            let mut state = State { lesson: "affine".into(), ..State::default() };
+            let count = factors.len();
+            state.affine.stack = factors
+                .into_iter()
+                .map(|(factor, enabled)| Entry { factor, enabled })
+                .collect();
+            state.affine.shown_steps = step.map(|k| k.min(count));
+            state.affine.point = p;
+            state.affine.direction = d;
+            state.affine.compare = reversed;
+            state.affine.apply_inverse = inverse;
+            let fragment = to_fragment(&state);
+            let (back, issues) = state_from_fragment(&State::default(), &fragment);
+            prop_assert!(issues.is_empty(), "{fragment}: {issues:?}");
+            prop_assert_eq!(back.affine, state.affine);
+        }
+    }
+
+    /// The issue reported for `key` when `fragment` is opened.
+    fn issue_for(fragment: &str, key: &str) -> String {
+        let (state, issues) = state_from_fragment(&State::default(), fragment);
+        let defaults = State::default();
+        if key == "stack" {
+            assert_eq!(
+                state.affine.stack, defaults.affine.stack,
+                "{fragment}: the stack is kept"
+            );
+        }
+        issues
+            .iter()
+            .find(|i| i.key == key)
+            .unwrap_or_else(|| panic!("{fragment}: no issue for {key} in {issues:?}"))
+            .message
+            .clone()
+    }
+
+    #[test]
+    fn bad_stacks_are_reported_and_the_stack_is_kept() {
+        for (fragment, expected) in [
+            ("lesson=affine&stack=spin:1", "spin"),
+            ("lesson=affine&stack=rotz:1,2", "rotz"),
+            ("lesson=affine&stack=translate:1,2", "translate"),
+            ("lesson=affine&stack=rotz:NaN", "NaN"),
+            ("lesson=affine&stack=rotz:1*", "empty"),
+            ("lesson=affine&stack=matrix:2,0,0,0,2,0,0,0,2", "factor"),
+        ] {
+            let message = issue_for(fragment, "stack");
+            assert!(message.contains(expected), "{fragment}: {message}");
+        }
+        // One factor more than a stack holds, in a link…
+        let over = format!(
+            "lesson=affine&stack={}",
+            ["rotz:1"; MAX_FACTORS + 1].join("*")
+        );
+        let message = issue_for(&over, "stack");
+        assert!(
+            message.contains(&format!("the {MAX_FACTORS} a stack holds")),
+            "{message}"
+        );
+        // …and a thousand, which no link can carry (4 KiB), handed to the lesson.
+        let thousand = vec!["rotz:1"; 1000].join("*");
+        let mut state = State::default();
+        let result = gimbal_app::lessons::affine::AffineLesson
+            .apply_link_key(&mut state, "stack", &thousand);
+        assert!(
+            matches!(result, Some(Err(ref m)) if m.contains("1000 factors")),
+            "{result:?}"
+        );
+        let huge = format!("lesson=affine&stack={}", "rotz:1*".repeat(700));
+        let (_, issues) = state_from_fragment(&State::default(), &huge);
+        assert_eq!(issues.len(), 1, "refused whole: {issues:?}");
+    }
+
+    #[test]
+    fn bad_affine_keys_are_reported_by_key() {
+        for (fragment, key) in [
+            ("lesson=affine&off=3", "off"),
+            ("lesson=affine&off=x", "off"),
+            ("lesson=affine&step=3", "step"),
+            ("lesson=affine&step=-1", "step"),
+            ("lesson=affine&p=1,2", "p"),
+            ("lesson=affine&d=1,NaN,0", "d"),
+            ("lesson=affine&reversed=2", "reversed"),
+            ("lesson=affine&inverse=yes", "inverse"),
+        ] {
+            let _ = issue_for(fragment, key);
+        }
+        // `off` refers to the stack given in the same link, in whatever order.
+        let (state, issues) = state_from_fragment(
+            &State::default(),
+            "off=3&stack=rotx:1*roty:2*rotz:3&lesson=affine",
+        );
+        assert!(issues.is_empty(), "{issues:?}");
+        assert!(!state.affine.stack[2].enabled);
+    }
+}
+
+mod rodrigues {
+    //! The Rodrigues lesson's key: `point`.
+
+    use super::*;
+
+    proptest! {
+        #[test]
+        fn the_point_round_trips(
+            p in [finite(-9.0..=9.0), finite(-9.0..=9.0), finite(-9.0..=9.0)],
+            spec in rotation_spec(),
+        ) {
+            let mut state = State { lesson: "rodrigues".into(), ..State::default() };
+            state.rodrigues.point = p;
+            if state.rotation.set(spec).is_ok() {
+                let fragment = to_fragment(&state);
+                let (back, issues) = state_from_fragment(&State::default(), &fragment);
+                prop_assert!(issues.is_empty(), "{fragment}: {issues:?}");
+                prop_assert_eq!(back, state);
+            }
+        }
+    }
+
+    #[test]
+    fn a_bad_point_is_reported_and_the_point_kept() {
+        for bad in ["1,2", "1,2,3,4", "x,0,0", "NaN,0,0", "1e999,0,0", ""] {
+            let (state, issues) =
+                state_from_fragment(&State::default(), &format!("lesson=rodrigues&point={bad}"));
+            assert_eq!(state.rodrigues, Default::default(), "{bad}");
+            assert!(
+                issues
+                    .iter()
+                    .any(|i| i.key == "point" && i.message.contains("three finite numbers")),
+                "{bad}: {issues:?}"
+            );
+        }
+    }
+}

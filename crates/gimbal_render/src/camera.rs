@@ -17,7 +17,7 @@ pub struct OrbitCamera {
     pub elevation_rad: f64,
     /// Distance from the target to the eye; kept in `MIN_DISTANCE..=MAX_DISTANCE`.
     pub distance: f64,
-    /// Vertical field of view.
+    /// Vertical field of view (across, in a viewport taller than wide).
     pub vertical_fov_rad: f64,
 }
 
@@ -65,8 +65,15 @@ impl OrbitCamera {
         } else {
             1.0
         };
-        let clip_from_view =
-            rh::proj::directx::perspective(self.vertical_fov_rad, aspect, Self::NEAR, Self::FAR);
+        // A viewport taller than wide (a phone held upright, views side by
+        // side) keeps the field of view across instead of up and down, so
+        // what fits a square view still fits.
+        let fov = if aspect < 1.0 {
+            2.0 * ((self.vertical_fov_rad / 2.0).tan() / aspect).atan()
+        } else {
+            self.vertical_fov_rad
+        };
+        let clip_from_view = rh::proj::directx::perspective(fov, aspect, Self::NEAR, Self::FAR);
         clip_from_view * self.view_from_world()
     }
 
@@ -82,6 +89,39 @@ impl OrbitCamera {
         let ndc = clip.truncate() / clip.w;
         let p = DVec2::new((ndc.x + 1.0) * 0.5 * size.x, (1.0 - ndc.y) * 0.5 * size.y);
         p.is_finite().then_some(p)
+    }
+
+    /// The ray from the eye through `p` of a viewport of `size` (as
+    /// [`Self::viewport_from_world`]): its origin on the near plane and its
+    /// unit direction; `None` for an empty viewport.
+    #[must_use]
+    pub fn ray_through(&self, p: DVec2, size: DVec2) -> Option<(DVec3, DVec3)> {
+        if !(size.x > 0.0 && size.y > 0.0) {
+            return None;
+        }
+        let ndc = DVec2::new(2.0 * p.x / size.x - 1.0, 1.0 - 2.0 * p.y / size.y);
+        let world_from_clip = self.clip_from_world(size.x / size.y).inverse();
+        let near = world_from_clip.project_point3(ndc.extend(0.0));
+        let far = world_from_clip.project_point3(ndc.extend(1.0));
+        Some((near, (far - near).try_normalize()?))
+    }
+
+    /// The direction from the origin to the point of the sphere of `radius`
+    /// about the origin under `p`: where the ray through `p` first meets
+    /// the sphere, or, when it passes by, the sphere's point nearest to it
+    /// (so a handle dragged past the rim slides along the rim).
+    #[must_use]
+    pub fn sphere_direction_under(&self, p: DVec2, size: DVec2, radius: f64) -> Option<DVec3> {
+        let (origin, direction) = self.ray_through(p, size)?;
+        let b = origin.dot(direction);
+        let closest = origin - direction * b;
+        let disc = radius * radius - closest.length_squared();
+        let on_sphere = if disc >= 0.0 {
+            origin + direction * (-b - disc.sqrt())
+        } else {
+            closest
+        };
+        on_sphere.try_normalize()
     }
 
     /// The key light's direction in world space: from the scene towards a
@@ -131,6 +171,22 @@ impl Default for OrbitCamera {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_ray_through_a_projected_point_finds_it_again() {
+        let camera = OrbitCamera::HOME;
+        let size = DVec2::new(800.0, 600.0);
+        let n = DVec3::new(0.3, -0.5, 0.8).normalize_or_zero();
+        let p = camera.viewport_from_world(n * 1.9, size).expect("in front");
+        let found = camera.sphere_direction_under(p, size, 1.9).expect("a hit");
+        assert!((found - n).length() < 1e-9, "{found} vs {n}");
+        // Far off to the side: the nearest point of the rim, still unit.
+        let rim = camera
+            .sphere_direction_under(DVec2::new(0.0, 0.0), size, 1.9)
+            .expect("the rim");
+        assert!((rim.length() - 1.0).abs() < 1e-12);
+        assert!(camera.ray_through(p, DVec2::ZERO).is_none());
+    }
 
     #[test]
     fn target_projects_to_the_centre_at_mid_depth() {

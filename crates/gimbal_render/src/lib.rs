@@ -36,6 +36,6 @@ pub mod vertex;
 pub use blit::BlitPipeline;
 pub use camera::OrbitCamera;
 pub use renderer::SceneRenderer;
-pub use scene::{Ghost, Scene, SceneStyle};
+pub use scene::{Ghost, Scene, SceneArrow, ScenePoint, SceneStyle};
 pub use target::SceneTarget;
 pub use tube::{Arc, Ring};

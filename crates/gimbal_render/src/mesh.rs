@@ -83,6 +83,41 @@ impl Mesh {
         Self::frustum(segments, 1.0, 0.0, color)
     }
 
+    /// A unit sphere about the origin, smooth-shaded: `rings` bands of
+    /// latitude (at least 2) and `segments` of longitude (at least 3).
+    #[must_use]
+    pub fn sphere(rings: u32, segments: u32, color: [f32; 4]) -> Self {
+        let (rings, segments) = (rings.max(2), segments.max(3));
+        let mut mesh = Self::default();
+        for r in 0..=rings {
+            let (sin_polar, cos_polar) = (r as f32 / rings as f32 * std::f32::consts::PI).sin_cos();
+            for i in 0..=segments {
+                let (s, c) = (i as f32 / segments as f32 * TAU).sin_cos();
+                let p = [sin_polar * c, sin_polar * s, cos_polar];
+                mesh.vertices.push(MeshVertex {
+                    position_local: p,
+                    normal_local: p,
+                    color,
+                });
+            }
+        }
+        let stride = segments + 1;
+        for r in 0..rings {
+            for i in 0..segments {
+                let a = r * stride + i;
+                let b = a + stride;
+                // The bands at the poles have one empty triangle each.
+                if r > 0 {
+                    mesh.indices.extend([a, b, a + 1]);
+                }
+                if r + 1 < rings {
+                    mesh.indices.extend([a + 1, b, b + 1]);
+                }
+            }
+        }
+        mesh
+    }
+
     /// A capped conical frustum along +z from radius `r0` at z = 0 to `r1` at
     /// z = 1, smooth-shaded on its side.
     fn frustum(segments: u32, r0: f32, r1: f32, color: [f32; 4]) -> Self {
@@ -158,6 +193,7 @@ mod tests {
         for mesh in [
             Mesh::cylinder(12, [1.0; 4]),
             Mesh::cone(12, [1.0; 4]),
+            Mesh::sphere(8, 12, [1.0; 4]),
             cuboid,
         ] {
             assert_outward(&mesh);

@@ -81,6 +81,7 @@ pub struct SceneRenderer {
     figure: GpuMesh,
     cylinder: GpuMesh,
     cone: GpuMesh,
+    sphere: GpuMesh,
     grid: Option<GridBuffer>,
 }
 
@@ -147,6 +148,7 @@ impl SceneRenderer {
                 &Mesh::cylinder(ARROW_SEGMENTS, white),
             ),
             cone: GpuMesh::new(device, "unit cone", &Mesh::cone(ARROW_SEGMENTS, white)),
+            sphere: GpuMesh::new(device, "unit sphere", &Mesh::sphere(12, 24, white)),
             grid: None,
         }
     }
@@ -203,9 +205,11 @@ impl SceneRenderer {
             figure,
             cylinders,
             cones,
+            spheres,
             ghosts,
         } = scene.draw_list();
-        let all: Vec<MeshInstance> = [figure.as_slice(), &cylinders, &cones, &ghosts].concat();
+        let all: Vec<MeshInstance> =
+            [figure.as_slice(), &cylinders, &cones, &spheres, &ghosts].concat();
         if all.len() > view.instance_capacity {
             view.instance_capacity = all.len().next_power_of_two();
             view.instances = instance_buffer(device, view.instance_capacity);
@@ -234,6 +238,7 @@ impl SceneRenderer {
             (&self.mesh_pipeline, &self.figure, figure.len()),
             (&self.mesh_pipeline, &self.cylinder, cylinders.len()),
             (&self.mesh_pipeline, &self.cone, cones.len()),
+            (&self.mesh_pipeline, &self.sphere, spheres.len()),
             (&self.ghost_pipeline, &self.figure, ghosts.len()),
         ] {
             let count = u32::try_from(count).expect("few instances");

@@ -3,7 +3,7 @@
 use crate::gizmo::{AXIS_COLORS, ArrowInstances, ArrowStyle, basis_arrows};
 use crate::tube::{Arc, Ring};
 use crate::vertex::MeshInstance;
-use glam::DMat4;
+use glam::{DMat4, DVec3};
 
 /// Colours that follow the UI theme.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -40,6 +40,31 @@ pub struct Ghost {
     pub alpha: f32,
 }
 
+/// An arrow in the scene, such as a direction vector.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SceneArrow {
+    /// Where it starts.
+    pub tail_world: DVec3,
+    /// From its tail to its tip.
+    pub vector_world: DVec3,
+    /// RGBA 0..1.
+    pub color: [f32; 4],
+    /// A thin arrow, for paths; otherwise as bold as the object's basis.
+    pub thin: bool,
+}
+
+/// A point marked in the scene as a small ball; a lesson also draws the
+/// handles the user drags this way.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ScenePoint {
+    /// Where.
+    pub position_world: DVec3,
+    /// RGBA 0..1.
+    pub color: [f32; 4],
+    /// The ball's radius, world units.
+    pub radius: f64,
+}
+
 /// One frame's content.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
@@ -64,6 +89,10 @@ pub struct Scene {
     pub arcs: Vec<Arc>,
     /// Translucent copies of the object, drawn after everything opaque.
     pub ghosts: Vec<Ghost>,
+    /// Arrows: directions, and the steps of a point's path.
+    pub arrows: Vec<SceneArrow>,
+    /// Marked points.
+    pub points: Vec<ScenePoint>,
 }
 
 impl Default for Scene {
@@ -79,6 +108,8 @@ impl Default for Scene {
             rings: Vec::new(),
             arcs: Vec::new(),
             ghosts: Vec::new(),
+            arrows: Vec::new(),
+            points: Vec::new(),
         }
     }
 }
@@ -98,6 +129,12 @@ const OBJECT_BASIS_STYLE: ArrowStyle = ArrowStyle {
     head_length: 0.2,
 };
 
+/// A path's arrows: thinner than the world axes' heads.
+const THIN_ARROW_STYLE: ArrowStyle = ArrowStyle {
+    shaft_radius: 0.012,
+    head_radius: 0.05,
+    head_length: 0.14,
+};
 /// How much thicker arrows and rings are in presentation mode.
 const BOLD_FACTOR: f64 = 1.7;
 /// How much thicker an emphasised basis arrow is.
@@ -112,6 +149,8 @@ pub struct DrawList {
     pub cylinders: Vec<MeshInstance>,
     /// Placements of the unit cone (arrow heads).
     pub cones: Vec<MeshInstance>,
+    /// Placements of the unit sphere (points and handles).
+    pub spheres: Vec<MeshInstance>,
     /// Placements of the letter F drawn translucent, after the rest.
     pub ghosts: Vec<MeshInstance>,
 }
@@ -187,6 +226,26 @@ impl Scene {
             list.cylinders.extend(tube);
             list.cones.extend(head);
         }
+        for a in &self.arrows {
+            let style = if a.thin {
+                THIN_ARROW_STYLE
+            } else {
+                OBJECT_BASIS_STYLE
+            };
+            let arrow = crate::gizmo::arrow(
+                a.tail_world,
+                a.vector_world,
+                style.thicker(boldness),
+                a.color,
+            );
+            list.push_arrows(arrow.into_iter().collect());
+        }
+        for point in &self.points {
+            let world_from_ball = DMat4::from_translation(point.position_world)
+                * DMat4::from_scale(DVec3::splat(point.radius * boldness.sqrt()));
+            list.spheres
+                .push(MeshInstance::new(world_from_ball, point.color));
+        }
         list.ghosts = self
             .ghosts
             .iter()
@@ -240,6 +299,32 @@ mod tests {
             "emphasis and arc heads"
         );
         assert!(list.cylinders.len() > plain.cylinders.len() + crate::tube::SEGMENTS_PER_TURN);
+    }
+
+    #[test]
+    fn arrows_and_points_add_cylinders_and_cones() {
+        let plain = Scene::default().draw_list();
+        let scene = Scene {
+            arrows: vec![SceneArrow {
+                tail_world: DVec3::ZERO,
+                vector_world: DVec3::X,
+                color: [1.0; 4],
+                thin: true,
+            }],
+            points: vec![ScenePoint {
+                position_world: DVec3::ONE,
+                color: [1.0; 4],
+                radius: 0.1,
+            }],
+            ..Scene::default()
+        };
+        let list = scene.draw_list();
+        assert_eq!(list.cones.len(), plain.cones.len() + 1);
+        assert_eq!(list.cylinders.len(), plain.cylinders.len() + 1);
+        assert_eq!(list.spheres.len(), 1);
+        let m = glam::Mat4::from_cols_array_2d(&list.spheres[0].world_from_local).as_dmat4();
+        assert!((m.transform_point3(DVec3::ZERO) - DVec3::ONE).length() < 1e-6);
+        assert!((m.transform_vector3(DVec3::X).length() - 0.1).abs() < 1e-6);
     }
 
     #[test]

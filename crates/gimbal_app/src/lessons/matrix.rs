@@ -213,6 +213,7 @@ impl Lesson for MatrixLesson {
             caption: None,
             scene,
             labels,
+            handle: None,
         }]
     }
 }

@@ -6,8 +6,10 @@
 //! [`LESSONS`], its words in `text.rs`, and, if it keeps settings, a field
 //! in [`State`].
 
+pub mod affine;
 pub mod euler;
 pub mod matrix;
+pub mod rodrigues;
 
 use crate::state::State;
 use gimbal_render::Scene;
@@ -52,6 +54,9 @@ pub struct View {
     pub scene: Scene,
     /// Texts placed at 3D points.
     pub labels: Vec<Label>,
+    /// A handle the user drags over the sphere about the origin through it
+    /// (the lesson hears of it in [`Lesson::drag_handle`]).
+    pub handle: Option<DVec3>,
 }
 
 /// A lesson: its words, its panel, and what it draws.
@@ -83,6 +88,8 @@ pub trait Lesson: Sync {
     fn link_key_names(&self) -> &'static [&'static str] {
         &[]
     }
+    /// The view's handle was dragged: it now points along `direction` (unit).
+    fn drag_handle(&self, _state: &mut State, _view_id: &str, _direction: DVec3) {}
     /// Applies one of the lesson's own link keys; `None` if `key` is not one.
     fn apply_link_key(
         &self,
@@ -95,7 +102,12 @@ pub trait Lesson: Sync {
 }
 
 /// Every lesson that is built, in the lesson bar's order.
-pub static LESSONS: &[&dyn Lesson] = &[&matrix::MatrixLesson, &euler::EulerLesson];
+pub static LESSONS: &[&dyn Lesson] = &[
+    &matrix::MatrixLesson,
+    &euler::EulerLesson,
+    &affine::AffineLesson,
+    &rodrigues::RodriguesLesson,
+];
 
 /// The lesson with `id`, or the first one.
 #[must_use]
@@ -141,6 +153,26 @@ pub fn basis_labels(world_from_object: &DMat4, names: [&str; 3]) -> Vec<Label> {
 /// The UI colour of axis `i` (x red, y green, z blue), as the 3D arrows.
 #[must_use]
 pub fn axis_color(i: usize) -> egui::Color32 {
-    let [r, g, b, _] = gimbal_render::gizmo::AXIS_COLORS[i.min(2)];
+    color32(gimbal_render::gizmo::AXIS_COLORS[i.min(2)])
+}
+
+/// Three finite numbers `x,y,z`, for the link keys of points and directions.
+///
+/// # Errors
+/// Anything else, named in the message.
+pub fn vector_key(value: &str) -> Result<[f64; 3], String> {
+    let numbers: Option<Vec<f64>> = value
+        .split(',')
+        .map(|p| p.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
+        .collect();
+    match numbers.as_deref() {
+        Some(&[x, y, z]) => Ok([x, y, z]),
+        _ => Err(crate::text::fill(crate::text::tr().link_vector, &[value])),
+    }
+}
+
+/// A scene colour (RGBA 0..1) as a UI colour, opaque.
+#[must_use]
+pub fn color32([r, g, b, _]: [f32; 4]) -> egui::Color32 {
     egui::Color32::from_rgb((r * 255.0) as u8, (g * 255.0) as u8, (b * 255.0) as u8)
 }

@@ -108,6 +108,7 @@ pub(super) fn gimbal_view(
         caption,
         scene,
         labels,
+        handle: None,
     }
 }
 
