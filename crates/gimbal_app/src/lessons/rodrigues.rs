@@ -57,6 +57,15 @@ fn written_axis(state: &State) -> DVec3 {
     }
 }
 
+/// The angle in degrees as the user wrote it, so that moving the axis does
+/// not send it through radians and back (60° stays 60, not 60.00000000000001).
+fn written_angle_deg(state: &State) -> f64 {
+    match *state.rotation.spec() {
+        RotationSpec::AxisAngle { axis, angle_deg } if axis.try_normalize().is_some() => angle_deg,
+        _ => axis_and_angle(state).1.to_degrees(),
+    }
+}
+
 /// The formula's pieces for the axis and angle shown.
 #[must_use]
 pub fn formula(state: &State) -> Rodrigues {
@@ -141,8 +150,8 @@ impl Lesson for RodriguesLesson {
     }
 
     fn drag_handle(&self, state: &mut State, _view_id: &str, direction: DVec3) {
-        let (_, angle) = axis_and_angle(state);
-        let _ = set_axis_angle(state, direction, angle.to_degrees());
+        let deg = written_angle_deg(state);
+        let _ = set_axis_angle(state, direction, deg);
     }
 }
 
@@ -161,7 +170,7 @@ fn axis_and_angle_controls(ui: &mut egui::Ui, state: &mut State) {
                 number_edit(ui, &mut typed[i], state, 0.01, &format!("axis {name}")).changed();
         }
     });
-    let mut deg = angle.to_degrees();
+    let mut deg = written_angle_deg(state);
     let (unit, decimals) = (state.unit, state.decimals());
     let slid = named(angle_slider(ui, &mut deg, "ω", unit, decimals), "angle ω").changed();
     let id = ui.scope_id().with("rodrigues-axis-error");
