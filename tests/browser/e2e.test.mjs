@@ -206,7 +206,7 @@ const hashOf = (page) => page.evaluate(() => window.location.hash.replace(/^#/, 
 
 for (const mode of Object.keys(MODES)) {
   describe(`links, ${mode}`, () => {
-    for (const lesson of ['matrix', 'euler', 'affine', 'rodrigues']) {
+    for (const lesson of ['matrix', 'euler', 'affine', 'rodrigues', 'quat']) {
       test(`lesson ${lesson} opens from a link and draws`, async () => {
         // The affine lesson draws its own stack, here a turn that shows the F's front.
         const own = lesson === 'affine' ? '&stack=rotz:30' : '';

@@ -2,7 +2,7 @@
 //! between runs. Transient things (hover, animation clocks) are not here.
 
 use crate::current_rotation::CurrentRotation;
-use crate::lessons::{affine, euler, matrix, rodrigues};
+use crate::lessons::{affine, euler, matrix, quat, rodrigues};
 use gimbal_math::euler::EulerSequence;
 use gimbal_render::OrbitCamera;
 use glam::DVec3;
@@ -185,6 +185,8 @@ pub struct State {
     pub affine: affine::Settings,
     /// The Rodrigues lesson's own settings.
     pub rodrigues: rodrigues::Settings,
+    /// The quaternion lesson's own settings.
+    pub quat: quat::Settings,
 }
 
 impl Default for State {
@@ -203,6 +205,7 @@ impl Default for State {
             euler: euler::Settings::default(),
             affine: affine::Settings::default(),
             rodrigues: rodrigues::Settings::default(),
+            quat: quat::Settings::default(),
         }
     }
 }

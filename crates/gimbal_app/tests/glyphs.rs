@@ -166,7 +166,11 @@ fn every_text_each_lesson_shows_has_a_glyph() {
             h.ctx.fonts_mut(|fonts| {
                 for text in &texts {
                     for c in text.chars().filter(|c| !c.is_control()) {
-                        if !fonts.has_glyph(&FontId::proportional(14.0), c) {
+                        // Combining marks (q̄) need the fonts' mark
+                        // positioning, which the subsets leave out: they
+                        // would be drawn beside their letter, or not at all.
+                        let combining = ('\u{300}'..='\u{36f}').contains(&c);
+                        if combining || !fonts.has_glyph(&FontId::proportional(14.0), c) {
                             missing.insert((lesson.id(), c, text.clone()));
                         }
                     }

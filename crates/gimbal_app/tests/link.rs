@@ -426,3 +426,45 @@ mod rodrigues {
         }
     }
 }
+
+mod quat {
+    //! The quaternion lesson's keys: `q2`, `v`, `orders`.
+
+    use super::*;
+
+    proptest! {
+        #[test]
+        fn quat_settings_round_trip(
+            second in rotation_spec().prop_filter("a rotation", |s| s.rotation().is_ok()),
+            v in [finite(-9.0..=9.0), finite(-9.0..=9.0), finite(-9.0..=9.0)],
+            orders in any::<bool>(),
+        ) {
+            let mut state = State { lesson: "quat".into(), ..State::default() };
+            state.quat.second = second;
+            state.quat.vector = v;
+            state.quat.both_orders = orders;
+            let fragment = to_fragment(&state);
+            let (back, issues) = state_from_fragment(&State::default(), &fragment);
+            prop_assert!(issues.is_empty(), "{fragment}: {issues:?}");
+            prop_assert_eq!(back.quat, state.quat);
+        }
+    }
+
+    #[test]
+    fn bad_quat_keys_are_reported_and_ignored() {
+        for (fragment, key) in [
+            ("lesson=quat&q2=quat:0,0,0,0", "q2"),
+            ("lesson=quat&q2=spin:1", "q2"),
+            ("lesson=quat&q2=matrix:2,0,0,0,1,0,0,0,1", "q2"),
+            ("lesson=quat&v=1,2", "v"),
+            ("lesson=quat&orders=yes", "orders"),
+        ] {
+            let (state, issues) = state_from_fragment(&State::default(), fragment);
+            assert_eq!(state.quat, Default::default(), "{fragment}");
+            assert!(
+                issues.iter().any(|i| i.key == key),
+                "{fragment}: {issues:?}"
+            );
+        }
+    }
+}

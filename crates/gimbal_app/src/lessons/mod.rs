@@ -9,6 +9,7 @@
 pub mod affine;
 pub mod euler;
 pub mod matrix;
+pub mod quat;
 pub mod rodrigues;
 
 use crate::state::State;
@@ -107,6 +108,7 @@ pub static LESSONS: &[&dyn Lesson] = &[
     &euler::EulerLesson,
     &affine::AffineLesson,
     &rodrigues::RodriguesLesson,
+    &quat::QuatLesson,
 ];
 
 /// The lesson with `id`, or the first one.
