@@ -156,15 +156,10 @@ fn a_singular_stack_says_so_and_a_regular_one_can_be_undone() {
 }
 
 fn snapshot(theme: egui::Theme, name: &str) {
-    let mut h = open(theme);
-    h.state_mut().state_mut().theme = match theme {
-        egui::Theme::Light => gimbal_app::state::ThemeChoice::Light,
-        egui::Theme::Dark => gimbal_app::state::ThemeChoice::Dark,
-    };
-    h.state_mut().state_mut().affine.stack =
-        parse_stack("translate:1,1,0 * rotz:90 * translate:-1,-1,0").expect("stack");
-    h.run();
-    h.snapshot_options(name, &snapshot_options());
+    common::snapshot_lesson("affine", theme, name, |state| {
+        state.affine.stack =
+            parse_stack("translate:1,1,0 * rotz:90 * translate:-1,-1,0").expect("stack");
+    });
 }
 
 #[test]

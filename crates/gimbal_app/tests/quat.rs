@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{harness, harness_sized, snapshot_options};
+use common::{harness_sized, snapshot_options};
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable as _;
 use gimbal_app::GimbalApp;
@@ -15,15 +15,7 @@ use gimbal_math::rotation::Rotation;
 use glam::{DMat3, DMat4, DQuat, DVec3};
 
 fn open(theme: egui::Theme) -> egui_kittest::Harness<'static, GimbalApp> {
-    let mut h = harness(theme);
-    h.state_mut().state_mut().lesson = "quat".to_owned();
-    h.state_mut()
-        .state_mut()
-        .rotation
-        .set("axis:0,0,1,60".parse().expect("spec"))
-        .expect("valid");
-    h.run();
-    h
+    common::open_with_rotation("quat", theme, "axis:0,0,1,60")
 }
 
 #[test]
@@ -133,18 +125,12 @@ fn the_sandwich_turns_v_as_the_matrix_does() {
 }
 
 fn snapshot(theme: egui::Theme, name: &str) {
-    let mut h = open(theme);
-    h.state_mut().state_mut().theme = match theme {
-        egui::Theme::Light => gimbal_app::state::ThemeChoice::Light,
-        egui::Theme::Dark => gimbal_app::state::ThemeChoice::Dark,
-    };
-    h.state_mut()
-        .state_mut()
-        .rotation
-        .set("axis:1,1,1,400".parse().expect("spec"))
-        .expect("valid");
-    h.run();
-    h.snapshot_options(name, &snapshot_options());
+    common::snapshot_lesson("quat", theme, name, |state| {
+        state
+            .rotation
+            .set("axis:1,1,1,400".parse().expect("spec"))
+            .expect("valid");
+    });
 }
 
 #[test]

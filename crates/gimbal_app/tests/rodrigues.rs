@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{harness, harness_sized, snapshot_options, value_of};
+use common::{harness_sized, snapshot_options, value_of};
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable as _;
 use gimbal_app::GimbalApp;
@@ -16,15 +16,7 @@ use gimbal_math::rodrigues::axis_angle_of_matrix;
 use glam::{DMat3, DVec2, DVec3};
 
 fn open(theme: egui::Theme) -> egui_kittest::Harness<'static, GimbalApp> {
-    let mut h = harness(theme);
-    h.state_mut().state_mut().lesson = "rodrigues".to_owned();
-    h.state_mut()
-        .state_mut()
-        .rotation
-        .set("axis:0,0,1,60".parse().expect("spec"))
-        .expect("valid");
-    h.run();
-    h
+    common::open_with_rotation("rodrigues", theme, "axis:0,0,1,60")
 }
 
 #[test]
@@ -162,18 +154,12 @@ fn the_split_adds_up_and_the_rotated_point_is_r_p() {
 }
 
 fn snapshot(theme: egui::Theme, name: &str) {
-    let mut h = open(theme);
-    h.state_mut().state_mut().theme = match theme {
-        egui::Theme::Light => gimbal_app::state::ThemeChoice::Light,
-        egui::Theme::Dark => gimbal_app::state::ThemeChoice::Dark,
-    };
-    h.state_mut()
-        .state_mut()
-        .rotation
-        .set("axis:1,-1,2,75".parse().expect("spec"))
-        .expect("valid");
-    h.run();
-    h.snapshot_options(name, &snapshot_options());
+    common::snapshot_lesson("rodrigues", theme, name, |state| {
+        state
+            .rotation
+            .set("axis:1,-1,2,75".parse().expect("spec"))
+            .expect("valid");
+    });
 }
 
 #[test]

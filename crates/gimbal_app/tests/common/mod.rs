@@ -42,3 +42,41 @@ pub fn value_of(h: &Harness<'_, GimbalApp>, label: &str) -> f64 {
         .numeric_value()
         .unwrap_or_else(|| panic!("`{label}` has no numeric value"))
 }
+
+/// Snapshots `lesson` in `theme` (the app's own theme choice too) as `name`,
+/// after `prepare` has set up its state.
+pub fn snapshot_lesson(
+    lesson: &str,
+    theme: egui::Theme,
+    name: &str,
+    prepare: impl FnOnce(&mut gimbal_app::state::State),
+) {
+    let mut h = harness(theme);
+    h.state_mut().state_mut().lesson = lesson.to_owned();
+    h.run();
+    let state = h.state_mut().state_mut();
+    state.theme = match theme {
+        egui::Theme::Light => gimbal_app::state::ThemeChoice::Light,
+        egui::Theme::Dark => gimbal_app::state::ThemeChoice::Dark,
+    };
+    prepare(state);
+    h.run();
+    h.snapshot_options(name, &snapshot_options());
+}
+
+/// The app on `lesson` with the shared rotation set to `rotation` (a spec).
+pub fn open_with_rotation(
+    lesson: &str,
+    theme: egui::Theme,
+    rotation: &str,
+) -> Harness<'static, GimbalApp> {
+    let mut h = harness(theme);
+    let state = h.state_mut().state_mut();
+    state.lesson = lesson.to_owned();
+    state
+        .rotation
+        .set(rotation.parse().expect("a spec"))
+        .expect("a rotation");
+    h.run();
+    h
+}
