@@ -52,6 +52,22 @@ fn at_360_degrees_the_object_is_home_and_q_is_minus_one() {
 }
 
 #[test]
+fn a_negative_angle_is_shown_as_the_positive_one_about_the_opposite_axis() {
+    let h = common::open_with_rotation("quat", egui::Theme::Light, "axis:0,0,1,-30");
+    // q = (cos 15°, 0, 0, −sin 15°) = (cos ω/2, n sin ω/2) with ω = 30°, n = −z.
+    assert!(
+        h.query_by_label("(0.0000, 0.0000, -1.0000)").is_some(),
+        "n = −z"
+    );
+    assert!((common::value_of(&h, "angle ω, 0 to 720°") - 30.0).abs() < 1e-9);
+    assert!(
+        h.query_all_by_label("(0.9659, 0.0000, 0.0000, -0.2588)")
+            .count()
+            >= 1
+    );
+}
+
+#[test]
 fn both_orders_are_the_two_compositions_and_differ() {
     let mut h = open(egui::Theme::Dark);
     h.get_by_label("Both orders side by side").scroll_to_me();

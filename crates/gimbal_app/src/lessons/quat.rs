@@ -223,20 +223,21 @@ fn half_angle(ui: &mut egui::Ui, state: &mut State) {
     ui.label(egui::RichText::new(t.quat_half_angle_heading).strong());
     secondary(ui, state, t.quat_half_angle_note);
     let q = written_quat(state);
-    // The written axis, which ω = 0 and 360° (q = ±1) do not show in q.
-    let axis = match *state.rotation.spec() {
-        RotationSpec::AxisAngle { axis, .. } => axis.try_normalize(),
-        _ => None,
-    }
-    .or_else(|| q.xyz().try_normalize())
-    .unwrap_or(DVec3::Z);
-    // ω in 0…720°: from the written angle where there is one.
-    let mut deg = match *state.rotation.spec() {
-        RotationSpec::AxisAngle { angle_deg, .. } if (0.0..=720.0).contains(&angle_deg) => {
-            angle_deg
+    // The written axis and angle where ω is in 0…720° (ω = 0 and 360°, where
+    // q = ±1, do not show the axis); else both from q, with ω in 0…360°
+    // (a turn by −30° about n is shown as 30° about −n).
+    let written = match *state.rotation.spec() {
+        RotationSpec::AxisAngle { axis, angle_deg } if (0.0..=720.0).contains(&angle_deg) => {
+            axis.try_normalize().map(|n| (n, angle_deg))
         }
-        _ => 2.0 * q.xyz().length().atan2(q.w).to_degrees(),
+        _ => None,
     };
+    let (axis, mut deg) = written.unwrap_or_else(|| {
+        (
+            q.xyz().try_normalize().unwrap_or(DVec3::Z),
+            2.0 * q.xyz().length().atan2(q.w).to_degrees(),
+        )
+    });
     let unit = state.unit;
     let decimals = state.decimals();
     let mut shown = unit.from_deg(deg);
