@@ -223,6 +223,14 @@ impl State {
         gimbal_math::format::fixed(value, self.decimals())
     }
 
+    /// `values` as `(a, b, c)` with the decimals shown: a vector, a point in
+    /// homogeneous coordinates, a quaternion `(w, x, y, z)`.
+    #[must_use]
+    pub fn tuple(&self, values: &[f64]) -> String {
+        let numbers: Vec<String> = values.iter().map(|&v| self.number(v)).collect();
+        format!("({})", numbers.join(", "))
+    }
+
     /// An angle (radians) in the unit shown, with its unit.
     #[must_use]
     pub fn angle(&self, rad: f64) -> String {
@@ -297,6 +305,13 @@ mod tests {
         let partial: State =
             serde_json::from_str(r#"{"lesson":"matrix"}"#).expect("defaults fill in");
         assert_eq!(partial, State::default());
+    }
+
+    #[test]
+    fn tuples_use_the_decimals_shown() {
+        let state = State::default();
+        assert_eq!(state.tuple(&[1.0, -0.0, 0.5]), "(1.0000, 0.0000, 0.5000)");
+        assert_eq!(state.tuple(&[]), "()");
     }
 
     #[test]

@@ -317,12 +317,7 @@ fn lock_explanation(ui: &mut egui::Ui, state: &State) {
     }
     let [outer, _, _] = rings(sequence, set.map(f64::to_radians));
     let axis = outer.axis_world();
-    let axis_text = format!(
-        "({}, {}, {})",
-        state.number(axis.x),
-        state.number(axis.y),
-        state.number(axis.z)
-    );
+    let axis_text = state.tuple(&axis.to_array());
     warning(ui, &fill(t.euler_locked, &[&axis_text]));
     let recovered = state.rotation.rotation().euler(sequence);
     let shown = recovered.angles_rad.map(|a| state.angle(a));

@@ -78,13 +78,7 @@ pub fn second_quat(state: &State) -> DQuat {
 
 /// `(w, x, y, z)` with the state's decimals.
 fn quat_text(state: &State, q: DQuat) -> String {
-    format!(
-        "({}, {}, {}, {})",
-        state.number(q.w),
-        state.number(q.x),
-        state.number(q.y),
-        state.number(q.z)
-    )
+    state.tuple(&[q.w, q.x, q.y, q.z])
 }
 
 impl Lesson for QuatLesson {
@@ -261,12 +255,7 @@ fn half_angle(ui: &mut egui::Ui, state: &mut State) {
         .show(ui, |ui| {
             let mono = |text: String| egui::RichText::new(text).monospace();
             ui.label("n");
-            ui.label(mono(format!(
-                "({}, {}, {})",
-                state.number(axis.x),
-                state.number(axis.y),
-                state.number(axis.z)
-            )));
+            ui.label(mono(state.tuple(&axis.to_array())));
             ui.end_row();
             ui.label("cos ω/2, sin ω/2");
             ui.label(mono(format!(
@@ -346,12 +335,7 @@ fn sandwich(ui: &mut egui::Ui, state: &mut State) {
                 ui.end_row();
             }
             ui.label("R v");
-            ui.label(mono(format!(
-                "({}, {}, {})",
-                state.number(r.x),
-                state.number(r.y),
-                state.number(r.z)
-            )));
+            ui.label(mono(state.tuple(&r.to_array())));
             ui.end_row();
         });
     secondary(ui, state, t.quat_sandwich_note);

@@ -187,13 +187,8 @@ fn axis_and_angle_controls(ui: &mut egui::Ui, state: &mut State) {
         error(ui, &fill(t.rodrigues_axis_refused, &[&message]));
     }
     ui.label(
-        egui::RichText::new(format!(
-            "ω n = ({}, {}, {})",
-            state.number(axis.x * angle),
-            state.number(axis.y * angle),
-            state.number(axis.z * angle)
-        ))
-        .monospace(),
+        egui::RichText::new(format!("ω n = {}", state.tuple(&(axis * angle).to_array())))
+            .monospace(),
     )
     .on_hover_text(t.rodrigues_rotvec_hint);
 }
@@ -204,14 +199,7 @@ fn split_table(ui: &mut egui::Ui, state: &State) {
     let r = formula(state);
     let split = r.split(DVec3::from_array(state.rodrigues.point));
     secondary(ui, state, t.rodrigues_split_note);
-    let vector = |v: DVec3| {
-        format!(
-            "({}, {}, {})",
-            state.number(v.x),
-            state.number(v.y),
-            state.number(v.z)
-        )
-    };
+    let vector = |v: DVec3| state.tuple(&v.to_array());
     egui::Grid::new("rodrigues-split")
         .spacing([10.0, 2.0])
         .show(ui, |ui| {

@@ -470,15 +470,6 @@ fn point_and_direction(ui: &mut egui::Ui, state: &mut State) {
             .iter()
             .map(|s| s.world_from_object),
     );
-    let homogeneous = |v: glam::DVec4| {
-        format!(
-            "({}, {}, {}, {})",
-            state.number(v.x),
-            state.number(v.y),
-            state.number(v.z),
-            state.number(v.w)
-        )
-    };
     // One table each, so that the panel stays narrow enough for the view.
     for (id, heading, v, w) in [
         ("affine-carried-point", "(p, 1)", p, 1.0),
@@ -490,7 +481,7 @@ fn point_and_direction(ui: &mut egui::Ui, state: &mut State) {
             ui.end_row();
             for (k, m) in products.iter().enumerate() {
                 ui.label(k.to_string());
-                ui.label(egui::RichText::new(homogeneous(carry(m, v, w))).monospace());
+                ui.label(egui::RichText::new(state.tuple(&carry(m, v, w).to_array())).monospace());
                 ui.end_row();
             }
         });

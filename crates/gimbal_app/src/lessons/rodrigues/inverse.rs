@@ -86,12 +86,7 @@ pub fn show(ui: &mut egui::Ui, state: &mut State) {
             ui.label(mono(state.angle(found.angle_rad)));
             ui.end_row();
             ui.label("n");
-            ui.label(mono(format!(
-                "({}, {}, {})",
-                state.number(found.axis.x),
-                state.number(found.axis.y),
-                state.number(found.axis.z)
-            )));
+            ui.label(mono(state.tuple(&found.axis.to_array())));
             ui.end_row();
         });
     ui.label(egui::RichText::new(fill(t.rodrigues_route, &[route_text(found.method)])).strong());
