@@ -80,6 +80,57 @@ pub fn number_grid<const C: usize>(ui: &mut egui::Ui, id: &str, rows: &[[f64; C]
     });
 }
 
+/// What [`rotation_spec_edit`] read.
+pub struct SpecEdit {
+    /// A new rotation, once the text was changed to one.
+    pub changed_to: Option<gimbal_math::spec::RotationSpec>,
+    /// Why the text, as it stands, names no rotation.
+    pub problem: Option<gimbal_math::spec::SpecError>,
+}
+
+/// A rotation spec as editable text, `width` points wide. What is typed is
+/// kept while the field has focus or names no rotation, so a half-typed
+/// spec is neither lost nor applied; `spec` is shown otherwise.
+pub fn rotation_spec_edit(
+    ui: &mut egui::Ui,
+    spec: &gimbal_math::spec::RotationSpec,
+    width: f32,
+    name: &str,
+) -> SpecEdit {
+    let id = ui.scope_id().with(("spec-edit", name));
+    let mut text = ui
+        .data(|d| d.get_temp::<String>(id))
+        .unwrap_or_else(|| spec.to_string());
+    let response = named(
+        ui.add(
+            egui::TextEdit::singleline(&mut text)
+                .desired_width(width)
+                .font(egui::TextStyle::Monospace),
+        ),
+        name,
+    );
+    let parsed = text
+        .parse::<gimbal_math::spec::RotationSpec>()
+        .and_then(|s| s.rotation().map(|_| s));
+    let keep = response.has_focus() || parsed.is_err();
+    let edit = match parsed {
+        Ok(new) => SpecEdit {
+            changed_to: (response.changed() && new != *spec).then_some(new),
+            problem: None,
+        },
+        Err(problem) => SpecEdit {
+            changed_to: None,
+            problem: Some(problem),
+        },
+    };
+    if keep {
+        ui.data_mut(|d| d.insert_temp(id, text));
+    } else {
+        ui.data_mut(|d| d.remove::<String>(id));
+    }
+    edit
+}
+
 /// A "Copy" menu for one representation: text spec, LaTeX, glam, scipy.
 pub fn copy_menu(
     ui: &mut egui::Ui,

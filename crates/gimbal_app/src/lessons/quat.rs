@@ -5,7 +5,7 @@
 use super::{Label, Lesson, Live, View, base_scene, basis_labels, color32};
 use crate::state::State;
 use crate::text::tr;
-use crate::widgets::{error, named, number_edit, secondary};
+use crate::widgets::{error, named, number_edit, rotation_spec_edit, secondary};
 use gimbal_math::quaternion::{Sandwich, inverse};
 use gimbal_math::spec::RotationSpec;
 use gimbal_render::{Ghost, SceneArrow};
@@ -345,36 +345,17 @@ fn sandwich(ui: &mut egui::Ui, state: &mut State) {
 fn products(ui: &mut egui::Ui, state: &mut State) {
     let t = tr();
     ui.label(egui::RichText::new(t.quat_products_heading).strong());
-    let id = ui.scope_id().with("quat-second");
-    let mut text = ui
-        .data(|d| d.get_temp::<String>(id))
-        .unwrap_or_else(|| state.quat.second.to_string());
-    let response = ui.horizontal(|ui| {
-        ui.label("q₂:");
-        named(
-            ui.add(
-                egui::TextEdit::singleline(&mut text)
-                    .desired_width(200.0)
-                    .font(egui::TextStyle::Monospace),
-            ),
-            t.quat_second_name,
-        )
-    });
-    let parsed = text
-        .parse::<RotationSpec>()
-        .and_then(|spec| spec.rotation().map(|_| spec));
-    match &parsed {
-        Ok(spec) => {
-            if response.inner.changed() {
-                state.quat.second = *spec;
-            }
-        }
-        Err(problem) => error(ui, &problem.to_string()),
+    let edit = ui
+        .horizontal(|ui| {
+            ui.label("q₂:");
+            rotation_spec_edit(ui, &state.quat.second, 200.0, t.quat_second_name)
+        })
+        .inner;
+    if let Some(second) = edit.changed_to {
+        state.quat.second = second;
     }
-    if response.inner.has_focus() || parsed.is_err() {
-        ui.data_mut(|d| d.insert_temp(id, text));
-    } else {
-        ui.data_mut(|d| d.remove::<String>(id));
+    if let Some(problem) = &edit.problem {
+        error(ui, &problem.to_string());
     }
     let (q1, q2) = (written_quat(state), second_quat(state));
     egui::Grid::new("quat-products")

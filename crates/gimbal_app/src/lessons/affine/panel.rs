@@ -5,7 +5,7 @@
 use super::stack::{Entry, carry, parse_stack, product_up_to, steps};
 use crate::state::State;
 use crate::text::{fill, tr};
-use crate::widgets::{error, named, number_edit, number_grid, secondary};
+use crate::widgets::{error, named, number_edit, number_grid, rotation_spec_edit, secondary};
 use gimbal_math::spec::{RotationSpec, TransformFactor};
 use glam::{DMat4, DVec3};
 
@@ -318,41 +318,14 @@ fn factor_editor(ui: &mut egui::Ui, state: &State, index: usize) -> Option<Trans
 }
 
 /// A rotation factor as its text; a typed spec replaces it once it reads
-/// as a rotation, and until then the field says what is wrong.
+/// as a rotation, and until then a ⚠ says what is wrong.
 fn rotation_field(ui: &mut egui::Ui, spec: &RotationSpec, name: &str) -> Option<TransformFactor> {
-    let id = ui.scope_id().with(name);
-    let mut text = ui
-        .data(|d| d.get_temp::<String>(id))
-        .unwrap_or_else(|| spec.to_string());
-    let response = named(
-        ui.add(
-            egui::TextEdit::singleline(&mut text)
-                .desired_width(180.0)
-                .font(egui::TextStyle::Monospace),
-        ),
-        name,
-    );
-    let parsed = text
-        .parse::<RotationSpec>()
-        .and_then(|s| s.rotation().map(|_| s));
-    let result = if response.changed() {
-        match &parsed {
-            Ok(new) if new != spec => Some(TransformFactor::Rotation(*new)),
-            _ => None,
-        }
-    } else {
-        None
-    };
-    if let Err(problem) = &parsed {
+    let edit = rotation_spec_edit(ui, spec, 180.0, name);
+    if let Some(problem) = &edit.problem {
         ui.colored_label(ui.visuals().error_fg_color, "⚠")
             .on_hover_text(problem.to_string());
     }
-    if response.has_focus() || parsed.is_err() {
-        ui.data_mut(|d| d.insert_temp(id, text));
-    } else {
-        ui.data_mut(|d| d.remove::<String>(id));
-    }
-    result
+    edit.changed_to.map(TransformFactor::Rotation)
 }
 
 fn step_slider(ui: &mut egui::Ui, state: &mut State) {
