@@ -10,6 +10,9 @@ use crate::matrix_check::{OrthonormalityReport, nearest_rotation};
 use crate::rotation::{Rotation, quat_from_rotation_matrix};
 use glam::{DMat3, DQuat};
 
+mod speed;
+pub use speed::{angular_speed, path_angle};
+
 /// Which of the two arcs between two rotations slerp follows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Arc {
@@ -181,11 +184,7 @@ pub fn interpolate(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> Sa
             }
         }
         Method::EulerLerp(seq) => {
-            let angles = |end: &Endpoint| match end.euler {
-                Some((given, angles)) if given == seq => angles,
-                _ => end.rotation.euler(seq).angles_rad,
-            };
-            let (a, b) = (angles(from), angles(to));
+            let (a, b) = (euler_angles(from, seq), euler_angles(to, seq));
             let mixed = [0, 1, 2].map(|i| a[i] + (b[i] - a[i]) * t);
             let rotation = Rotation::from_euler(seq, mixed).unwrap_or(Rotation::IDENTITY);
             rotation_sample(&from.rotation, &rotation)
@@ -220,17 +219,13 @@ pub fn interpolate(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> Sa
     }
 }
 
-/// The angular speed (radians per unit of t) of `method` at `t`, by a
-/// central difference of the rotation (the nearest one, for `mlerp`);
-/// `None` where the path has no rotation to measure (a singular matrix at
-/// `t`, where the nearest rotation jumps).
-#[must_use]
-pub fn angular_speed(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> Option<f64> {
-    const H: f64 = 1e-5;
-    let rotation_at = |t: f64| nearest_rotation_of(interpolate(method, from, to, t).matrix);
-    rotation_at(t)?;
-    let (before, after) = (rotation_at(t - H)?, rotation_at(t + H)?);
-    Some(before.angle_to(&after) / (2.0 * H))
+/// The angles Euler lerp mixes: those the endpoint was given in, when in
+/// `seq`; else its angles recovered in `seq`.
+fn euler_angles(end: &Endpoint, seq: EulerSequence) -> [f64; 3] {
+    match end.euler {
+        Some((given, angles)) if given == seq => angles,
+        _ => end.rotation.euler(seq).angles_rad,
+    }
 }
 
 fn rotation_sample(start: &Rotation, rotation: &Rotation) -> Sample {

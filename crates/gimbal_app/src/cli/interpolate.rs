@@ -55,7 +55,7 @@ pub fn run(args: &InterpolateArgs) -> Result<Value, String> {
     let (to, more) = endpoint(&args.to, "to")?;
     warnings.extend(more);
     let sample = interpolate(args.method, &from, &to, args.t);
-    let speed = angular_speed(args.method, &from, &to, args.t.clamp(1e-5, 1.0 - 1e-5));
+    let speed = angular_speed(args.method, &from, &to, args.t);
     Ok(json::without_negative_zeros(json!({
         "quat": sample.quat.map(json::quat),
         "matrix": json::mat3(&sample.matrix),
@@ -95,7 +95,7 @@ mod tests {
         let v = run(&a).expect("runs");
         assert!((v["angle_deg_from_start"].as_f64().expect("angle") - 60.0).abs() < 1e-12);
         assert!((v["det"].as_f64().expect("det") - 1.0).abs() < 1e-15);
-        assert!((v["angular_speed_deg_per_t"].as_f64().expect("speed") - 120.0).abs() < 1e-4);
+        assert!((v["angular_speed_deg_per_t"].as_f64().expect("speed") - 120.0).abs() < 1e-12);
     }
 
     #[test]
