@@ -84,7 +84,7 @@ fn gizmos_rings_arc_ghost_emphasis() {
         }],
         ghosts: vec![Ghost {
             world_from_object: DMat4::IDENTITY,
-            alpha: 0.3,
+            tint: [1.0, 1.0, 1.0, 0.3],
         }],
         ..Scene::default()
     };
@@ -146,11 +146,11 @@ fn gizmos_arrows_points_handle_path() {
         ghosts: vec![
             Ghost {
                 world_from_object: DMat4::IDENTITY,
-                alpha: 0.22,
+                tint: [1.0, 1.0, 1.0, 0.22],
             },
             Ghost {
                 world_from_object: rotation_zyx(0.0, 0.0, 90_f64.to_radians()),
-                alpha: 0.22,
+                tint: [1.0, 1.0, 1.0, 0.22],
             },
         ],
         ..Scene::default()

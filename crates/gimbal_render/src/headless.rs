@@ -2,7 +2,7 @@
 //! figures. Native only.
 
 use crate::camera::OrbitCamera;
-use crate::renderer::SceneRenderer;
+use crate::renderer::{FrameStats, SceneRenderer};
 use crate::scene::Scene;
 use crate::target::SceneTarget;
 
@@ -132,18 +132,31 @@ impl HeadlessGpu {
         [width, height]: [u32; 2],
     ) -> image::RgbaImage {
         let mut target = SceneTarget::new(&self.device, [width, height]);
+        self.draw(renderer, &mut target, scene, camera);
+        let [w, h] = target.size();
+        image::RgbaImage::from_raw(w, h, self.read_rgba8(target.resolved_texture()))
+            .expect("readback has width × height × 4 bytes")
+    }
+
+    /// Draws `scene` into `target`, which keeps its buffers for the next
+    /// frame as a viewport's does, and submits; returns what was drawn.
+    pub fn draw(
+        &self,
+        renderer: &mut SceneRenderer,
+        target: &mut SceneTarget,
+        scene: &Scene,
+        camera: &OrbitCamera,
+    ) -> FrameStats {
         let mut encoder = self.device.create_command_encoder(&Default::default());
-        renderer.render(
+        let stats = renderer.render(
             &self.device,
             &self.queue,
             &mut encoder,
-            &mut target,
+            target,
             scene,
             camera,
         );
         self.queue.submit([encoder.finish()]);
-        let [w, h] = target.size();
-        image::RgbaImage::from_raw(w, h, self.read_rgba8(target.resolved_texture()))
-            .expect("readback has width × height × 4 bytes")
+        stats
     }
 }

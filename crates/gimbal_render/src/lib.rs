@@ -35,7 +35,7 @@ pub mod vertex;
 
 pub use blit::BlitPipeline;
 pub use camera::OrbitCamera;
-pub use renderer::SceneRenderer;
-pub use scene::{Ghost, Scene, SceneArrow, ScenePoint, SceneStyle};
+pub use renderer::{FrameStats, SceneRenderer};
+pub use scene::{Ghost, Scene, SceneArrow, ScenePlane, ScenePoint, SceneStyle, Trail};
 pub use target::SceneTarget;
 pub use tube::{Arc, Ring};

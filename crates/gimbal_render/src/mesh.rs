@@ -83,6 +83,23 @@ impl Mesh {
         Self::frustum(segments, 1.0, 0.0, color)
     }
 
+    /// The square `[−1, 1]² × {0}`, facing +z: two triangles.
+    #[must_use]
+    pub fn square(color: [f32; 4]) -> Self {
+        let mut mesh = Self::default();
+        mesh.add_polygon(
+            &[
+                [-1.0, -1.0, 0.0],
+                [1.0, -1.0, 0.0],
+                [1.0, 1.0, 0.0],
+                [-1.0, 1.0, 0.0],
+            ],
+            [0.0, 0.0, 1.0],
+            color,
+        );
+        mesh
+    }
+
     /// A unit sphere about the origin, smooth-shaded: `rings` bands of
     /// latitude (at least 2) and `segments` of longitude (at least 3).
     #[must_use]

@@ -66,8 +66,62 @@ struct GridBuffer {
 pub(crate) struct ViewBuffers {
     camera_buffer: wgpu::Buffer,
     camera_bind_group: wgpu::BindGroup,
-    instances: wgpu::Buffer,
-    instance_capacity: usize,
+    instances: InstanceBuffer,
+    /// Ghosts apart: there may be thousands, and they change only when the
+    /// path does, so they are uploaded only then.
+    ghosts: InstanceBuffer,
+    /// The ghosts last uploaded.
+    ghosts_uploaded: Vec<MeshInstance>,
+}
+
+/// A vertex buffer of instances that grows as needed.
+#[derive(Debug)]
+struct InstanceBuffer {
+    buffer: wgpu::Buffer,
+    capacity: usize,
+}
+
+impl InstanceBuffer {
+    fn new(device: &wgpu::Device, capacity: usize) -> Self {
+        Self {
+            buffer: device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("mesh instances"),
+                size: (capacity * size_of::<MeshInstance>()) as u64,
+                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }),
+            capacity,
+        }
+    }
+
+    /// Writes `instances` from the start, growing first if they do not fit;
+    /// returns the bytes written.
+    fn write(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        instances: &[MeshInstance],
+    ) -> u64 {
+        if instances.len() > self.capacity {
+            *self = Self::new(device, instances.len().next_power_of_two());
+        }
+        let bytes: &[u8] = bytemuck::cast_slice(instances);
+        queue.write_buffer(&self.buffer, 0, bytes);
+        bytes.len() as u64
+    }
+}
+
+/// What one [`SceneRenderer::render`] did, for tests and benchmarks.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FrameStats {
+    /// Draw calls recorded, the grid's included.
+    pub draw_calls: u32,
+    /// Of those, the ones that drew ghosts (one, whatever their number).
+    pub ghost_draw_calls: u32,
+    /// Ghosts drawn.
+    pub ghosts: u32,
+    /// Bytes of ghost instances uploaded (0 when they did not change).
+    pub ghost_bytes_written: u64,
 }
 
 /// Everything needed to draw scenes on one device; one per device, any
@@ -82,6 +136,7 @@ pub struct SceneRenderer {
     cylinder: GpuMesh,
     cone: GpuMesh,
     sphere: GpuMesh,
+    square: GpuMesh,
     grid: Option<GridBuffer>,
 }
 
@@ -149,6 +204,7 @@ impl SceneRenderer {
             ),
             cone: GpuMesh::new(device, "unit cone", &Mesh::cone(ARROW_SEGMENTS, white)),
             sphere: GpuMesh::new(device, "unit sphere", &Mesh::sphere(12, 24, white)),
+            square: GpuMesh::new(device, "unit square", &Mesh::square(white)),
             grid: None,
         }
     }
@@ -168,12 +224,12 @@ impl SceneRenderer {
                 resource: camera_buffer.as_entire_binding(),
             }],
         });
-        let instance_capacity = 64;
         ViewBuffers {
             camera_buffer,
             camera_bind_group,
-            instances: instance_buffer(device, instance_capacity),
-            instance_capacity,
+            instances: InstanceBuffer::new(device, 64),
+            ghosts: InstanceBuffer::new(device, 1),
+            ghosts_uploaded: Vec::new(),
         }
     }
 
@@ -188,7 +244,7 @@ impl SceneRenderer {
         target: &mut SceneTarget,
         scene: &Scene,
         camera: &OrbitCamera,
-    ) {
+    ) -> FrameStats {
         let mut view = target
             .view
             .take()
@@ -206,15 +262,20 @@ impl SceneRenderer {
             cylinders,
             cones,
             spheres,
+            planes,
             ghosts,
         } = scene.draw_list();
         let all: Vec<MeshInstance> =
-            [figure.as_slice(), &cylinders, &cones, &spheres, &ghosts].concat();
-        if all.len() > view.instance_capacity {
-            view.instance_capacity = all.len().next_power_of_two();
-            view.instances = instance_buffer(device, view.instance_capacity);
+            [figure.as_slice(), &cylinders, &cones, &spheres, &planes].concat();
+        view.instances.write(device, queue, &all);
+        let mut stats = FrameStats {
+            ghosts: u32::try_from(ghosts.len()).expect("fewer than 2³² ghosts"),
+            ..FrameStats::default()
+        };
+        if ghosts != view.ghosts_uploaded {
+            stats.ghost_bytes_written = view.ghosts.write(device, queue, &ghosts);
+            view.ghosts_uploaded = ghosts;
         }
-        queue.write_buffer(&view.instances, 0, bytemuck::cast_slice(&all));
         self.update_grid(device, &scene.style);
 
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -230,29 +291,42 @@ impl SceneRenderer {
             pass.set_pipeline(&self.line_pipeline);
             pass.set_vertex_buffer(0, grid.vertices.slice(..));
             pass.draw(0..grid.vertex_count, 0..1);
+            stats.draw_calls += 1;
         }
         let mut first = 0_u32;
-        // Opaque first; the ghosts blend over what is already drawn and
-        // write no depth, so they never hide each other or the object.
+        // Opaque first; the planes and ghosts blend over what is already
+        // drawn and write no depth, so they never hide each other or the object.
         for (pipeline, mesh, count) in [
             (&self.mesh_pipeline, &self.figure, figure.len()),
             (&self.mesh_pipeline, &self.cylinder, cylinders.len()),
             (&self.mesh_pipeline, &self.cone, cones.len()),
             (&self.mesh_pipeline, &self.sphere, spheres.len()),
-            (&self.ghost_pipeline, &self.figure, ghosts.len()),
+            (&self.ghost_pipeline, &self.square, planes.len()),
         ] {
             let count = u32::try_from(count).expect("few instances");
             if count > 0 {
                 pass.set_pipeline(pipeline);
                 pass.set_vertex_buffer(0, mesh.vertices.slice(..));
-                pass.set_vertex_buffer(1, view.instances.slice(..));
+                pass.set_vertex_buffer(1, view.instances.buffer.slice(..));
                 pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
                 pass.draw_indexed(0..mesh.index_count, 0, first..first + count);
+                stats.draw_calls += 1;
             }
             first += count;
         }
+        if stats.ghosts > 0 {
+            // Every ghost in one instanced draw, from their own buffer.
+            pass.set_pipeline(&self.ghost_pipeline);
+            pass.set_vertex_buffer(0, self.figure.vertices.slice(..));
+            pass.set_vertex_buffer(1, view.ghosts.buffer.slice(..));
+            pass.set_index_buffer(self.figure.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..self.figure.index_count, 0, 0..stats.ghosts);
+            stats.draw_calls += 1;
+            stats.ghost_draw_calls += 1;
+        }
         drop(pass);
         target.view = Some(view);
+        stats
     }
 
     fn update_grid(&mut self, device: &wgpu::Device, style: &SceneStyle) {
@@ -270,15 +344,6 @@ impl SceneRenderer {
             vertex_count: u32::try_from(lines.len()).expect("small grid"),
         });
     }
-}
-
-fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
-    device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("mesh instances"),
-        size: (capacity * size_of::<MeshInstance>()) as u64,
-        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    })
 }
 
 /// Whether a pipeline writes depth and replaces colour, or blends.

@@ -36,8 +36,29 @@ impl SceneStyle {
 pub struct Ghost {
     /// Its `world_from_local` transform.
     pub world_from_object: DMat4,
-    /// Opacity, 0..1.
-    pub alpha: f32,
+    /// Multiplies the object's colours, RGBA 0..1: its alpha is the opacity.
+    pub tint: [f32; 4],
+}
+
+/// A translucent square, such as a mirror plane: the local square
+/// `[−1, 1]² × {0}` placed by `world_from_plane`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ScenePlane {
+    /// Places and sizes the square (its local z is the plane's normal).
+    pub world_from_plane: DMat4,
+    /// RGBA 0..1; drawn after everything opaque, blended by its alpha.
+    pub color: [f32; 4],
+}
+
+/// The path of a point, drawn as a thin tube through its points in order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trail {
+    /// The points, world space.
+    pub points_world: Vec<DVec3>,
+    /// RGBA 0..1.
+    pub color: [f32; 4],
+    /// The tube's radius, world units.
+    pub radius: f64,
 }
 
 /// An arrow in the scene, such as a direction vector.
@@ -93,6 +114,10 @@ pub struct Scene {
     pub arrows: Vec<SceneArrow>,
     /// Marked points.
     pub points: Vec<ScenePoint>,
+    /// Paths of points.
+    pub trails: Vec<Trail>,
+    /// Translucent planes, drawn after everything opaque, before the ghosts.
+    pub planes: Vec<ScenePlane>,
 }
 
 impl Default for Scene {
@@ -110,6 +135,8 @@ impl Default for Scene {
             ghosts: Vec::new(),
             arrows: Vec::new(),
             points: Vec::new(),
+            trails: Vec::new(),
+            planes: Vec::new(),
         }
     }
 }
@@ -151,6 +178,8 @@ pub struct DrawList {
     pub cones: Vec<MeshInstance>,
     /// Placements of the unit sphere (points and handles).
     pub spheres: Vec<MeshInstance>,
+    /// Placements of the unit square drawn translucent, after the opaque.
+    pub planes: Vec<MeshInstance>,
     /// Placements of the letter F drawn translucent, after the rest.
     pub ghosts: Vec<MeshInstance>,
 }
@@ -246,10 +275,22 @@ impl Scene {
             list.spheres
                 .push(MeshInstance::new(world_from_ball, point.color));
         }
+        for trail in &self.trails {
+            list.cylinders.extend(crate::tube::chain(
+                &trail.points_world,
+                trail.radius * boldness,
+                trail.color,
+            ));
+        }
+        list.planes = self
+            .planes
+            .iter()
+            .map(|plane| MeshInstance::new(plane.world_from_plane, plane.color))
+            .collect();
         list.ghosts = self
             .ghosts
             .iter()
-            .map(|ghost| MeshInstance::new(ghost.world_from_object, [1.0, 1.0, 1.0, ghost.alpha]))
+            .map(|ghost| MeshInstance::new(ghost.world_from_object, ghost.tint))
             .collect();
         list
     }
@@ -287,7 +328,7 @@ mod tests {
             }],
             ghosts: vec![Ghost {
                 world_from_object: DMat4::IDENTITY,
-                alpha: 0.3,
+                tint: [1.0, 1.0, 1.0, 0.3],
             }],
             ..Scene::default()
         };
@@ -322,9 +363,30 @@ mod tests {
         assert_eq!(list.cones.len(), plain.cones.len() + 1);
         assert_eq!(list.cylinders.len(), plain.cylinders.len() + 1);
         assert_eq!(list.spheres.len(), 1);
+        assert!(list.planes.is_empty());
         let m = glam::Mat4::from_cols_array_2d(&list.spheres[0].world_from_local).as_dmat4();
         assert!((m.transform_point3(DVec3::ZERO) - DVec3::ONE).length() < 1e-6);
         assert!((m.transform_vector3(DVec3::X).length() - 0.1).abs() < 1e-6);
+    }
+
+    #[test]
+    fn trails_are_tubes_and_planes_are_squares() {
+        let plain = Scene::default().draw_list();
+        let scene = Scene {
+            trails: vec![Trail {
+                points_world: vec![DVec3::X, DVec3::Y, DVec3::Z],
+                color: [1.0; 4],
+                radius: 0.01,
+            }],
+            planes: vec![ScenePlane {
+                world_from_plane: DMat4::IDENTITY,
+                color: [1.0, 1.0, 1.0, 0.2],
+            }],
+            ..Scene::default()
+        };
+        let list = scene.draw_list();
+        assert_eq!(list.cylinders.len(), plain.cylinders.len() + 2);
+        assert_eq!(list.planes.len(), 1);
     }
 
     #[test]

@@ -63,7 +63,8 @@ fn circle_points(world_from_local: &DMat4, radius: f64, angle_rad: f64, n: usize
         .collect()
 }
 
-fn chain(points: &[DVec3], radius: f64, color: [f32; 4]) -> Vec<MeshInstance> {
+/// The unit cylinders joining `points` in order (coincident ones skipped).
+pub(crate) fn chain(points: &[DVec3], radius: f64, color: [f32; 4]) -> Vec<MeshInstance> {
     points
         .windows(2)
         .filter_map(|pair| segment(pair[0], pair[1], radius, color))

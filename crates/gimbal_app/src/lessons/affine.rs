@@ -196,7 +196,7 @@ fn stack_view(
     for (k, at) in products.iter().enumerate().take(ghost_count) {
         scene.ghosts.push(Ghost {
             world_from_object: *at,
-            alpha: 0.22,
+            tint: [1.0, 1.0, 1.0, 0.22],
         });
         labels.push(Label {
             position_world: at.transform_point3(GHOST_LABEL_LOCAL),

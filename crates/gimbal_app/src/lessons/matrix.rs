@@ -190,7 +190,7 @@ impl Lesson for MatrixLesson {
                 DMat4::from_mat3(m.transpose() * m),
                 vec![Ghost {
                     world_from_object: at_r,
-                    alpha: 0.3,
+                    tint: [1.0, 1.0, 1.0, 0.3],
                 }],
             )
         } else {

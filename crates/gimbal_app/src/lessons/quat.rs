@@ -167,7 +167,7 @@ fn sandwich_view(state: &State, q: DQuat, dark_mode: bool) -> View {
     let mut scene = base_scene(state, m, dark_mode);
     scene.ghosts.push(Ghost {
         world_from_object: DMat4::IDENTITY,
-        alpha: 0.18,
+        tint: [1.0, 1.0, 1.0, 0.18],
     });
     let v = DVec3::from_array(state.quat.vector);
     let rotated = Sandwich::new(q, v).map_or(v, |s| s.rotated());

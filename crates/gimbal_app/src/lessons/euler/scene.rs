@@ -59,7 +59,7 @@ pub(super) fn gimbal_view(
                 reached[..=k].copy_from_slice(&angles[..=k]);
                 scene.ghosts.push(Ghost {
                     world_from_object: DMat4::from_mat3(sequence.matrix(reached)),
-                    alpha: 0.28,
+                    tint: [1.0, 1.0, 1.0, 0.28],
                 });
             }
         }

@@ -45,7 +45,7 @@ pub fn view(state: &State, dark_mode: bool) -> View {
     let mut scene = base_scene(state, DMat4::from_mat3(r.rotation), dark_mode);
     scene.ghosts.push(Ghost {
         world_from_object: DMat4::IDENTITY,
-        alpha: 0.18,
+        tint: [1.0, 1.0, 1.0, 0.18],
     });
     let mut labels = Vec::new();
     // The axis through the origin, its handle, and ω turning about it.
