@@ -11,7 +11,7 @@ use crate::rotation::{Rotation, quat_from_rotation_matrix};
 use glam::{DMat3, DQuat};
 
 mod speed;
-pub use speed::{angular_speed, path_angle};
+pub use speed::{angular_speed, turned_angle};
 
 /// Which of the two arcs between two rotations slerp follows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -65,6 +65,21 @@ impl Method {
                 }
             },
         })
+    }
+}
+
+impl std::fmt::Display for Method {
+    /// The name [`Method::parse`] reads: `slerp`, `euler:ZYX`, …
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::MatrixLerp => f.write_str("mlerp"),
+            Self::MatrixLerpOrthonormalised => f.write_str("mlerp-orth"),
+            Self::EulerLerp(seq) => write!(f, "euler:{seq}"),
+            Self::QuatLerp => f.write_str("qlerp"),
+            Self::Nlerp => f.write_str("nlerp"),
+            Self::Slerp => f.write_str("slerp"),
+            Self::SlerpLong => f.write_str("slerp-long"),
+        }
     }
 }
 
@@ -352,6 +367,22 @@ mod tests {
         let mid = interpolate(Method::EulerLerp(seq), &from, &to, 0.5);
         let expected = Rotation::from_euler(seq, [PI / 2.0, 0.0, PI / 2.0]).expect("finite");
         assert!(mid.matrix.abs_diff_eq(expected.matrix(), 1e-14));
+    }
+
+    #[test]
+    fn methods_print_as_they_parse() {
+        for name in [
+            "mlerp",
+            "mlerp-orth",
+            "euler:ZYX",
+            "euler:zxz",
+            "qlerp",
+            "nlerp",
+            "slerp",
+            "slerp-long",
+        ] {
+            assert_eq!(Method::parse(name).expect("known").to_string(), name);
+        }
     }
 
     #[test]

@@ -3,7 +3,6 @@
 //! to rounding (a 180° slerp turns at 180° per unit of t, not 179.9999999987).
 
 use super::{Arc, Endpoint, Method, aligned, euler_angles};
-use crate::rotation::Rotation;
 use glam::{DQuat, DVec3};
 use std::f64::consts::TAU;
 
@@ -79,16 +78,39 @@ pub fn angular_speed(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> 
     }
 }
 
-/// The angle between the keys along `method`'s whole path from t = 0 to 1,
-/// radians: what its angular speed integrates to where the path is smooth
-/// (θ for every short path, 2π − θ for `slerp-long`).
+/// How far `method` turns in all from t = 0 to 1, radians: the integral of
+/// its angular speed. θ (the angle between the keys) for every path that
+/// keeps to one great circle (matrix lerp's nearest rotation, nlerp, qlerp,
+/// slerp), 2π − θ for `slerp-long`; Euler lerp wanders, and its integral has
+/// no closed form: composite Simpson over 512 steps of the exact speed,
+/// within 1e-9 of the integral wherever the speed stays away from 0.
+///
+/// ```
+/// # use gimbal_math::interpolate::{turned_angle, Method};
+/// # use gimbal_math::euler::EulerSequence;
+/// # use gimbal_math::rotation::Rotation;
+/// let xyz = EulerSequence::parse("XYZ").unwrap();
+/// let a = Rotation::IDENTITY.into();
+/// let b = Rotation::from_euler(xyz, [1.0, 0.5, 1.0]).unwrap().into();
+/// let direct = turned_angle(Method::Slerp, &a, &b);
+/// assert!(turned_angle(Method::EulerLerp(xyz), &a, &b) > direct);
+/// ```
 #[must_use]
-pub fn path_angle(method: Method, from: &Rotation, to: &Rotation) -> f64 {
-    let theta = from.angle_to(to);
-    if method == Method::SlerpLong {
-        TAU - theta
-    } else {
-        theta
+pub fn turned_angle(method: Method, from: &Endpoint, to: &Endpoint) -> f64 {
+    const STEPS: u32 = 512;
+    let theta = from.rotation.angle_to(&to.rotation);
+    match method {
+        Method::SlerpLong => TAU - theta,
+        Method::EulerLerp(_) => {
+            let speed = |i: u32| {
+                angular_speed(method, from, to, f64::from(i) / f64::from(STEPS)).unwrap_or(0.0)
+            };
+            let inner: f64 = (1..STEPS)
+                .map(|i| if i % 2 == 1 { 4.0 } else { 2.0 } * speed(i))
+                .sum();
+            (speed(0) + inner + speed(STEPS)) / (3.0 * f64::from(STEPS))
+        }
+        _ => theta,
     }
 }
 
@@ -97,6 +119,7 @@ mod tests {
     use super::super::{interpolate, nearest_rotation_of};
     use super::*;
     use crate::euler::EulerSequence;
+    use crate::rotation::Rotation;
     use std::f64::consts::PI;
 
     /// The speed by a central difference, the independent check.
@@ -184,11 +207,41 @@ mod tests {
     }
 
     #[test]
+    fn turned_angles_integrate_the_speed() {
+        let xyz = EulerSequence::parse("XYZ").expect("valid");
+        let methods = [
+            Method::MatrixLerp,
+            Method::Nlerp,
+            Method::Slerp,
+            Method::SlerpLong,
+            Method::EulerLerp(xyz),
+        ];
+        for (from, to) in endpoints() {
+            for method in methods {
+                // The trapezoid rule on 4 000 steps of the difference quotient.
+                let n = 4_000;
+                let speed = |i: u32| {
+                    let t = (f64::from(i) / f64::from(n)).clamp(1e-6, 1.0 - 1e-6);
+                    by_difference(method, &from, &to, t).expect("smooth")
+                };
+                let speeds: Vec<f64> = (0..=n).map(speed).collect();
+                let sum: f64 = speeds.windows(2).map(|w| (w[0] + w[1]) / 2.0).sum();
+                let numeric = sum / f64::from(n);
+                let exact = turned_angle(method, &from, &to);
+                assert!(
+                    (exact - numeric).abs() < 1e-5,
+                    "{method:?}: {exact} against {numeric}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn the_long_slerp_turns_the_rest_of_the_way() {
         let a = Rotation::from_axis_angle(DVec3::Z, 1.0).expect("valid");
-        assert!(
-            (path_angle(Method::SlerpLong, &Rotation::IDENTITY, &a) - (TAU - 1.0)).abs() < 1e-15
-        );
+        let identity: Endpoint = Rotation::IDENTITY.into();
+        let long = turned_angle(Method::SlerpLong, &identity, &a.into());
+        assert!((long - (TAU - 1.0)).abs() < 1e-15);
         let same: Endpoint = a.into();
         assert_eq!(
             angular_speed(Method::SlerpLong, &same, &same, 0.5),
