@@ -115,6 +115,13 @@ impl GimbalApp {
         &mut self.state
     }
 
+    /// What the app keeps between frames beside the state (clocks, the
+    /// interpolation lesson's plot data), for tests.
+    #[must_use]
+    pub fn live(&self) -> &crate::lessons::Live {
+        &self.live
+    }
+
     /// What was wrong with the link the app was opened with.
     #[must_use]
     pub fn link_issues(&self) -> &[LinkIssue] {

@@ -2,7 +2,7 @@
 //! between runs. Transient things (hover, animation clocks) are not here.
 
 use crate::current_rotation::CurrentRotation;
-use crate::lessons::{affine, euler, matrix, quat, rodrigues};
+use crate::lessons::{affine, euler, interp, matrix, quat, rodrigues};
 use gimbal_math::euler::EulerSequence;
 use gimbal_render::OrbitCamera;
 use glam::DVec3;
@@ -187,12 +187,14 @@ pub struct State {
     pub rodrigues: rodrigues::Settings,
     /// The quaternion lesson's own settings.
     pub quat: quat::Settings,
+    /// The interpolation lesson's.
+    pub interp: interp::Settings,
 }
 
 impl Default for State {
     fn default() -> Self {
         Self {
-            lesson: crate::lessons::LESSONS[0].id().to_owned(),
+            lesson: crate::lessons::DEFAULT_LESSON.to_owned(),
             rotation: CurrentRotation::default(),
             convention: EulerSequence::parse("ZYX").expect("a valid sequence"),
             camera: CameraState::HOME,
@@ -206,6 +208,7 @@ impl Default for State {
             affine: affine::Settings::default(),
             rodrigues: rodrigues::Settings::default(),
             quat: quat::Settings::default(),
+            interp: interp::Settings::default(),
         }
     }
 }

@@ -122,25 +122,64 @@ pub fn viewport(
     (response, moved)
 }
 
-/// `n` side-by-side (or, in a tall area, stacked) parts of `rect`.
+/// `n` parts of `rect`: two side by side (stacked in a tall area), more in
+/// the grid whose cells are nearest to square, filled row by row; a last
+/// row with fewer views shares the whole width.
 #[must_use]
 pub fn split(rect: egui::Rect, n: usize) -> Vec<egui::Rect> {
     let n = n.max(1);
     let tall = rect.height() > rect.width() * 1.1;
+    let columns = match n {
+        1 => 1,
+        2 if tall => 1,
+        2 => 2,
+        _ => (1..=n)
+            .min_by(|&a, &b| {
+                let squareness = |columns: usize| {
+                    let rows = n.div_ceil(columns);
+                    let aspect = (rect.width() / columns as f32) / (rect.height() / rows as f32);
+                    aspect.ln().abs()
+                };
+                squareness(a).total_cmp(&squareness(b))
+            })
+            .unwrap_or(1),
+    };
+    let rows = n.div_ceil(columns);
     (0..n)
         .map(|i| {
-            let (a, b) = (i as f32 / n as f32, (i + 1) as f32 / n as f32);
-            if tall {
-                egui::Rect::from_x_y_ranges(
-                    rect.x_range(),
-                    egui::lerp(rect.y_range(), a)..=egui::lerp(rect.y_range(), b),
-                )
+            let (row, column) = (i / columns, i % columns);
+            let in_row = if row + 1 == rows {
+                n - row * columns
             } else {
-                egui::Rect::from_x_y_ranges(
-                    egui::lerp(rect.x_range(), a)..=egui::lerp(rect.x_range(), b),
-                    rect.y_range(),
-                )
-            }
+                columns
+            };
+            let x = |c: usize| egui::lerp(rect.x_range(), c as f32 / in_row as f32);
+            let y = |r: usize| egui::lerp(rect.y_range(), r as f32 / rows as f32);
+            egui::Rect::from_x_y_ranges(x(column)..=x(column + 1), y(row)..=y(row + 1))
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn many_views_tile_the_area_in_near_square_cells() {
+        let wide = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1200.0, 600.0));
+        let cells = split(wide, 7);
+        assert_eq!(cells.len(), 7);
+        // 4 × 2: cells of 300 × 300.
+        assert!(
+            (cells[0].width() - 300.0).abs() < 1e-3 && (cells[0].height() - 300.0).abs() < 1e-3
+        );
+        let tall = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(400.0, 900.0));
+        assert_eq!(split(tall, 2)[1].min, egui::pos2(0.0, 450.0));
+        assert_eq!(split(tall, 3)[2].min.y, 600.0, "one column of three");
+        assert!(cells.iter().all(|c| wide.contains_rect(*c)));
+        // The last row's three share the width: no empty cell.
+        assert!((cells[6].width() - 400.0).abs() < 1e-3);
+        let area: f32 = cells.iter().map(|c| c.area()).sum();
+        assert!((area - wide.area()).abs() < 1.0);
+    }
 }

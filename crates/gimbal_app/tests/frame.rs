@@ -14,7 +14,7 @@ use egui_kittest::kittest::Queryable as _;
 use gimbal_app::{AppOptions, GimbalApp};
 
 #[test]
-fn starts_on_the_first_lesson_with_the_identity() {
+fn starts_on_the_rotation_matrix_with_the_identity() {
     let mut h = harness(egui::Theme::Dark);
     h.run();
     assert_ne!(
@@ -34,15 +34,24 @@ fn starts_on_the_first_lesson_with_the_identity() {
 fn number_keys_switch_lessons_p_presents_question_mark_helps_r_resets() {
     let mut h = harness(egui::Theme::Dark);
     h.run();
-    h.key_press(egui::Key::Num2);
+    // The lecture's order: 1 affine, 2 matrix, 3 Euler, … 6 interpolation.
+    h.key_press(egui::Key::Num3);
     h.run();
     assert_eq!(h.state().state().lesson, "euler");
-    h.key_press(egui::Key::Num1);
+    h.key_press(egui::Key::Num2);
     h.run();
     assert_eq!(h.state().state().lesson, "matrix");
     h.key_press(egui::Key::Num6);
     h.run();
-    assert_eq!(h.state().state().lesson, "matrix", "no sixth lesson yet");
+    assert_eq!(h.state().state().lesson, "interp");
+    h.key_press(egui::Key::Num7);
+    h.run();
+    assert_eq!(h.state().state().lesson, "interp", "no seventh lesson");
+    h.key_press(egui::Key::Num1);
+    h.run();
+    assert_eq!(h.state().state().lesson, "affine");
+    h.key_press(egui::Key::Num2);
+    h.run();
 
     h.key_press(egui::Key::P);
     h.run();

@@ -468,3 +468,101 @@ mod quat {
         }
     }
 }
+
+mod interp {
+    //! The interpolation lesson's keys: `from`, `to`, `t`, `method`,
+    //! `ghosts`, `overlay`.
+
+    use super::*;
+    use gimbal_app::lessons::interp::{MAX_GHOSTS, MAX_METHODS};
+    use gimbal_math::interpolate::Method;
+
+    fn method() -> impl Strategy<Value = Method> {
+        let named = prop::sample::select(vec![
+            "mlerp",
+            "mlerp-orth",
+            "qlerp",
+            "nlerp",
+            "slerp",
+            "slerp-long",
+        ])
+        .prop_map(|name| Method::parse(name).expect("a method"));
+        let euler = prop::sample::select(vec!["XYZ", "ZYX", "ZXZ", "zyx", "yxy"])
+            .prop_map(|seq| Method::parse(&format!("euler:{seq}")).expect("a method"));
+        prop_oneof![named, euler]
+    }
+
+    proptest! {
+        #[test]
+        fn interp_settings_round_trip(
+            from in rotation_spec().prop_filter("a rotation", |s| s.rotation().is_ok()),
+            to in rotation_spec().prop_filter("a rotation", |s| s.rotation().is_ok()),
+            t in 0.0..=1.0_f64,
+            methods in prop::collection::vec(method(), 1..=MAX_METHODS),
+            ghosts in prop_oneof![Just(0_usize), 2..=MAX_GHOSTS],
+            overlay in any::<bool>(),
+        ) {
+            let mut state = State { lesson: "interp".into(), ..State::default() };
+            let s = &mut state.interp;
+            s.from = from;
+            s.to = to;
+            s.t = t;
+            let mut unique = Vec::new();
+            for m in methods {
+                if !unique.contains(&m) {
+                    unique.push(m);
+                }
+            }
+            s.methods = unique;
+            s.ghosts = ghosts;
+            s.overlay = overlay;
+            let fragment = to_fragment(&state);
+            let (back, issues) = state_from_fragment(&State::default(), &fragment);
+            prop_assert!(issues.is_empty(), "{fragment}: {issues:?}");
+            prop_assert_eq!(back.interp, state.interp);
+        }
+    }
+
+    #[test]
+    fn a_method_named_twice_counts_once() {
+        let (state, issues) =
+            state_from_fragment(&State::default(), "lesson=interp&method=slerp,nlerp,slerp");
+        assert!(issues.is_empty(), "{issues:?}");
+        assert_eq!(state.interp.methods.len(), 2);
+    }
+
+    #[test]
+    fn bad_interp_keys_are_reported_and_ignored() {
+        for (fragment, key, words) in [
+            ("lesson=interp&from=quat:0,0,0,0", "from", "zero quaternion"),
+            ("lesson=interp&to=spin:1", "to", "unknown rotation kind"),
+            ("lesson=interp&to=matrix:2,0,0,0,1,0,0,0,1", "to", ""),
+            ("lesson=interp&t=1.5", "t", "from 0 to 1"),
+            ("lesson=interp&t=NaN", "t", "from 0 to 1"),
+            ("lesson=interp&t=", "t", "from 0 to 1"),
+            ("lesson=interp&method=lerp", "method", "unknown method"),
+            ("lesson=interp&method=euler:ZZX", "method", "same axis"),
+            ("lesson=interp&method=", "method", "names no method"),
+            ("lesson=interp&method=,,", "method", "names no method"),
+            (
+                "lesson=interp&method=mlerp,mlerp-orth,qlerp,nlerp,slerp,slerp-long,euler:XYZ,euler:ZYX,euler:ZXZ",
+                "method",
+                "at most 8",
+            ),
+            ("lesson=interp&ghosts=1", "ghosts", "from 2 to 10000"),
+            ("lesson=interp&ghosts=10001", "ghosts", "from 2 to 10000"),
+            ("lesson=interp&ghosts=-3", "ghosts", "from 2 to 10000"),
+            ("lesson=interp&ghosts=1e9", "ghosts", "from 2 to 10000"),
+            ("lesson=interp&overlay=2", "overlay", ""),
+        ] {
+            let (state, issues) = state_from_fragment(&State::default(), fragment);
+            assert_eq!(state.interp, Default::default(), "{fragment}");
+            assert!(
+                issues
+                    .iter()
+                    .any(|i| i.key == key && i.message.contains(words)),
+                "{fragment}: {issues:?}"
+            );
+        }
+    }
+}

@@ -263,10 +263,18 @@ impl SceneRenderer {
             cones,
             spheres,
             planes,
+            moving_ghosts,
             ghosts,
         } = scene.draw_list();
-        let all: Vec<MeshInstance> =
-            [figure.as_slice(), &cylinders, &cones, &spheres, &planes].concat();
+        let all: Vec<MeshInstance> = [
+            figure.as_slice(),
+            &cylinders,
+            &cones,
+            &spheres,
+            &planes,
+            &moving_ghosts,
+        ]
+        .concat();
         view.instances.write(device, queue, &all);
         let mut stats = FrameStats {
             ghosts: u32::try_from(ghosts.len()).expect("fewer than 2³² ghosts"),
@@ -302,6 +310,7 @@ impl SceneRenderer {
             (&self.mesh_pipeline, &self.cone, cones.len()),
             (&self.mesh_pipeline, &self.sphere, spheres.len()),
             (&self.ghost_pipeline, &self.square, planes.len()),
+            (&self.ghost_pipeline, &self.figure, moving_ghosts.len()),
         ] {
             let count = u32::try_from(count).expect("few instances");
             if count > 0 {

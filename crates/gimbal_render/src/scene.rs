@@ -108,8 +108,13 @@ pub struct Scene {
     pub rings: Vec<Ring>,
     /// Arcs that show a turn.
     pub arcs: Vec<Arc>,
-    /// Translucent copies of the object, drawn after everything opaque.
+    /// Translucent copies of the object, drawn after everything opaque: the
+    /// ones that stay put while an animation plays (a path's ghosts), which
+    /// the renderer uploads only when they change.
     pub ghosts: Vec<Ghost>,
+    /// Translucent copies that move from frame to frame (the other methods'
+    /// objects in an overlay), uploaded with the rest every frame.
+    pub moving_ghosts: Vec<Ghost>,
     /// Arrows: directions, and the steps of a point's path.
     pub arrows: Vec<SceneArrow>,
     /// Marked points.
@@ -133,6 +138,7 @@ impl Default for Scene {
             rings: Vec::new(),
             arcs: Vec::new(),
             ghosts: Vec::new(),
+            moving_ghosts: Vec::new(),
             arrows: Vec::new(),
             points: Vec::new(),
             trails: Vec::new(),
@@ -180,6 +186,8 @@ pub struct DrawList {
     pub spheres: Vec<MeshInstance>,
     /// Placements of the unit square drawn translucent, after the opaque.
     pub planes: Vec<MeshInstance>,
+    /// Placements of the letter F drawn translucent each frame.
+    pub moving_ghosts: Vec<MeshInstance>,
     /// Placements of the letter F drawn translucent, after the rest.
     pub ghosts: Vec<MeshInstance>,
 }
@@ -287,11 +295,9 @@ impl Scene {
             .iter()
             .map(|plane| MeshInstance::new(plane.world_from_plane, plane.color))
             .collect();
-        list.ghosts = self
-            .ghosts
-            .iter()
-            .map(|ghost| MeshInstance::new(ghost.world_from_object, ghost.tint))
-            .collect();
+        let ghost = |ghost: &Ghost| MeshInstance::new(ghost.world_from_object, ghost.tint);
+        list.moving_ghosts = self.moving_ghosts.iter().map(ghost).collect();
+        list.ghosts = self.ghosts.iter().map(ghost).collect();
         list
     }
 }

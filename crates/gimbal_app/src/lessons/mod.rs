@@ -8,6 +8,7 @@
 
 pub mod affine;
 pub mod euler;
+pub mod interp;
 pub mod matrix;
 pub mod quat;
 pub mod rodrigues;
@@ -28,6 +29,10 @@ pub struct Live {
     pub playing_since: Option<f64>,
     /// The rails of the angle sliders drawn this frame, for the browser tests.
     pub slider_rails: Vec<egui::Rect>,
+    /// While the interpolation lesson plays t.
+    pub interp_play: Option<interp::Play>,
+    /// The interpolation lesson's plot data as last drawn, for the tests.
+    pub interp_plots: Vec<interp::plots::Series>,
 }
 
 /// A text drawn over the 3D view at a point of the scene.
@@ -102,22 +107,28 @@ pub trait Lesson: Sync {
     }
 }
 
-/// Every lesson that is built, in the lesson bar's order.
+/// Every lesson, in the lesson bar's order, which is the lecture's: homogeneous 4 × 4 transforms first, then the
+/// rotation matrix, Euler angles, axis and angle, quaternions and
+/// interpolation.
 pub static LESSONS: &[&dyn Lesson] = &[
+    &affine::AffineLesson,
     &matrix::MatrixLesson,
     &euler::EulerLesson,
-    &affine::AffineLesson,
     &rodrigues::RodriguesLesson,
     &quat::QuatLesson,
+    &interp::InterpLesson,
 ];
 
-/// The lesson with `id`, or the first one.
+/// The lesson a first visit opens: the rotation matrix with its three
+/// sliders, the quickest to touch (a link always names its lesson).
+pub const DEFAULT_LESSON: &str = "matrix";
+
+/// The lesson with `id`, or the default one.
 #[must_use]
 pub fn by_id(id: &str) -> &'static dyn Lesson {
-    LESSONS
-        .iter()
-        .copied()
-        .find(|lesson| lesson.id() == id)
+    let find = |id: &str| LESSONS.iter().copied().find(|lesson| lesson.id() == id);
+    find(id)
+        .or_else(|| find(DEFAULT_LESSON))
         .unwrap_or(LESSONS[0])
 }
 
@@ -177,4 +188,21 @@ pub fn vector_key(value: &str) -> Result<[f64; 3], String> {
 #[must_use]
 pub fn color32([r, g, b, _]: [f32; 4]) -> egui::Color32 {
     egui::Color32::from_rgb((r * 255.0) as u8, (g * 255.0) as u8, (b * 255.0) as u8)
+}
+
+/// A rotation spec is stored as its text (`axis:1,0,0,90`).
+pub(crate) mod spec_text {
+    use gimbal_math::spec::RotationSpec;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    /// The spec's text.
+    pub fn serialize<S: Serializer>(spec: &RotationSpec, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&spec.to_string())
+    }
+
+    /// A spec from its text.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<RotationSpec, D::Error> {
+        let text = String::deserialize(d)?;
+        text.parse().map_err(serde::de::Error::custom)
+    }
 }

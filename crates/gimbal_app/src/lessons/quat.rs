@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 #[serde(default)]
 pub struct Settings {
     /// q₂, the second rotation of the products.
-    #[serde(with = "spec_text")]
+    #[serde(with = "super::spec_text")]
     pub second: RotationSpec,
     /// v, the vector the sandwich turns.
     pub vector: [f64; 3],
@@ -375,21 +375,6 @@ fn products(ui: &mut egui::Ui, state: &mut State) {
         });
     secondary(ui, state, t.quat_products_note);
     ui.checkbox(&mut state.quat.both_orders, t.quat_both_orders);
-}
-
-/// A rotation spec is stored as its text (`axis:1,0,0,90`).
-mod spec_text {
-    use gimbal_math::spec::RotationSpec;
-    use serde::{Deserialize, Deserializer, Serializer};
-
-    pub fn serialize<S: Serializer>(spec: &RotationSpec, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(&spec.to_string())
-    }
-
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<RotationSpec, D::Error> {
-        let text = String::deserialize(d)?;
-        text.parse().map_err(serde::de::Error::custom)
-    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,282 @@
+//! The interpolation lesson's controls: the keys, presets, t and play, the
+//! methods, the view, and the numbers at t.
+
+use super::paths::{endpoints, method_color};
+use super::{MAX_GHOSTS, MAX_METHODS, Play, Settings, shown_t};
+use crate::lessons::{Live, color32};
+use crate::state::State;
+use crate::text::{fill, tr};
+use crate::widgets::{error, named, rotation_spec_edit, secondary};
+use gimbal_math::interpolate::{Method, interpolate, turned_angle};
+use gimbal_math::rotation::Rotation;
+use gimbal_math::spec::RotationSpec;
+use glam::DVec3;
+
+/// The lesson's panel.
+pub fn show(ui: &mut egui::Ui, state: &mut State, live: &mut Live) {
+    keys(ui, state);
+    ui.separator();
+    parameter(ui, state, live);
+    ui.separator();
+    methods(ui, state);
+    ui.separator();
+    numbers(ui, state, live);
+    ui.separator();
+    super::plots::show(ui, state, live);
+}
+
+/// A method's name with what it does, for captions and the method list.
+#[must_use]
+pub fn method_name(method: Method) -> String {
+    let t = tr();
+    match method {
+        Method::MatrixLerp => t.interp_mlerp.to_owned(),
+        Method::MatrixLerpOrthonormalised => t.interp_mlerp_orth.to_owned(),
+        Method::EulerLerp(seq) => fill(t.interp_euler, &[&seq.name()]),
+        Method::QuatLerp => t.interp_qlerp.to_owned(),
+        Method::Nlerp => t.interp_nlerp.to_owned(),
+        Method::Slerp => t.interp_slerp.to_owned(),
+        Method::SlerpLong => t.interp_slerp_long.to_owned(),
+    }
+}
+
+/// `rotation` written as `like` was: Euler angles in its convention (so
+/// Euler lerp keeps mixing given angles), else an axis and an angle;
+/// rounded to 0.01° and 4 decimals, so that a dragged key reads well in a link.
+#[must_use]
+pub fn spec_like(like: &RotationSpec, rotation: &Rotation) -> RotationSpec {
+    let round = |x: f64, step: f64| (x / step).round() * step + 0.0;
+    match *like {
+        RotationSpec::Euler { sequence, .. } => RotationSpec::Euler {
+            sequence,
+            angles_deg: rotation
+                .euler(sequence)
+                .angles_rad
+                .map(|a| round(a.to_degrees(), 0.01)),
+        },
+        _ => {
+            let axis_angle = rotation.axis_angle();
+            RotationSpec::AxisAngle {
+                axis: DVec3::from_array(axis_angle.axis.to_array().map(|x| round(x, 1e-4))),
+                angle_deg: round(axis_angle.angle_rad.to_degrees(), 0.01),
+            }
+        }
+    }
+}
+
+/// The two keys, each as text in any representation or from the
+/// representations panel; the presets; which key the handle turns.
+fn keys(ui: &mut egui::Ui, state: &mut State) {
+    let t = tr();
+    ui.label(egui::RichText::new(t.interp_keys_heading).strong());
+    for from in [true, false] {
+        let (label, name) = if from {
+            (t.interp_from, t.interp_from_name)
+        } else {
+            (t.interp_to, t.interp_to_name)
+        };
+        let s = &mut state.interp;
+        let key = if from { &mut s.from } else { &mut s.to };
+        let edit = ui
+            .horizontal(|ui| {
+                ui.label(format!("{label}:"));
+                let edit = rotation_spec_edit(ui, key, 190.0, name);
+                let take = ui
+                    .small_button(t.interp_use_current)
+                    .on_hover_text(t.interp_use_current_hint);
+                if take.clicked() {
+                    *key = *state.rotation.spec();
+                }
+                edit
+            })
+            .inner;
+        let key = if from {
+            &mut state.interp.from
+        } else {
+            &mut state.interp.to
+        };
+        if let Some(spec) = edit.changed_to {
+            *key = spec;
+        }
+        if let Some(problem) = &edit.problem {
+            error(ui, &problem.to_string());
+        }
+    }
+    let (from, to) = endpoints(&state.interp);
+    ui.label(fill(
+        t.interp_between,
+        &[&state.angle(from.rotation.angle_to(&to.rotation))],
+    ));
+    ui.horizontal_wrapped(|ui| {
+        ui.label(t.interp_handle);
+        ui.radio_value(&mut state.interp.drag_from, true, t.interp_from);
+        ui.radio_value(&mut state.interp.drag_from, false, t.interp_to);
+    });
+    ui.horizontal_wrapped(|ui| {
+        ui.label(t.interp_presets);
+        let keep = |s: &Settings, preset: Settings| Settings {
+            methods: s.methods.clone(),
+            ghosts: s.ghosts,
+            overlay: s.overlay,
+            drag_from: s.drag_from,
+            ..preset
+        };
+        if ui.button(t.interp_preset_detour).clicked() {
+            state.interp = keep(&state.interp, Settings::default());
+        }
+        if ui
+            .button(t.interp_preset_half_turn)
+            .on_hover_text(t.interp_preset_half_turn_hint)
+            .clicked()
+        {
+            state.interp = keep(&state.interp, Settings::half_turn());
+        }
+    });
+}
+
+/// t: a slider, and play or pause.
+fn parameter(ui: &mut egui::Ui, state: &mut State, live: &mut Live) {
+    let t = tr();
+    let mut shown = shown_t(state, live);
+    let decimals = state.decimals();
+    ui.horizontal_wrapped(|ui| {
+        let playing = live.interp_play.is_some();
+        let label = if playing {
+            t.interp_pause
+        } else {
+            t.interp_play
+        };
+        if ui.button(label).on_hover_text(t.interp_play_hint).clicked() {
+            if playing {
+                live.interp_play = None;
+                state.interp.t = shown;
+            } else {
+                live.interp_play = Some(Play {
+                    since: live.now,
+                    from_t: shown,
+                });
+            }
+        }
+        let slider = ui.add(
+            egui::Slider::new(&mut shown, 0.0..=1.0)
+                .text("t")
+                .custom_formatter(move |v, _| gimbal_math::format::fixed(v, decimals)),
+        );
+        if named(slider, t.interp_t_name).changed() {
+            live.interp_play = None;
+            state.interp.t = shown;
+        }
+    });
+}
+
+/// Which methods, and how they are shown.
+fn methods(ui: &mut egui::Ui, state: &mut State) {
+    let t = tr();
+    ui.label(egui::RichText::new(t.interp_methods_heading).strong());
+    let convention = Method::EulerLerp(state.convention);
+    let mut offered = vec![
+        Method::MatrixLerp,
+        Method::MatrixLerpOrthonormalised,
+        convention,
+    ];
+    // Euler lerps in other conventions, from a link, stay listed while chosen.
+    for &m in &state.interp.methods {
+        if matches!(m, Method::EulerLerp(_)) && !offered.contains(&m) {
+            offered.push(m);
+        }
+    }
+    offered.extend([
+        Method::QuatLerp,
+        Method::Nlerp,
+        Method::Slerp,
+        Method::SlerpLong,
+    ]);
+    let chosen = &mut state.interp.methods;
+    for method in offered {
+        let mut on = chosen.contains(&method);
+        let text = egui::RichText::new(method_name(method)).color(color32(method_color(method)));
+        let full = chosen.len() >= MAX_METHODS && !on;
+        let last = chosen.len() == 1 && on;
+        let response = ui.add_enabled(!full && !last, egui::Checkbox::new(&mut on, text));
+        if response.changed() {
+            if on {
+                chosen.push(method);
+            } else {
+                chosen.retain(|&m| m != method);
+            }
+        }
+    }
+    ui.checkbox(&mut state.interp.overlay, t.interp_overlay);
+    let mut count = state.interp.ghosts;
+    let slider = ui.add(
+        egui::Slider::new(&mut count, 0..=MAX_GHOSTS)
+            .logarithmic(true)
+            .text(t.interp_ghosts),
+    );
+    if named(slider, t.interp_ghosts).changed() {
+        // One ghost is no path: 1 means 2.
+        state.interp.ghosts = if count == 1 { 2 } else { count };
+    }
+}
+
+/// Each method's numbers at the t shown.
+fn numbers(ui: &mut egui::Ui, state: &State, live: &Live) {
+    let t = tr();
+    let at = shown_t(state, live);
+    ui.label(egui::RichText::new(fill(t.interp_numbers_heading, &[&state.number(at)])).strong());
+    let keys = endpoints(&state.interp);
+    let dash = || "—".to_owned();
+    egui::ScrollArea::horizontal()
+        .id_salt("interp-numbers")
+        .show(ui, |ui| {
+            egui::Grid::new("interp-numbers")
+                .striped(true)
+                .spacing([10.0, 2.0])
+                .show(ui, |ui| {
+                    for heading in [
+                        t.interp_col_method,
+                        "det M",
+                        "‖MᵀM − I‖",
+                        "|q|",
+                        t.interp_col_from_start,
+                        t.interp_col_speed,
+                        t.interp_col_in_all,
+                    ] {
+                        ui.label(egui::RichText::new(heading).strong());
+                    }
+                    ui.end_row();
+                    for &method in &state.interp.methods {
+                        let sample = interpolate(method, &keys.0, &keys.1, at);
+                        let speed =
+                            gimbal_math::interpolate::angular_speed(method, &keys.0, &keys.1, at);
+                        let mono = |text: String| egui::RichText::new(text).monospace();
+                        ui.label(
+                            egui::RichText::new(method.to_string())
+                                .color(color32(method_color(method))),
+                        );
+                        ui.label(mono(state.number(sample.det)));
+                        ui.label(mono(state.number(sample.orthogonality_error)));
+                        ui.label(mono(
+                            sample.quat_norm.map_or_else(dash, |n| state.number(n)),
+                        ));
+                        ui.label(mono(
+                            sample
+                                .angle_from_start_rad
+                                .map_or_else(dash, |a| state.angle(a)),
+                        ));
+                        ui.label(mono(speed.map_or_else(dash, |w| state.angle(w))));
+                        ui.label(mono(state.angle(turned_angle(method, &keys.0, &keys.1))));
+                        ui.end_row();
+                    }
+                });
+        });
+    if state.interp.methods.iter().any(|&m| {
+        matches!(m, Method::MatrixLerp | Method::MatrixLerpOrthonormalised)
+            && interpolate(m, &keys.0, &keys.1, at)
+                .angle_from_start_rad
+                .is_none()
+    }) {
+        ui.colored_label(ui.visuals().warn_fg_color, t.interp_singular);
+    }
+    secondary(ui, state, t.interp_numbers_note);
+}
