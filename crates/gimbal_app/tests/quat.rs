@@ -175,3 +175,46 @@ fn snapshot_quat_presentation_both_orders() {
     h.run();
     h.snapshot_options("quat_present_1920x1080", &snapshot_options());
 }
+
+#[test]
+fn two_mirrors_half_the_angle_apart_make_the_rotation() {
+    let mut h = common::open_with_rotation("quat", egui::Theme::Light, "axis:0,0,1,300");
+    h.get_by_label("Show the two mirrors").scroll_to_me();
+    h.run();
+    h.get_by_label("Show the two mirrors").click();
+    h.run();
+    let state = h.state().state();
+    assert!(state.quat.mirrors);
+    let scene = &h.state().views(true)[0].scene;
+    assert_eq!(scene.planes.len(), 2);
+    let m = gimbal_app::lessons::quat::reflections::mirrors(state);
+    // The mirrors meet at ω/2 = 150° (their normals, as lines, at 150° or 30°).
+    let cos = m.first_normal.dot(m.second_normal);
+    assert!((cos - 150_f64.to_radians().cos()).abs() < 1e-15);
+    let first_image = scene
+        .ghosts
+        .iter()
+        .find(|g| g.world_from_object.determinant() < 0.0)
+        .expect("the first image is a mirrored ghost");
+    let s1 = DMat3::from_mat4(first_image.world_from_object);
+    let r = state.rotation.rotation().matrix();
+    assert!(
+        gimbal_math::quaternion::reflection_matrix(m.second_normal)
+            .mul_mat3(&s1)
+            .abs_diff_eq(r, 1e-14),
+        "S₂ S₁ = R"
+    );
+    assert!(h.query_by_label("150.0000°").is_some(), "ω/2 is shown");
+    assert!(h.query_by_label("0.5000 − 0.8660 i").is_some(), "z = e^{{i 300°}}");
+}
+
+#[test]
+fn snapshot_quat_mirrors_dark() {
+    common::snapshot_lesson("quat", egui::Theme::Dark, "quat_mirrors_dark", |state| {
+        state.quat.mirrors = true;
+        state
+            .rotation
+            .set("axis:0,0,1,120".parse().expect("spec"))
+            .expect("valid");
+    });
+}

@@ -109,11 +109,27 @@ impl TwoReflections {
     #[must_use]
     pub fn of(rotation: &Rotation) -> Self {
         let axis_angle = rotation.axis_angle();
-        let n = axis_angle.axis;
+        Self::about(axis_angle.axis, axis_angle.angle_rad)
+    }
+
+    /// The mirrors of the turn by `angle_rad` about `axis` (any length; the
+    /// z axis if zero): the second plane is the first turned by half the
+    /// angle, so any angle works, past 360° included.
+    ///
+    /// ```
+    /// # use gimbal_math::quaternion::TwoReflections;
+    /// # use glam::{DMat3, DVec3};
+    /// let mirrors = TwoReflections::about(DVec3::Z, 300_f64.to_radians());
+    /// let expected = DMat3::from_rotation_z(300_f64.to_radians());
+    /// assert!(mirrors.matrix().abs_diff_eq(expected, 1e-15));
+    /// ```
+    #[must_use]
+    pub fn about(axis: DVec3, angle_rad: f64) -> Self {
+        let n = axis.try_normalize().unwrap_or(DVec3::Z);
         // Any unit vector perpendicular to the axis: the first mirror's normal.
         let helper = if n.x.abs() < 0.9 { DVec3::X } else { DVec3::Y };
         let first_normal = n.cross(helper).try_normalize().unwrap_or(DVec3::Z);
-        let second_normal = DQuat::from_axis_angle(n, axis_angle.angle_rad / 2.0) * first_normal;
+        let second_normal = DQuat::from_axis_angle(n, angle_rad / 2.0) * first_normal;
         Self {
             first_normal,
             second_normal,

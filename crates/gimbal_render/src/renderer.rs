@@ -72,6 +72,9 @@ pub(crate) struct ViewBuffers {
     ghosts: InstanceBuffer,
     /// The ghosts last uploaded.
     ghosts_uploaded: Vec<MeshInstance>,
+    /// None of them reflects (all keep the mesh's winding), so their back
+    /// faces can be culled: half the fragments, where thousands overlap.
+    ghosts_keep_winding: bool,
 }
 
 /// A vertex buffer of instances that grows as needed.
@@ -130,6 +133,8 @@ pub struct FrameStats {
 pub struct SceneRenderer {
     mesh_pipeline: wgpu::RenderPipeline,
     ghost_pipeline: wgpu::RenderPipeline,
+    /// Translucent with back faces culled, for ghosts that all keep their winding.
+    culled_ghost_pipeline: wgpu::RenderPipeline,
     line_pipeline: wgpu::RenderPipeline,
     camera_layout: wgpu::BindGroupLayout,
     figure: GpuMesh,
@@ -182,6 +187,14 @@ impl SceneRenderer {
             wgpu::PrimitiveTopology::TriangleList,
             Opacity::Translucent,
         );
+        let culled_ghost_pipeline = scene_pipeline(
+            device,
+            &layout,
+            &mesh_module,
+            &mesh_buffers,
+            wgpu::PrimitiveTopology::TriangleList,
+            Opacity::TranslucentFrontFaces,
+        );
         let line_pipeline = scene_pipeline(
             device,
             &layout,
@@ -194,6 +207,7 @@ impl SceneRenderer {
         Self {
             mesh_pipeline,
             ghost_pipeline,
+            culled_ghost_pipeline,
             line_pipeline,
             camera_layout,
             figure: GpuMesh::new(device, "letter F", &letter_f()),
@@ -230,6 +244,7 @@ impl SceneRenderer {
             instances: InstanceBuffer::new(device, 64),
             ghosts: InstanceBuffer::new(device, 1),
             ghosts_uploaded: Vec::new(),
+            ghosts_keep_winding: true,
         }
     }
 
@@ -282,6 +297,9 @@ impl SceneRenderer {
         };
         if ghosts != view.ghosts_uploaded {
             stats.ghost_bytes_written = view.ghosts.write(device, queue, &ghosts);
+            view.ghosts_keep_winding = ghosts
+                .iter()
+                .all(|g| glam::Mat4::from_cols_array_2d(&g.world_from_local).determinant() > 1e-9);
             view.ghosts_uploaded = ghosts;
         }
         self.update_grid(device, &scene.style);
@@ -325,7 +343,11 @@ impl SceneRenderer {
         }
         if stats.ghosts > 0 {
             // Every ghost in one instanced draw, from their own buffer.
-            pass.set_pipeline(&self.ghost_pipeline);
+            pass.set_pipeline(if view.ghosts_keep_winding {
+                &self.culled_ghost_pipeline
+            } else {
+                &self.ghost_pipeline
+            });
             pass.set_vertex_buffer(0, self.figure.vertices.slice(..));
             pass.set_vertex_buffer(1, view.ghosts.buffer.slice(..));
             pass.set_index_buffer(self.figure.indices.slice(..), wgpu::IndexFormat::Uint32);
@@ -360,6 +382,8 @@ impl SceneRenderer {
 enum Opacity {
     Opaque,
     Translucent,
+    /// Translucent, back faces culled (only for what no reflection flips).
+    TranslucentFrontFaces,
 }
 
 /// A depth-tested, multisampled pipeline into [`SceneTarget`]'s formats.
@@ -371,7 +395,7 @@ fn scene_pipeline(
     topology: wgpu::PrimitiveTopology,
     opacity: Opacity,
 ) -> wgpu::RenderPipeline {
-    let translucent = opacity == Opacity::Translucent;
+    let translucent = opacity != Opacity::Opaque;
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some("scene"),
         layout: Some(layout),
@@ -383,8 +407,8 @@ fn scene_pipeline(
         },
         primitive: wgpu::PrimitiveState {
             topology,
-            // No culling: a reflecting transform flips the winding.
-            cull_mode: None,
+            // No culling unless asked: a reflecting transform flips the winding.
+            cull_mode: (opacity == Opacity::TranslucentFrontFaces).then_some(wgpu::Face::Back),
             ..wgpu::PrimitiveState::default()
         },
         depth_stencil: Some(wgpu::DepthStencilState {

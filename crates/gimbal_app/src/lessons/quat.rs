@@ -1,6 +1,10 @@
 //! Lesson `quat`: a rotation as a unit quaternion (cos ω/2, n sin ω/2), the
 //! double cover (q and −q), conjugate, norm and inverse, the sandwich
-//! q (0, v) q⁻¹ one product at a time, and products in both orders.
+//! q (0, v) q⁻¹ one product at a time, products in both orders, the
+//! rotation as two reflections, and the plane's unit complex numbers.
+
+mod complex;
+pub mod reflections;
 
 use super::{Label, Lesson, Live, View, base_scene, basis_labels, color32};
 use crate::state::State;
@@ -23,6 +27,8 @@ pub struct Settings {
     pub vector: [f64; 3],
     /// q₁q₂ and q₂q₁ in two views.
     pub both_orders: bool,
+    /// The rotation as two reflections: the mirrors and the first image.
+    pub mirrors: bool,
 }
 
 impl Default for Settings {
@@ -34,6 +40,7 @@ impl Default for Settings {
             },
             vector: [1.0, 0.5, 0.0],
             both_orders: false,
+            mirrors: false,
         }
     }
 }
@@ -64,6 +71,26 @@ pub fn written_quat(state: &State) -> DQuat {
         _ => {}
     }
     state.rotation.rotation().quat()
+}
+
+/// The axis and the angle ω (degrees) of q₁ as written, where ω is in
+/// 0…720° (ω = 0 and 360°, where q = ±1, keep the axis); else both from q,
+/// with ω in 0…360° (a turn by −30° about n is 30° about −n).
+#[must_use]
+pub fn written_axis_angle(state: &State) -> (DVec3, f64) {
+    let written = match *state.rotation.spec() {
+        RotationSpec::AxisAngle { axis, angle_deg } if (0.0..=720.0).contains(&angle_deg) => {
+            axis.try_normalize().map(|n| (n, angle_deg))
+        }
+        _ => None,
+    };
+    written.unwrap_or_else(|| {
+        let q = written_quat(state);
+        (
+            q.xyz().try_normalize().unwrap_or(DVec3::Z),
+            2.0 * q.xyz().length().atan2(q.w).to_degrees(),
+        )
+    })
 }
 
 /// q₂ as a unit quaternion (the identity while it names no rotation).
@@ -110,11 +137,14 @@ impl Lesson for QuatLesson {
         if s.both_orders {
             keys.push(("orders", "1".to_owned()));
         }
+        if s.mirrors {
+            keys.push(("mirrors", "1".to_owned()));
+        }
         keys
     }
 
     fn link_key_names(&self) -> &'static [&'static str] {
-        &["q2", "v", "orders"]
+        &["q2", "v", "orders", "mirrors"]
     }
 
     fn apply_link_key(
@@ -132,6 +162,7 @@ impl Lesson for QuatLesson {
                 .map_err(|e| e.to_string()),
             "v" => super::vector_key(value).map(|v| s.vector = v),
             "orders" => crate::fragment::flag(value).map(|on| s.both_orders = on),
+            "mirrors" => crate::fragment::flag(value).map(|on| s.mirrors = on),
             _ => return None,
         })
     }
@@ -144,6 +175,10 @@ impl Lesson for QuatLesson {
         sandwich(ui, state);
         ui.separator();
         products(ui, state);
+        ui.separator();
+        reflections::panel(ui, state);
+        ui.separator();
+        complex::panel(ui, state);
     }
 
     fn views(&self, state: &State, _live: &Live, dark_mode: bool) -> Vec<View> {
@@ -172,6 +207,9 @@ fn sandwich_view(state: &State, q: DQuat, dark_mode: bool) -> View {
     let v = DVec3::from_array(state.quat.vector);
     let rotated = Sandwich::new(q, v).map_or(v, |s| s.rotated());
     let mut labels = basis_labels(&m, ["x′", "y′", "z′"]);
+    if state.quat.mirrors {
+        reflections::add_to_scene(&mut scene, &mut labels, state);
+    }
     for (vector, color, thin, name) in [
         (v, VECTOR_COLOR, true, "v"),
         (rotated, ROTATED_COLOR, false, "q v q⁻¹"),
@@ -216,22 +254,7 @@ fn half_angle(ui: &mut egui::Ui, state: &mut State) {
     let t = tr();
     ui.label(egui::RichText::new(t.quat_half_angle_heading).strong());
     secondary(ui, state, t.quat_half_angle_note);
-    let q = written_quat(state);
-    // The written axis and angle where ω is in 0…720° (ω = 0 and 360°, where
-    // q = ±1, do not show the axis); else both from q, with ω in 0…360°
-    // (a turn by −30° about n is shown as 30° about −n).
-    let written = match *state.rotation.spec() {
-        RotationSpec::AxisAngle { axis, angle_deg } if (0.0..=720.0).contains(&angle_deg) => {
-            axis.try_normalize().map(|n| (n, angle_deg))
-        }
-        _ => None,
-    };
-    let (axis, mut deg) = written.unwrap_or_else(|| {
-        (
-            q.xyz().try_normalize().unwrap_or(DVec3::Z),
-            2.0 * q.xyz().length().atan2(q.w).to_degrees(),
-        )
-    });
+    let (axis, mut deg) = written_axis_angle(state);
     let unit = state.unit;
     let decimals = state.decimals();
     let mut shown = unit.from_deg(deg);
