@@ -206,7 +206,7 @@ const hashOf = (page) => page.evaluate(() => window.location.hash.replace(/^#/, 
 
 for (const mode of Object.keys(MODES)) {
   describe(`links, ${mode}`, () => {
-    for (const lesson of ['matrix', 'euler', 'affine', 'rodrigues', 'quat']) {
+    for (const lesson of ['affine', 'matrix', 'euler', 'rodrigues', 'quat', 'interp']) {
       test(`lesson ${lesson} opens from a link and draws`, async () => {
         // The affine lesson draws its own stack, here a turn that shows the F's front.
         const own = lesson === 'affine' ? '&stack=rotz:30' : '';
@@ -220,7 +220,9 @@ for (const mode of Object.keys(MODES)) {
           assert.equal(probe.linkIssues, 0);
           assert.equal(info.backend, MODES[mode].backend);
           const png = await screenshot(session.page, `${mode}-link-${lesson}`);
-          const [x, y, width, height] = probe.viewports[0];
+          // The largest view (interpolation shows one per method).
+          const area = ([, , w, h]) => w * h;
+          const [x, y, width, height] = probe.viewports.reduce((a, b) => (area(b) > area(a) ? b : a));
           const amber = share(png, isAmber, { x: Math.round(x), y: Math.round(y), width: Math.round(width), height: Math.round(height) });
           assert.ok(amber > 0.005, `the F covers only ${(100 * amber).toFixed(2)}% of the viewport`);
           assert.match(await hashOf(session.page), /rotation=euler:ZYX:30,0,0/);
@@ -284,6 +286,70 @@ for (const mode of Object.keys(MODES)) {
         assert.deepEqual(session.errors, []);
       } finally {
         await session.close();
+      }
+    });
+  });
+}
+
+for (const mode of Object.keys(MODES)) {
+  describe(`interpolation lesson, ${mode}`, () => {
+    const base = 'lesson=interp&theme=dark&method=mlerp,slerp&ghosts=12';
+
+    test('t=0.2 and t=0.8 draw different pictures, and idle while paused draws nothing', async () => {
+      const pictures = [];
+      for (const t of ['0.2', '0.8']) {
+        const session = await openPage(mode, `/#${base}&t=${t}`, { width: 1280, height: 800 });
+        try {
+          await waitForFirstFrame(session.page);
+          await settle(session.page);
+          const probe = await session.page.evaluate(() => window.__gimbal);
+          assert.equal(probe.linkIssues, 0);
+          assert.equal(probe.viewports.length, 2, 'one view per method');
+          pictures.push(await screenshot(session.page, `${mode}-interp-t${t}`));
+          assert.equal(await framesWhileIdle(session.page, 1500), 0, 'paused, nothing is drawn');
+          assert.deepEqual(session.errors, []);
+        } finally {
+          await session.close();
+        }
+      }
+      const changed = differingShare(pictures[0], pictures[1]);
+      assert.ok(changed > 0.005, `only ${(100 * changed).toFixed(3)}% of the pixels differ`);
+    });
+
+    test('dragging the handle sets the key, and the link reproduces the view', async () => {
+      const link0 = `${base}&overlay=1`;
+      const first = await openPage(mode, `/#${link0}`, { width: 1280, height: 800 });
+      let link;
+      let dragged;
+      try {
+        await waitForFirstFrame(first.page);
+        await settle(first.page);
+        const [[hx, hy]] = await first.page.evaluate(() => window.__gimbal.handles);
+        await first.page.mouse.move(hx, hy);
+        await first.page.mouse.down();
+        await first.page.mouse.move(hx - 70, hy - 50, { steps: 10 });
+        await first.page.mouse.up();
+        await first.page.mouse.move(2, 790);
+        await settle(first.page);
+        link = await hashOf(first.page);
+        assert.match(link, /to=euler:ZYX:/, 'the dragged key is in the link');
+        assert.match(link, /cam=-55,22,6.6&/, 'the drag turned the key, not the camera');
+        dragged = await screenshot(first.page, `${mode}-interp-dragged`);
+        assert.deepEqual(first.errors, []);
+      } finally {
+        await first.close();
+      }
+      const second = await openPage(mode, `/#${link}`, { width: 1280, height: 800 });
+      try {
+        await waitForFirstFrame(second.page);
+        await second.page.mouse.move(2, 790);
+        await settle(second.page);
+        const reopened = await screenshot(second.page, `${mode}-interp-reopened`);
+        const changed = differingShare(dragged, reopened);
+        assert.ok(changed < 0.002, `${(100 * changed).toFixed(3)}% of the pixels differ`);
+        assert.equal(await hashOf(second.page), link);
+      } finally {
+        await second.close();
       }
     });
   });

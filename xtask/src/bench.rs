@@ -1,5 +1,6 @@
 //! `cargo xtask bench`: the speed of gimbal_math against raw glam (criterion,
-//! printed as ratios), the sizes of the web bundles (raw, gzip, brotli) and
+//! printed as ratios), the interpolation lesson's frame time with 100, 1 000
+//! and 10 000 ghosts, the sizes of the web bundles (raw, gzip, brotli) and
 //! where their first frame's time goes in headless Chromium, side by side
 //! with a baseline build. Numbers to compare, never asserted.
 
@@ -65,9 +66,17 @@ pub fn run(args: &[String]) -> Result<(), String> {
         "--noplot",
     ]))?;
     print_ratios()?;
+    println!("\nxtask: frame time of the interpolation lesson's ghosts (lavapipe, release)…");
+    process::run(cargo().args([
+        "bench",
+        "--package",
+        "gimbal_app",
+        "--bench",
+        "ghost_frames",
+    ]))?;
     let dist = web::build()?;
     let baseline = options.baseline.as_deref().map(baseline_dist).transpose()?;
-    println!("\nweb bundle sizes (bytes; the WebGPU bundle's budget is 1.1 MB gzip, wasm + JS):");
+    println!("\nweb bundle sizes (bytes; the WebGPU bundle's budget is 1.15 MB gzip, wasm + JS):");
     println!(
         "{:<52} {:>10} {:>10} {:>10}",
         "file", "raw", "gzip -9", "brotli 11"

@@ -33,6 +33,11 @@ fn frames(
     };
     state.interp.methods = vec![Method::Slerp];
     state.interp.ghosts = ghosts;
+    let to = |deg: f64| RotationSpec::AxisAngle {
+        axis: glam::DVec3::new(1.0, 1.0, 0.5),
+        angle_deg: deg,
+    };
+    state.interp.to = to(120.0);
     let camera = state.camera.orbit();
     let mut draw = |state: &State| {
         let view = InterpLesson.views(state, &Live::default(), true).remove(0);
@@ -51,10 +56,7 @@ fn frames(
         frames += 1;
         state.interp.t = f;
         if path_changes {
-            state.interp.to = RotationSpec::AxisAngle {
-                axis: glam::DVec3::new(1.0, 1.0, 0.5),
-                angle_deg: 120.0 + 30.0 * f,
-            };
+            state.interp.to = to(120.0 + 10.0 * f);
         }
         uploaded = draw(&state).ghost_bytes_written;
     }

@@ -234,8 +234,17 @@ impl GimbalApp {
         let before = camera;
         let rects = split(rect, views.len());
         self.probe.viewports = rects.clone();
+        self.probe.handles.clear();
         for (view, rect) in views.into_iter().zip(rects) {
             let view_id = view.id;
+            let size = glam::DVec2::new(rect.width().into(), rect.height().into());
+            if let Some(at) = view
+                .handle
+                .and_then(|handle| camera.viewport_from_world(handle, size))
+            {
+                let at = rect.min + egui::vec2(at.x as f32, at.y as f32);
+                self.probe.handles.push(egui::Rect::from_min_max(at, at));
+            }
             let (_, moved) = viewport(
                 ui,
                 rect,

@@ -12,6 +12,8 @@ pub struct FrameProbe {
     pub slider_rails: Vec<egui::Rect>,
     /// The viewports, in points.
     pub viewports: Vec<egui::Rect>,
+    /// Where the views' handles are on screen (empty rectangles), in points.
+    pub handles: Vec<egui::Rect>,
     /// The layout's name (`stacked`, `narrow`, `wide`).
     pub layout: &'static str,
     /// The current lesson's id.
@@ -34,6 +36,7 @@ impl FrameProbe {
             backend,
             slider_rails: Vec::new(),
             viewports: Vec::new(),
+            handles: Vec::new(),
             layout: "",
             lesson: String::new(),
             link_issues: 0,

@@ -110,7 +110,7 @@ fn rect_array(rect: &egui::Rect, zoom: f32) -> js_sys::Array {
 }
 
 /// Publishes `window.__gimbal = { frames, backend, firstFrameMs, sliders,
-/// viewports, layout, lesson, linkIssues }` (rectangles as `[x, y, width,
+/// viewports, handles, layout, lesson, linkIssues }` (rectangles as `[x, y, width,
 /// height]` in CSS pixels) and removes the loading indicator after the
 /// first frame.
 pub(crate) fn publish_probe(probe: &mut FrameProbe) {
@@ -132,6 +132,7 @@ pub(crate) fn publish_probe(probe: &mut FrameProbe) {
     };
     set("sliders", rects(&probe.slider_rails));
     set("viewports", rects(&probe.viewports));
+    set("handles", rects(&probe.handles));
     set("layout", probe.layout.into());
     set("lesson", probe.lesson.as_str().into());
     set("linkIssues", JsValue::from_f64(probe.link_issues as f64));

@@ -205,7 +205,10 @@ fn two_mirrors_half_the_angle_apart_make_the_rotation() {
         "S₂ S₁ = R"
     );
     assert!(h.query_by_label("150.0000°").is_some(), "ω/2 is shown");
-    assert!(h.query_by_label("0.5000 − 0.8660 i").is_some(), "z = e^{{i 300°}}");
+    assert!(
+        h.query_by_label("0.5000 − 0.8660 i").is_some(),
+        "z = e^{{i 300°}}"
+    );
 }
 
 #[test]
