@@ -6,97 +6,110 @@
 //! being dragged (the path changes every frame: every ghost uploaded).
 //! `cargo xtask bench` runs it; it prints, never asserts.
 
-use gimbal_app::lessons::interp::InterpLesson;
-use gimbal_app::lessons::{Lesson as _, Live};
-use gimbal_app::state::State;
-use gimbal_math::interpolate::Method;
-use gimbal_math::spec::RotationSpec;
-use gimbal_render::headless::HeadlessGpu;
-use gimbal_render::{SceneRenderer, SceneTarget};
-use std::time::Instant;
+// The headless GPU is native only; on wasm32 (clippy's second pass) the
+// bench is empty.
+#[cfg(target_arch = "wasm32")]
+fn main() {}
 
-const SIZE: [u32; 2] = [1280, 800];
-/// Frames measured: at least 3, at most 40, and no more once 2 s have gone.
-const MAX_FRAMES: u32 = 40;
-
-/// Mean milliseconds per frame, and the last frame's ghost upload in bytes.
-fn frames(
-    gpu: &HeadlessGpu,
-    renderer: &mut SceneRenderer,
-    ghosts: usize,
-    path_changes: bool,
-) -> (f64, u64) {
-    let mut target = SceneTarget::new(&gpu.device, SIZE);
-    let mut state = State {
-        lesson: "interp".into(),
-        ..State::default()
-    };
-    state.interp.methods = vec![Method::Slerp];
-    state.interp.ghosts = ghosts;
-    let to = |deg: f64| RotationSpec::AxisAngle {
-        axis: glam::DVec3::new(1.0, 1.0, 0.5),
-        angle_deg: deg,
-    };
-    state.interp.to = to(120.0);
-    let camera = state.camera.orbit();
-    let mut draw = |state: &State| {
-        let view = InterpLesson.views(state, &Live::default(), true).remove(0);
-        let stats = gpu.draw(renderer, &mut target, &view.scene, &camera);
-        gpu.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .expect("the GPU finishes");
-        stats
-    };
-    draw(&state);
-    let start = Instant::now();
-    let mut uploaded = 0;
-    let mut frames = 0;
-    while frames < 3 || (frames < MAX_FRAMES && start.elapsed().as_secs_f64() < 2.0) {
-        let f = f64::from(frames) / f64::from(MAX_FRAMES);
-        frames += 1;
-        state.interp.t = f;
-        if path_changes {
-            state.interp.to = to(120.0 + 10.0 * f);
-        }
-        uploaded = draw(&state).ghost_bytes_written;
-    }
-    (
-        start.elapsed().as_secs_f64() * 1e3 / f64::from(frames),
-        uploaded,
-    )
+#[cfg(not(target_arch = "wasm32"))]
+fn main() {
+    native::run();
 }
 
-fn main() {
-    let gpu = match HeadlessGpu::new() {
-        Ok(gpu) => gpu,
-        Err(err) => {
-            eprintln!("ghost_frames: {err}");
-            std::process::exit(1);
+#[cfg(not(target_arch = "wasm32"))]
+mod native {
+    use gimbal_app::lessons::interp::InterpLesson;
+    use gimbal_app::lessons::{Lesson as _, Live};
+    use gimbal_app::state::State;
+    use gimbal_math::interpolate::Method;
+    use gimbal_math::spec::RotationSpec;
+    use gimbal_render::headless::HeadlessGpu;
+    use gimbal_render::{SceneRenderer, SceneTarget};
+    use std::time::Instant;
+
+    const SIZE: [u32; 2] = [1280, 800];
+    /// Frames measured: at least 3, at most 40, and no more once 2 s have gone.
+    const MAX_FRAMES: u32 = 40;
+
+    /// Mean milliseconds per frame, and the last frame's ghost upload in bytes.
+    fn frames(
+        gpu: &HeadlessGpu,
+        renderer: &mut SceneRenderer,
+        ghosts: usize,
+        path_changes: bool,
+    ) -> (f64, u64) {
+        let mut target = SceneTarget::new(&gpu.device, SIZE);
+        let mut state = State {
+            lesson: "interp".into(),
+            ..State::default()
+        };
+        state.interp.methods = vec![Method::Slerp];
+        state.interp.ghosts = ghosts;
+        let to = |deg: f64| RotationSpec::AxisAngle {
+            axis: glam::DVec3::new(1.0, 1.0, 0.5),
+            angle_deg: deg,
+        };
+        state.interp.to = to(120.0);
+        let camera = state.camera.orbit();
+        let mut draw = |state: &State| {
+            let view = InterpLesson.views(state, &Live::default(), true).remove(0);
+            let stats = gpu.draw(renderer, &mut target, &view.scene, &camera);
+            gpu.device
+                .poll(wgpu::PollType::wait_indefinitely())
+                .expect("the GPU finishes");
+            stats
+        };
+        draw(&state);
+        let start = Instant::now();
+        let mut uploaded = 0;
+        let mut frames = 0;
+        while frames < 3 || (frames < MAX_FRAMES && start.elapsed().as_secs_f64() < 2.0) {
+            let f = f64::from(frames) / f64::from(MAX_FRAMES);
+            frames += 1;
+            state.interp.t = f;
+            if path_changes {
+                state.interp.to = to(120.0 + 10.0 * f);
+            }
+            uploaded = draw(&state).ghost_bytes_written;
         }
-    };
-    let mut renderer = SceneRenderer::new(&gpu.device);
-    println!(
-        "interpolation lesson, one {}×{} view on {} ({:?}), mean of 3 to {MAX_FRAMES} frames:",
-        SIZE[0], SIZE[1], gpu.adapter_info.name, gpu.adapter_info.backend
-    );
-    println!(
-        "{:>8} {:>14} {:>12} {:>16} {:>12} {:>16}",
-        "ghosts", "playing (ms)", "µs / ghost", "uploaded (B)", "dragged (ms)", "uploaded (B)"
-    );
-    let (base, _) = frames(&gpu, &mut renderer, 0, false);
-    println!(
-        "{:>8} {base:>14.2} {:>12} {:>16} {:>12} {:>16}",
-        0, "", 0, "", ""
-    );
-    for ghosts in [100, 1_000, 10_000] {
-        let (playing, still) = frames(&gpu, &mut renderer, ghosts, false);
-        let (dragged, moved) = frames(&gpu, &mut renderer, ghosts, true);
-        let per_ghost = (playing - base) * 1e3 / ghosts as f64;
+        (
+            start.elapsed().as_secs_f64() * 1e3 / f64::from(frames),
+            uploaded,
+        )
+    }
+
+    pub fn run() {
+        let gpu = match HeadlessGpu::new() {
+            Ok(gpu) => gpu,
+            Err(err) => {
+                eprintln!("ghost_frames: {err}");
+                std::process::exit(1);
+            }
+        };
+        let mut renderer = SceneRenderer::new(&gpu.device);
         println!(
-            "{ghosts:>8} {playing:>14.2} {per_ghost:>12.3} {still:>16} {dragged:>12.2} {moved:>16}"
+            "interpolation lesson, one {}×{} view on {} ({:?}), mean of 3 to {MAX_FRAMES} frames:",
+            SIZE[0], SIZE[1], gpu.adapter_info.name, gpu.adapter_info.backend
+        );
+        println!(
+            "{:>8} {:>14} {:>12} {:>16} {:>12} {:>16}",
+            "ghosts", "playing (ms)", "µs / ghost", "uploaded (B)", "dragged (ms)", "uploaded (B)"
+        );
+        let (base, _) = frames(&gpu, &mut renderer, 0, false);
+        println!(
+            "{:>8} {base:>14.2} {:>12} {:>16} {:>12} {:>16}",
+            0, "", 0, "", ""
+        );
+        for ghosts in [100, 1_000, 10_000] {
+            let (playing, still) = frames(&gpu, &mut renderer, ghosts, false);
+            let (dragged, moved) = frames(&gpu, &mut renderer, ghosts, true);
+            let per_ghost = (playing - base) * 1e3 / ghosts as f64;
+            println!(
+                "{ghosts:>8} {playing:>14.2} {per_ghost:>12.3} {still:>16} {dragged:>12.2} {moved:>16}"
+            );
+        }
+        println!(
+            "(µs / ghost: the playing frame's time above the 0-ghost frame, per ghost; it should not grow with the count)"
         );
     }
-    println!(
-        "(µs / ghost: the playing frame's time above the 0-ghost frame, per ghost; it should not grow with the count)"
-    );
 }

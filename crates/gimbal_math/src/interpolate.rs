@@ -171,6 +171,27 @@ pub fn slerp(from: &Rotation, to: &Rotation, t: f64, arc: Arc) -> Rotation {
     Rotation::from_nonzero_quat(p * a + q * b)
 }
 
+/// The matrix `method` gives at `t`: [`interpolate`]'s `matrix`, without
+/// the metrics (no nearest rotation for `mlerp`), for drawing many samples.
+///
+/// ```
+/// # use gimbal_math::interpolate::{interpolate, matrix, Method};
+/// # use gimbal_math::rotation::Rotation;
+/// # use glam::DVec3;
+/// let a = Rotation::IDENTITY.into();
+/// let b = Rotation::from_axis_angle(DVec3::Z, 2.0).unwrap().into();
+/// for method in [Method::MatrixLerp, Method::Nlerp, Method::Slerp] {
+///     assert_eq!(matrix(method, &a, &b, 0.3), interpolate(method, &a, &b, 0.3).matrix);
+/// }
+/// ```
+#[must_use]
+pub fn matrix(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> DMat3 {
+    match method {
+        Method::MatrixLerp => from.rotation.matrix() * (1.0 - t) + to.rotation.matrix() * t,
+        _ => interpolate(method, from, to, t).matrix,
+    }
+}
+
 /// Interpolates `from` → `to` at `t` with `method`.
 #[must_use]
 pub fn interpolate(method: Method, from: &Endpoint, to: &Endpoint, t: f64) -> Sample {

@@ -90,14 +90,20 @@ pub struct Play {
 
 /// The t shown: the state's, or while playing where the sweep is now (the
 /// state's t is written when it pauses, so a link never changes mid-play).
+/// Always in 0..1 (a saved state edited by hand may hold anything).
 #[must_use]
 pub fn shown_t(state: &State, live: &Live) -> f64 {
-    match live.interp_play {
+    let t = match live.interp_play {
         Some(play) => {
             let u = (play.from_t + (live.now - play.since) / SECONDS_PER_SWEEP).rem_euclid(2.0);
             if u <= 1.0 { u } else { 2.0 - u }
         }
         None => state.interp.t,
+    };
+    if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.5
     }
 }
 

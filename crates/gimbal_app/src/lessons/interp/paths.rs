@@ -1,8 +1,8 @@
 //! What the interpolation lesson draws and plots, from `gimbal_math` alone:
 //! the keys as endpoints, each method's samples, ghosts and trail.
 
-use super::Settings;
-use gimbal_math::interpolate::{Endpoint, Method, Sample, angular_speed, interpolate};
+use super::{MAX_GHOSTS, Settings};
+use gimbal_math::interpolate::{Endpoint, Method, Sample, angular_speed, interpolate, matrix};
 use gimbal_math::rotation::Rotation;
 use gimbal_math::spec::RotationSpec;
 use gimbal_render::{Ghost, Trail};
@@ -40,7 +40,7 @@ pub fn endpoints(settings: &Settings) -> (Endpoint, Endpoint) {
 /// The matrix `method` gives at `t`, as a transform.
 #[must_use]
 pub fn world_from_object(method: Method, keys: &(Endpoint, Endpoint), t: f64) -> DMat4 {
-    DMat4::from_mat3(interpolate(method, &keys.0, &keys.1, t).matrix)
+    DMat4::from_mat3(matrix(method, &keys.0, &keys.1, t))
 }
 
 /// One point of the plots.
@@ -77,7 +77,9 @@ pub fn ghost_alpha(count: usize) -> f32 {
 }
 
 /// `count` ghosts at t = 0, 1/(count − 1), …, 1, tinted `rgb`; none for a
-/// count under 2.
+/// count under 2, at most [`MAX_GHOSTS`]. The last few paths are kept, so
+/// that a frame whose path did not change (t playing, the camera turning)
+/// copies its ghosts instead of interpolating thousands again.
 #[must_use]
 pub fn ghosts(
     method: Method,
@@ -85,17 +87,51 @@ pub fn ghosts(
     count: usize,
     rgb: [f32; 3],
 ) -> Vec<Ghost> {
+    let count = count.min(MAX_GHOSTS);
     if count < 2 {
         return Vec::new();
     }
-    let alpha = ghost_alpha(count);
-    let [r, g, b] = rgb;
-    (0..count)
-        .map(|i| Ghost {
-            world_from_object: world_from_object(method, keys, i as f64 / (count - 1) as f64),
-            tint: [r, g, b, alpha],
-        })
-        .collect()
+    let key = GhostKey {
+        method,
+        keys: *keys,
+        count,
+        rgb,
+    };
+    GHOSTS.with_borrow_mut(|cache| {
+        if let Some((_, ghosts)) = cache.iter().find(|(k, _)| *k == key) {
+            return ghosts.clone();
+        }
+        let alpha = ghost_alpha(count);
+        let [r, g, b] = rgb;
+        let ghosts: Vec<Ghost> = (0..count)
+            .map(|i| Ghost {
+                world_from_object: world_from_object(method, keys, i as f64 / (count - 1) as f64),
+                tint: [r, g, b, alpha],
+            })
+            .collect();
+        if cache.len() >= GHOST_CACHE_PATHS {
+            cache.remove(0);
+        }
+        cache.push((key, ghosts.clone()));
+        ghosts
+    })
+}
+
+/// What a path's ghosts depend on.
+#[derive(Clone, Copy, PartialEq)]
+struct GhostKey {
+    method: Method,
+    keys: (Endpoint, Endpoint),
+    count: usize,
+    rgb: [f32; 3],
+}
+
+/// Paths kept: the most methods shown at once.
+const GHOST_CACHE_PATHS: usize = super::MAX_METHODS;
+
+thread_local! {
+    static GHOSTS: std::cell::RefCell<Vec<(GhostKey, Vec<Ghost>)>> =
+        const { std::cell::RefCell::new(Vec::new()) };
 }
 
 /// The path of [`body_point`] from t = 0 to 1.
