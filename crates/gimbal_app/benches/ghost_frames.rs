@@ -27,7 +27,16 @@ mod native {
     use gimbal_render::{SceneRenderer, SceneTarget};
     use std::time::Instant;
 
-    const SIZE: [u32; 2] = [1280, 800];
+    /// The view's size: 1280 × 800, or `--size WxH` (a smaller view shows
+    /// how much of the time is filling pixels).
+    fn size() -> [u32; 2] {
+        let args: Vec<String> = std::env::args().collect();
+        args.windows(2)
+            .find(|w| w[0] == "--size")
+            .and_then(|w| w[1].split_once('x'))
+            .and_then(|(w, h)| Some([w.parse().ok()?, h.parse().ok()?]))
+            .unwrap_or([1280, 800])
+    }
     /// Frames measured: at least 3, at most 40, and no more once 2 s have gone.
     const MAX_FRAMES: u32 = 40;
 
@@ -38,7 +47,7 @@ mod native {
         ghosts: usize,
         path_changes: bool,
     ) -> (f64, u64) {
-        let mut target = SceneTarget::new(&gpu.device, SIZE);
+        let mut target = SceneTarget::new(&gpu.device, size());
         let mut state = State {
             lesson: "interp".into(),
             ..State::default()
@@ -89,7 +98,10 @@ mod native {
         let mut renderer = SceneRenderer::new(&gpu.device);
         println!(
             "interpolation lesson, one {}×{} view on {} ({:?}), mean of 3 to {MAX_FRAMES} frames:",
-            SIZE[0], SIZE[1], gpu.adapter_info.name, gpu.adapter_info.backend
+            size()[0],
+            size()[1],
+            gpu.adapter_info.name,
+            gpu.adapter_info.backend
         );
         println!(
             "{:>8} {:>14} {:>12} {:>16} {:>12} {:>16}",

@@ -212,3 +212,18 @@ fn snapshot_interp_presentation_overlay() {
     h.run();
     h.snapshot_options("interp_present_1920x1080", &snapshot_options());
 }
+
+/// A phone held upright: the views stacked above the controls, each method
+/// still legible.
+#[test]
+fn snapshot_interp_phone() {
+    let mut h = harness_sized(egui::vec2(390.0, 844.0), egui::Theme::Light);
+    let state = h.state_mut().state_mut();
+    state.lesson = "interp".into();
+    state.theme = gimbal_app::state::ThemeChoice::Light;
+    h.run();
+    h.run();
+    assert_eq!(h.state().viewport_rects().1, "stacked");
+    assert_eq!(h.state().viewport_rects().0.len(), 3);
+    h.snapshot_options("interp_phone_390x844", &snapshot_options());
+}

@@ -114,7 +114,15 @@ const VIEW_IDS: [&str; MAX_METHODS] = [
     "interp-0", "interp-1", "interp-2", "interp-3", "interp-4", "interp-5", "interp-6", "interp-7",
 ];
 const FROM_COLOR: [f32; 4] = [0.55, 0.55, 0.58, 1.0];
-const TO_COLOR: [f32; 4] = [0.96, 0.96, 0.96, 1.0];
+
+/// The key at t = 1: the theme's strongest contrast, as its label must read.
+fn to_color(dark: bool) -> [f32; 4] {
+    if dark {
+        [0.96, 0.96, 0.96, 1.0]
+    } else {
+        [0.12, 0.12, 0.14, 1.0]
+    }
+}
 
 impl Lesson for InterpLesson {
     fn id(&self) -> &'static str {
@@ -232,13 +240,13 @@ fn method_view(state: &State, method: Method, id: &'static str, t: f64, dark: bo
     scene
         .trails
         .push(paths::trail(method, &keys, method_color(method)));
-    add_points(&mut scene, &[(method, m)], state);
+    add_points(&mut scene, &[(method, m)], state, dark);
     View {
         id,
         // The name only: a caption must fit a small view; the panel explains it.
         caption: Some(method.to_string()),
         scene,
-        labels: key_labels(state),
+        labels: key_labels(state, dark),
         handle: Some(handle_position(state)),
     }
 }
@@ -271,20 +279,28 @@ fn overlay_view(state: &State, t: f64, dark: bool) -> View {
             });
         }
     }
-    add_points(&mut scene, &at_t, state);
+    add_points(&mut scene, &at_t, state, dark);
     View {
         id: "interp-overlay",
         caption: None,
         scene,
-        labels: key_labels(state),
+        labels: key_labels(state, dark),
         handle: Some(handle_position(state)),
     }
 }
 
 /// The body point where each key puts it, and where each method has it at t.
-fn add_points(scene: &mut gimbal_render::Scene, at_t: &[(Method, DMat4)], state: &State) {
+fn add_points(
+    scene: &mut gimbal_render::Scene,
+    at_t: &[(Method, DMat4)],
+    state: &State,
+    dark: bool,
+) {
     let keys = endpoints(&state.interp);
-    for (rotation, color) in [(&keys.0.rotation, FROM_COLOR), (&keys.1.rotation, TO_COLOR)] {
+    for (rotation, color) in [
+        (&keys.0.rotation, FROM_COLOR),
+        (&keys.1.rotation, to_color(dark)),
+    ] {
         scene.points.push(ScenePoint {
             position_world: rotation.matrix() * body_point(),
             color,
@@ -308,12 +324,12 @@ fn handle_position(state: &State) -> DVec3 {
 }
 
 /// "from" and "to" beside the keys' body points.
-fn key_labels(state: &State) -> Vec<Label> {
+fn key_labels(state: &State, dark: bool) -> Vec<Label> {
     let keys = endpoints(&state.interp);
     let t = tr();
     [
         (&keys.0.rotation, t.interp_from, FROM_COLOR),
-        (&keys.1.rotation, t.interp_to, TO_COLOR),
+        (&keys.1.rotation, t.interp_to, to_color(dark)),
     ]
     .into_iter()
     .map(|(rotation, text, color)| Label {
