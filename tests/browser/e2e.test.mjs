@@ -204,6 +204,23 @@ for (const mode of Object.keys(MODES)) {
 /// `location.hash` without `#`.
 const hashOf = (page) => page.evaluate(() => window.location.hash.replace(/^#/, ''));
 
+/// Opens `link` in a new 1280×800 page and checks that it draws `expected`
+/// (a screenshot taken where the link came from) and keeps the link as it is.
+async function assertLinkReopens(mode, link, expected, name) {
+  const session = await openPage(mode, `/#${link}`, { width: 1280, height: 800 });
+  try {
+    await waitForFirstFrame(session.page);
+    await session.page.mouse.move(2, 790);
+    await settle(session.page);
+    const reopened = await screenshot(session.page, name);
+    const changed = differingShare(expected, reopened);
+    assert.ok(changed < 0.002, `${(100 * changed).toFixed(3)}% of the pixels differ`);
+    assert.equal(await hashOf(session.page), link);
+  } finally {
+    await session.close();
+  }
+}
+
 for (const mode of Object.keys(MODES)) {
   describe(`links, ${mode}`, () => {
     for (const lesson of ['affine', 'matrix', 'euler', 'rodrigues', 'quat', 'interp']) {
@@ -257,18 +274,7 @@ for (const mode of Object.keys(MODES)) {
       } finally {
         await first.close();
       }
-      const second = await openPage(mode, `/#${link}`, { width: 1280, height: 800 });
-      try {
-        await waitForFirstFrame(second.page);
-        await second.page.mouse.move(2, 790);
-        await settle(second.page);
-        const reopened = await screenshot(second.page, `${mode}-link-reopened`);
-        const changed = differingShare(dragged, reopened);
-        assert.ok(changed < 0.002, `${(100 * changed).toFixed(3)}% of the pixels differ`);
-        assert.equal(await hashOf(second.page), link);
-      } finally {
-        await second.close();
-      }
+      await assertLinkReopens(mode, link, dragged, `${mode}-link-reopened`);
     });
 
     test('a bad link shows the banner and the page keeps working', async () => {
@@ -339,18 +345,7 @@ for (const mode of Object.keys(MODES)) {
       } finally {
         await first.close();
       }
-      const second = await openPage(mode, `/#${link}`, { width: 1280, height: 800 });
-      try {
-        await waitForFirstFrame(second.page);
-        await second.page.mouse.move(2, 790);
-        await settle(second.page);
-        const reopened = await screenshot(second.page, `${mode}-interp-reopened`);
-        const changed = differingShare(dragged, reopened);
-        assert.ok(changed < 0.002, `${(100 * changed).toFixed(3)}% of the pixels differ`);
-        assert.equal(await hashOf(second.page), link);
-      } finally {
-        await second.close();
-      }
+      await assertLinkReopens(mode, link, dragged, `${mode}-interp-reopened`);
     });
   });
 }

@@ -37,6 +37,40 @@ mod native {
             .and_then(|(w, h)| Some([w.parse().ok()?, h.parse().ok()?]))
             .unwrap_or([1280, 800])
     }
+    /// The key at t = 1: a turn by `deg` about (1, 1, 0.5).
+    fn to(deg: f64) -> RotationSpec {
+        RotationSpec::AxisAngle {
+            axis: glam::DVec3::new(1.0, 1.0, 0.5),
+            angle_deg: deg,
+        }
+    }
+
+    /// The lesson with slerp alone and `ghosts` ghosts.
+    fn lesson_state(ghosts: usize) -> State {
+        let mut state = State {
+            lesson: "interp".into(),
+            ..State::default()
+        };
+        state.interp.methods = vec![Method::Slerp];
+        state.interp.ghosts = ghosts;
+        state.interp.to = to(120.0);
+        state
+    }
+
+    /// Milliseconds of CPU per playing frame before the GPU: the lesson's
+    /// view and its instances (what the renderer uploads or compares).
+    fn cpu_ms(ghosts: usize) -> f64 {
+        let mut state = lesson_state(ghosts);
+        let runs = 20;
+        let start = Instant::now();
+        for i in 0..runs {
+            state.interp.t = f64::from(i) / f64::from(runs);
+            let view = InterpLesson.views(&state, &Live::default(), true).remove(0);
+            std::hint::black_box(view.scene.draw_list());
+        }
+        start.elapsed().as_secs_f64() * 1e3 / f64::from(runs)
+    }
+
     /// Frames measured: at least 3, at most 40, and no more once 2 s have gone.
     const MAX_FRAMES: u32 = 40;
 
@@ -48,17 +82,7 @@ mod native {
         path_changes: bool,
     ) -> (f64, u64) {
         let mut target = SceneTarget::new(&gpu.device, size());
-        let mut state = State {
-            lesson: "interp".into(),
-            ..State::default()
-        };
-        state.interp.methods = vec![Method::Slerp];
-        state.interp.ghosts = ghosts;
-        let to = |deg: f64| RotationSpec::AxisAngle {
-            axis: glam::DVec3::new(1.0, 1.0, 0.5),
-            angle_deg: deg,
-        };
-        state.interp.to = to(120.0);
+        let mut state = lesson_state(ghosts);
         let camera = state.camera.orbit();
         let mut draw = |state: &State| {
             let view = InterpLesson.views(state, &Live::default(), true).remove(0);
@@ -104,24 +128,36 @@ mod native {
             gpu.adapter_info.backend
         );
         println!(
-            "{:>8} {:>14} {:>12} {:>16} {:>12} {:>16}",
-            "ghosts", "playing (ms)", "µs / ghost", "uploaded (B)", "dragged (ms)", "uploaded (B)"
+            "{:>8} {:>14} {:>10} {:>12} {:>14} {:>12} {:>14}",
+            "ghosts",
+            "playing (ms)",
+            "CPU (ms)",
+            "µs / ghost",
+            "uploaded (B)",
+            "dragged (ms)",
+            "uploaded (B)"
         );
         let (base, _) = frames(&gpu, &mut renderer, 0, false);
         println!(
-            "{:>8} {base:>14.2} {:>12} {:>16} {:>12} {:>16}",
-            0, "", 0, "", ""
+            "{:>8} {base:>14.2} {:>10.2} {:>12} {:>14} {:>12} {:>14}",
+            0,
+            cpu_ms(0),
+            "",
+            0,
+            "",
+            ""
         );
         for ghosts in [100, 1_000, 10_000] {
             let (playing, still) = frames(&gpu, &mut renderer, ghosts, false);
             let (dragged, moved) = frames(&gpu, &mut renderer, ghosts, true);
             let per_ghost = (playing - base) * 1e3 / ghosts as f64;
+            let cpu = cpu_ms(ghosts);
             println!(
-                "{ghosts:>8} {playing:>14.2} {per_ghost:>12.3} {still:>16} {dragged:>12.2} {moved:>16}"
+                "{ghosts:>8} {playing:>14.2} {cpu:>10.2} {per_ghost:>12.3} {still:>14} {dragged:>12.2} {moved:>14}"
             );
         }
         println!(
-            "(µs / ghost: the playing frame's time above the 0-ghost frame, per ghost; it should not grow with the count)"
+            "(µs / ghost: the playing frame's time above the 0-ghost frame, per ghost; it should not grow with the count.\n CPU: the lesson's view and its instances, of the playing frame; the rest is the GPU's.)"
         );
     }
 }

@@ -2,7 +2,7 @@
 //! [`LESSONS`] (the lesson bar and the keys 1–6 follow that order).
 //!
 //! Adding a lesson: a file here with a unit struct implementing [`Lesson`]
-//! (its kittest test beside it in `tests/lessons.rs`), its line in
+//! (its kittest tests in `tests/LESSON.rs`), its line in
 //! [`LESSONS`], its words in `text.rs`, and, if it keeps settings, a field
 //! in [`State`].
 

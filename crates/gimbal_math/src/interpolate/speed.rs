@@ -237,6 +237,25 @@ mod tests {
     }
 
     #[test]
+    fn simpson_on_512_steps_is_within_1e_9_for_euler_lerp() {
+        let xyz = EulerSequence::parse("XYZ").expect("valid");
+        let method = Method::EulerLerp(xyz);
+        for (from, to) in endpoints() {
+            // The same rule on 16 times the steps, as the reference.
+            let n = 8192_u32;
+            let speed = |i: u32| {
+                angular_speed(method, &from, &to, f64::from(i) / f64::from(n)).expect("smooth")
+            };
+            let inner: f64 = (1..n)
+                .map(|i| if i % 2 == 1 { 4.0 } else { 2.0 } * speed(i))
+                .sum();
+            let fine = (speed(0) + inner + speed(n)) / (3.0 * f64::from(n));
+            let turned = turned_angle(method, &from, &to);
+            assert!((turned - fine).abs() < 1e-9, "{turned} against {fine}");
+        }
+    }
+
+    #[test]
     fn the_long_slerp_turns_the_rest_of_the_way() {
         let a = Rotation::from_axis_angle(DVec3::Z, 1.0).expect("valid");
         let identity: Endpoint = Rotation::IDENTITY.into();
