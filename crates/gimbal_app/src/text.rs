@@ -277,7 +277,6 @@ catalog! {
     interp_overlay: "All methods in one view",
     interp_ghosts: "ghosts along each path",
     interp_numbers_heading: "At t = {}",
-    interp_col_method: "method",
     interp_col_from_start: "from start",
     interp_col_speed: "speed",
     interp_col_in_all: "turned in all",

@@ -219,13 +219,63 @@ fn methods(ui: &mut egui::Ui, state: &mut State) {
     }
 }
 
-/// Each method's numbers at the t shown.
+/// Each method's numbers at the t shown: a column per method (the default
+/// three fit a laptop's panel; more scroll sideways).
 fn numbers(ui: &mut egui::Ui, state: &State, live: &Live) {
     let t = tr();
     let at = shown_t(state, live);
     ui.label(egui::RichText::new(fill(t.interp_numbers_heading, &[&state.number(at)])).strong());
     let keys = endpoints(&state.interp);
+    let methods = &state.interp.methods;
+    let samples: Vec<_> = methods
+        .iter()
+        .map(|&m| {
+            let speed = gimbal_math::interpolate::angular_speed(m, &keys.0, &keys.1, at);
+            (interpolate(m, &keys.0, &keys.1, at), speed)
+        })
+        .collect();
     let dash = || "—".to_owned();
+    let rows: [(&str, Vec<String>); 6] = [
+        (
+            "det M",
+            samples.iter().map(|(s, _)| state.number(s.det)).collect(),
+        ),
+        (
+            "‖MᵀM − I‖",
+            samples
+                .iter()
+                .map(|(s, _)| state.number(s.orthogonality_error))
+                .collect(),
+        ),
+        (
+            "|q|",
+            samples
+                .iter()
+                .map(|(s, _)| s.quat_norm.map_or_else(dash, |n| state.number(n)))
+                .collect(),
+        ),
+        (
+            t.interp_col_from_start,
+            samples
+                .iter()
+                .map(|(s, _)| s.angle_from_start_rad.map_or_else(dash, |a| state.angle(a)))
+                .collect(),
+        ),
+        (
+            t.interp_col_speed,
+            samples
+                .iter()
+                .map(|(_, w)| w.map_or_else(dash, |w| state.angle(w)))
+                .collect(),
+        ),
+        (
+            t.interp_col_in_all,
+            methods
+                .iter()
+                .map(|&m| state.angle(turned_angle(m, &keys.0, &keys.1)))
+                .collect(),
+        ),
+    ];
     egui::ScrollArea::horizontal()
         .id_salt("interp-numbers")
         .show(ui, |ui| {
@@ -233,48 +283,26 @@ fn numbers(ui: &mut egui::Ui, state: &State, live: &Live) {
                 .striped(true)
                 .spacing([10.0, 2.0])
                 .show(ui, |ui| {
-                    for heading in [
-                        t.interp_col_method,
-                        "det M",
-                        "‖MᵀM − I‖",
-                        "|q|",
-                        t.interp_col_from_start,
-                        t.interp_col_speed,
-                        t.interp_col_in_all,
-                    ] {
-                        ui.label(egui::RichText::new(heading).strong());
+                    ui.label("");
+                    for &method in methods {
+                        let name = egui::RichText::new(method.to_string())
+                            .strong()
+                            .color(color32(method_color(method)));
+                        ui.label(name);
                     }
                     ui.end_row();
-                    for &method in &state.interp.methods {
-                        let sample = interpolate(method, &keys.0, &keys.1, at);
-                        let speed =
-                            gimbal_math::interpolate::angular_speed(method, &keys.0, &keys.1, at);
-                        let mono = |text: String| egui::RichText::new(text).monospace();
-                        ui.label(
-                            egui::RichText::new(method.to_string())
-                                .color(color32(method_color(method))),
-                        );
-                        ui.label(mono(state.number(sample.det)));
-                        ui.label(mono(state.number(sample.orthogonality_error)));
-                        ui.label(mono(
-                            sample.quat_norm.map_or_else(dash, |n| state.number(n)),
-                        ));
-                        ui.label(mono(
-                            sample
-                                .angle_from_start_rad
-                                .map_or_else(dash, |a| state.angle(a)),
-                        ));
-                        ui.label(mono(speed.map_or_else(dash, |w| state.angle(w))));
-                        ui.label(mono(state.angle(turned_angle(method, &keys.0, &keys.1))));
+                    for (name, values) in rows {
+                        ui.label(name);
+                        for value in values {
+                            ui.label(egui::RichText::new(value).monospace());
+                        }
                         ui.end_row();
                     }
                 });
         });
-    if state.interp.methods.iter().any(|&m| {
+    if methods.iter().zip(&samples).any(|(&m, (s, _))| {
         matches!(m, Method::MatrixLerp | Method::MatrixLerpOrthonormalised)
-            && interpolate(m, &keys.0, &keys.1, at)
-                .angle_from_start_rad
-                .is_none()
+            && s.angle_from_start_rad.is_none()
     }) {
         ui.colored_label(ui.visuals().warn_fg_color, t.interp_singular);
     }
