@@ -10,6 +10,8 @@ mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod current_rotation;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod figure;
 pub mod fonts;
 pub mod fragment;
 mod frame_probe;

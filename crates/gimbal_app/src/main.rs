@@ -34,6 +34,7 @@ fn main() -> std::process::ExitCode {
             json_exit(gimbal_app::cli::interpolate::run(&args).map(Some))
         }
         Some(Command::Affine(args)) => json_exit(gimbal_app::cli::affine::run(&args).map(Some)),
+        Some(Command::Render(args)) => json_exit(gimbal_app::cli::render::run(&args).map(Some)),
     }
 }
 

@@ -24,17 +24,25 @@ pub struct ViewportResources {
 impl ViewportResources {
     /// Creates the pipelines for eframe's device and output format.
     pub fn install(render_state: &egui_wgpu::RenderState) {
-        let device = &render_state.device;
-        let resources = Self {
+        Self::insert(
+            &mut render_state.renderer.write(),
+            &render_state.device,
+            render_state.target_format,
+        );
+    }
+
+    /// Creates the pipelines for `device`, blitting into `format`, in the
+    /// callback resources of `renderer` (a window's, or a figure's).
+    pub fn insert(
+        renderer: &mut egui_wgpu::Renderer,
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+    ) {
+        renderer.callback_resources.insert(Self {
             renderer: SceneRenderer::new(device),
-            blit: BlitPipeline::new(device, render_state.target_format),
+            blit: BlitPipeline::new(device, format),
             targets: HashMap::new(),
-        };
-        render_state
-            .renderer
-            .write()
-            .callback_resources
-            .insert(resources);
+        });
     }
 }
 

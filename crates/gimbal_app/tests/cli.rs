@@ -122,8 +122,9 @@ fn help_lists_open_and_the_formats_and_exits_0() {
         "convert",
         "interpolate",
         "affine",
+        "render",
         "euler:SEQ:a,b,c",
-        "lesson=matrix|euler",
+        "lesson=affine|matrix|euler|rodrigues|quat|interp",
     ] {
         assert!(help.contains(word), "help lacks {word}");
     }

@@ -7,6 +7,7 @@ pub mod affine;
 pub mod convert;
 pub mod interpolate;
 mod json;
+pub mod render;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -14,6 +15,7 @@ use std::path::PathBuf;
 pub use affine::AffineArgs;
 pub use convert::ConvertArgs;
 pub use interpolate::InterpolateArgs;
+pub use render::RenderArgs;
 
 /// The text formats, shown after `gimbal --help`.
 const FORMATS: &str = "\
@@ -23,10 +25,12 @@ Rotation SPECs (degrees, except rotvec's radians):
 Transform EXPRs: factors joined by *, the rightmost applied first:
   translate:x,y,z  scale:x,y,z  shearx:dy,dz  sheary:dx,dz  shearz:dx,dy
   rotx:deg  roty:deg  rotz:deg  or any rotation SPEC
-Links (gimbal open): key=value pairs joined by &, as after # in a Gimbal web address:
-  lesson=matrix|euler  rotation=SPEC  convention=SEQ  cam=azimuth,elevation,distance
-  unit=deg|rad  decimals=0-10  present=0|1  theme=light|dark|system
-  and the lessons' own: transpose=0|1  elementary=x|y|z,deg  rings=0|1  compare=0|1";
+Links (gimbal open, gimbal render --state): key=value pairs joined by &, as after # in a
+Gimbal web address:
+  lesson=affine|matrix|euler|rodrigues|quat|interp  rotation=SPEC  convention=SEQ
+  cam=azimuth,elevation,distance  unit=deg|rad  decimals=0-10  present=0|1
+  theme=light|dark|system, and each lesson's own keys (the README lists them), e.g.
+  stack=EXPR  point=x,y,z  q2=SPEC  from=SPEC  to=SPEC  t=0-1  method=slerp,nlerp";
 
 /// Gimbal: an interactive lab for 3D affine transformations and rotations.
 ///
@@ -62,6 +66,8 @@ pub enum Command {
     Interpolate(InterpolateArgs),
     /// A transform's 4×4 matrix, inverse, decomposition, and images of vectors
     Affine(AffineArgs),
+    /// Draw a link's views into a PNG, with no window (figures for notes and slides)
+    Render(RenderArgs),
 }
 
 /// A path that ends in `.png`.
@@ -70,7 +76,7 @@ fn png_path(text: &str) -> Result<PathBuf, String> {
         Ok(PathBuf::from(text))
     } else {
         Err(format!(
-            "screenshots are PNG files: `{text}` does not end in .png"
+            "pictures are PNG files: `{text}` does not end in .png"
         ))
     }
 }

@@ -1,0 +1,102 @@
+//! `gimbal render`: a link's views drawn with no window, against a golden
+//! image, and its bad input (exit code 2, a message, no file). Regenerate
+//! the golden with `UPDATE_SNAPSHOTS=1`.
+
+#![cfg(not(target_arch = "wasm32"))]
+
+mod common;
+
+use std::process::{Command, Output};
+
+fn gimbal(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_gimbal"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("gimbal-render-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a scratch folder");
+    dir.join(name)
+}
+
+#[test]
+fn a_link_renders_the_views_the_app_shows() {
+    let file = scratch("slerp.png");
+    let out = gimbal(&[
+        "render",
+        "--state",
+        "lesson=interp&from=axis:0,0,1,0&to=axis:1,1,0,150&method=mlerp,slerp&t=0.4&theme=light",
+        "--size",
+        "800x500",
+        "-o",
+        file.to_str().expect("a UTF-8 path"),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(report["lesson"], "interp");
+    assert_eq!(report["size"], serde_json::json!([800, 500]));
+    let image = image::open(&file).expect("a PNG").to_rgba8();
+    assert_eq!(image.dimensions(), (800, 500));
+    egui_kittest::image_snapshot_options(
+        &image,
+        "render_interp_800x500",
+        &common::snapshot_options(),
+    );
+}
+
+#[test]
+fn bad_input_exits_2_with_a_message_and_writes_nothing() {
+    let file = scratch("never.png");
+    let path = file.to_str().expect("a UTF-8 path");
+    for (args, words) in [
+        (
+            vec!["render", "--state", "lesson=nope", "-o", path],
+            "lesson",
+        ),
+        (
+            vec!["render", "--state", "lesson=interp&t=2", "-o", path],
+            "from 0 to 1",
+        ),
+        (
+            vec![
+                "render",
+                "--state",
+                "lesson=euler",
+                "--size",
+                "9000x10",
+                "-o",
+                path,
+            ],
+            "WIDTHxHEIGHT",
+        ),
+        (
+            vec![
+                "render",
+                "--state",
+                "lesson=euler",
+                "--size",
+                "big",
+                "-o",
+                path,
+            ],
+            "WIDTHxHEIGHT",
+        ),
+        (
+            vec!["render", "--state", "lesson=euler", "-o", "figure.jpg"],
+            ".png",
+        ),
+    ] {
+        let out = gimbal(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(stderr.contains(words), "{args:?}: {stderr}");
+        assert!(out.stdout.is_empty(), "{args:?}");
+        assert!(!file.exists(), "{args:?} wrote a file");
+    }
+}
