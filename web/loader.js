@@ -147,9 +147,27 @@ async function main() {
   report(await attempt(loading, canvas));
 }
 
+/// Registers the service worker once the app runs (it must not compete with
+/// the first frame), and hands it what this page loaded, so that the next
+/// visit works offline. Beside the page, so it serves any sub-path it is in.
+function keepForOffline() {
+  if (!('serviceWorker' in navigator) || !window.isSecureContext) return;
+  navigator.serviceWorker.register(new URL('sw.js', import.meta.url))
+    .then(() => navigator.serviceWorker.ready)
+    .then((registration) => {
+      const loaded = performance.getEntriesByType('resource').map((entry) => entry.name);
+      const keep = [window.location.href.split('#')[0], ...loaded];
+      registration.active?.postMessage({ keep });
+      window.__gimbalOffline = true;
+    })
+    .catch((error) => console.warn(`Gimbal: no offline copy (${describe(error)})`));
+}
+
 /// Shows why the app did not start, if it did not.
 function report(outcome) {
-  if (outcome.loadError) {
+  if (outcome.ok) {
+    keepForOffline();
+  } else if (outcome.loadError) {
     fail(`The Gimbal program could not be loaded (${describe(outcome.loadError)}). Check the connection and reload the page.`);
   } else if (outcome.startError) {
     fail(`Gimbal could not start its 3D view: ${describe(outcome.startError)}. If hardware acceleration is off, turn it on and reload.`);

@@ -424,6 +424,48 @@ describe('presentation mode on a 1920×1080 projector, webgpu', () => {
   });
 });
 
+describe('offline, from a sub-path, webgpu', () => {
+  test('after one visit the page opens with no network', async () => {
+    const sub = await serveDirectory(dist, { prefix: '/course/gimbal' });
+    const { page, close } = await launch('webgpu', { width: 1000, height: 640 });
+    const errors = [];
+    page.on('pageerror', (error) => errors.push(String(error)));
+    try {
+      await page.goto(`${sub.url}/course/gimbal/#lesson=quat&theme=dark`);
+      await waitForFirstFrame(page);
+      // The service worker is registered beside the page, and keeps what it loaded.
+      await page.waitForFunction(() => window.__gimbalOffline === true, null, { timeout: 30_000 });
+      // (Polled from here: waitForFunction does not wait for a promise.)
+      const wasmKept = () => page.evaluate(async () => {
+        const wasm = performance.getEntriesByType('resource').find((e) => e.name.endsWith('.wasm'));
+        return wasm !== undefined && (await caches.match(wasm.name)) !== undefined;
+      });
+      for (let i = 0; i < 120 && !(await wasmKept()); i++) {
+        await new Promise((resolve) => setTimeout(resolve, 250));
+      }
+      assert.ok(await wasmKept(), 'the wasm is kept for offline use');
+      const scope = await page.evaluate(async () => (await navigator.serviceWorker.ready).scope);
+      assert.match(scope, /\/course\/gimbal\/$/);
+      const kept = await page.evaluate(async () => (await (await caches.open('gimbal')).keys()).map((r) => r.url));
+      assert.ok(kept.length >= 6, `only ${kept.length} files kept: ${kept.join(', ')}`);
+      // The host goes away (the lecture hall's Wi-Fi).
+      await sub.close();
+      await page.reload();
+      const probe = await waitForFirstFrame(page);
+      assert.equal(probe.lesson, 'quat');
+      assert.ok(await page.evaluate(() => navigator.serviceWorker.controller !== null), 'served by the worker');
+      await settle(page);
+      const png = await screenshot(page, 'offline-reload');
+      const amber = share(png, isAmber);
+      assert.ok(amber > 0.005, `the F covers only ${(100 * amber).toFixed(2)}% of the page`);
+      assert.deepEqual(errors, []);
+    } finally {
+      await close();
+      await sub.close();
+    }
+  });
+});
+
 describe('embed page at 400×300, webgpu', () => {
   let session;
   before(async () => {

@@ -11,12 +11,20 @@ const TYPES = {
   '.wasm': 'application/wasm',
   '.png': 'image/png',
   '.svg': 'image/svg+xml',
+  '.webmanifest': 'application/manifest+json',
 };
 
-export async function serveDirectory(root) {
+/// Serves `root` at `prefix` (default the top: `/course/gimbal` serves it
+/// from a sub-path, as a university's web space would).
+export async function serveDirectory(root, { prefix = '' } = {}) {
   const server = createServer(async (request, response) => {
-    const path = decodeURIComponent(new URL(request.url, 'http://127.0.0.1').pathname);
-    const relative = normalize(path === '/' ? '/index.html' : path);
+    const full = decodeURIComponent(new URL(request.url, 'http://127.0.0.1').pathname);
+    if (!full.startsWith(`${prefix}/`)) {
+      response.writeHead(404).end();
+      return;
+    }
+    const path = full.slice(prefix.length);
+    const relative = normalize(path.endsWith('/') ? `${path}index.html` : path);
     if (relative.includes('..')) {
       response.writeHead(404).end();
       return;
@@ -36,6 +44,10 @@ export async function serveDirectory(root) {
   const { port } = server.address();
   return {
     url: `http://127.0.0.1:${port}`,
-    close: () => new Promise((resolve) => server.close(resolve)),
+    close: () => new Promise((resolve) => {
+      server.close(resolve);
+      // Keep-alive connections too: after close() the host is unreachable.
+      server.closeAllConnections();
+    }),
   };
 }

@@ -213,13 +213,23 @@ fn print_ratios() -> Result<(), String> {
 
 /// Size after `gzip -9`, as a web server would send it.
 pub fn gzip_len(bytes: &[u8]) -> usize {
+    gzip(bytes).len()
+}
+
+/// `bytes` after gzip -9.
+pub fn gzip(bytes: &[u8]) -> Vec<u8> {
     let mut encoder = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
     encoder.write_all(bytes).expect("writing to memory");
-    encoder.finish().expect("writing to memory").len()
+    encoder.finish().expect("writing to memory")
 }
 
 /// Size after brotli at quality 11.
 pub fn brotli_len(bytes: &[u8]) -> usize {
+    brotli(bytes).len()
+}
+
+/// `bytes` after brotli at quality 11.
+pub fn brotli(bytes: &[u8]) -> Vec<u8> {
     let mut out = Vec::new();
     let params = brotli::enc::BrotliEncoderParams {
         quality: 11,
@@ -227,5 +237,5 @@ pub fn brotli_len(bytes: &[u8]) -> usize {
         ..Default::default()
     };
     brotli::BrotliCompress(&mut &bytes[..], &mut out, &params).expect("writing to memory");
-    out.len()
+    out
 }

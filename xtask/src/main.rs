@@ -2,6 +2,7 @@
 
 mod bench;
 mod desktop;
+mod dist;
 mod process;
 mod serve;
 mod setup;
@@ -15,6 +16,7 @@ Usage: cargo xtask <command>
 
   serve [--port N]   build the web bundle into dist/ and serve it on http://127.0.0.1:8080/
   build-web          build the web bundle into dist/ only
+  dist               build dist/ to host anywhere: .gz and .br copies, a hosting README
   test               install what is missing, then run every check and test
   bench [--baseline REV|none] [--runs N]
                      print the benchmarks: speed ratios, bundle sizes, and the
@@ -28,6 +30,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("serve") => serve::run(&args[1..]),
         Some("build-web") => web::build().map(|_| ()),
+        Some("dist") => dist::run(),
         Some("test") => test::run(),
         Some("bench") => bench::run(&args[1..]),
         Some("help" | "--help" | "-h") | None => {

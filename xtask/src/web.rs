@@ -66,6 +66,8 @@ pub fn build() -> Result<PathBuf, String> {
         ("web/loader.js", "loader.js"),
         ("web/gimbal.css", "gimbal.css"),
         ("web/favicon.svg", "favicon.svg"),
+        ("web/sw.js", "sw.js"),
+        ("web/manifest.webmanifest", "manifest.webmanifest"),
     ] {
         std::fs::copy(root().join(from), dist.join(to))
             .map_err(|err| format!("copying {from}: {err}"))?;
