@@ -43,6 +43,8 @@ catalog! {
     settings: "Settings",
     copy_link: "Copy link",
     copy_link_hint: "A link that opens exactly this view",
+    copy_embed: "Embed",
+    copy_embed_hint: "Copy an iframe tag that shows this view in lecture notes",
     help_title: "Keyboard",
     close: "Close",
     dismiss: "Dismiss",

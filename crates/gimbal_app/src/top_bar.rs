@@ -53,6 +53,13 @@ pub fn top_bar(
             {
                 ui.ctx().copy_text(crate::link_text(fragment));
             }
+            if ui
+                .button(t.copy_embed)
+                .on_hover_text(t.copy_embed_hint)
+                .clicked()
+            {
+                ui.ctx().copy_text(crate::embed_snippet(fragment));
+            }
             if ui.button("?").on_hover_text(t.help_title).clicked() {
                 *help_open = true;
             }
@@ -82,10 +89,18 @@ fn bar_width(ui: &egui::Ui, layout: Layout) -> f32 {
     } else {
         t.toggle_controls
     };
-    let rest: f32 = [t.app_name, toggle, t.present, t.settings, t.copy_link, "?"]
-        .into_iter()
-        .map(|text| button(text.to_owned()))
-        .sum();
+    let rest: f32 = [
+        t.app_name,
+        toggle,
+        t.present,
+        t.settings,
+        t.copy_link,
+        t.copy_embed,
+        "?",
+    ]
+    .into_iter()
+    .map(|text| button(text.to_owned()))
+    .sum();
     let separators = 2.0 * (2.0 * spacing.item_spacing.x + 1.0);
     lessons + rest + separators
 }

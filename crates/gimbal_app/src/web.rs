@@ -101,6 +101,18 @@ pub(crate) fn page_url(fragment: &str) -> String {
     format!("{base}#{fragment}")
 }
 
+/// The folder the page is in, with its `/`: `embed.html` is beside it.
+pub(crate) fn page_folder() -> String {
+    let href = web_sys::window()
+        .and_then(|w| w.location().href().ok())
+        .unwrap_or_default();
+    let page = href.split(['#', '?']).next().unwrap_or_default();
+    match page.rfind('/') {
+        Some(slash) => page[..=slash].to_owned(),
+        None => page.to_owned(),
+    }
+}
+
 /// `[x, y, width, height]` in CSS pixels of a rectangle in points.
 fn rect_array(rect: &egui::Rect, zoom: f32) -> js_sys::Array {
     [rect.min.x, rect.min.y, rect.width(), rect.height()]

@@ -273,3 +273,31 @@ fn embed_mode_is_all_viewport() {
     assert!(view.width() >= 399.0 && view.height() >= 299.0);
     h.snapshot_options("embed_400x300", &snapshot_options());
 }
+
+#[test]
+fn copy_link_and_embed_put_this_view_on_the_clipboard() {
+    let mut h = harness(egui::Theme::Light);
+    h.state_mut().state_mut().lesson = "interp".into();
+    h.run();
+    let copied = |h: &mut egui_kittest::Harness<'_, GimbalApp>, button: &str| {
+        h.get_by_label(button).click();
+        h.step();
+        h.output()
+            .platform_output
+            .commands
+            .iter()
+            .find_map(|c| match c {
+                egui::OutputCommand::CopyText(text) => Some(text.clone()),
+                _ => None,
+            })
+            .expect("something was copied")
+    };
+    let link = h.state().link();
+    assert_eq!(copied(&mut h, "Copy link"), format!("gimbal open '{link}'"));
+    let tag = copied(&mut h, "Embed");
+    assert!(
+        tag.starts_with("<iframe src=\"https://YOUR.HOST/gimbal/embed.html#lesson=interp&amp;"),
+        "{tag}"
+    );
+    assert!(tag.ends_with("></iframe>"));
+}
