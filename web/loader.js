@@ -155,7 +155,12 @@ function keepForOffline() {
   navigator.serviceWorker.register(new URL('sw.js', import.meta.url))
     .then(() => navigator.serviceWorker.ready)
     .then((registration) => {
-      const loaded = performance.getEntriesByType('resource').map((entry) => entry.name);
+      // Not the other bundle, whose download may have started and stopped.
+      const other = window.__gimbalBundle === 'webgpu' ? './' : './webgpu/';
+      const unused = ['gimbal.js', 'gimbal_bg.wasm'].map((file) => new URL(`${other}${file}`, import.meta.url).href);
+      const loaded = performance.getEntriesByType('resource')
+        .map((entry) => entry.name)
+        .filter((url) => !unused.includes(url));
       const keep = [window.location.href.split('#')[0], ...loaded];
       registration.active?.postMessage({ keep });
       window.__gimbalOffline = true;

@@ -45,20 +45,21 @@ pub fn method_name(method: Method) -> String {
 /// rounded to 0.01° and 4 decimals, so that a dragged key reads well in a link.
 #[must_use]
 pub fn spec_like(like: &RotationSpec, rotation: &Rotation) -> RotationSpec {
-    let round = |x: f64, step: f64| (x / step).round() * step + 0.0;
+    // Divided, not multiplied, by the steps per unit: 19.5, not 19.500000000000004.
+    let round = |x: f64, per_unit: f64| (x * per_unit).round() / per_unit + 0.0;
     match *like {
         RotationSpec::Euler { sequence, .. } => RotationSpec::Euler {
             sequence,
             angles_deg: rotation
                 .euler(sequence)
                 .angles_rad
-                .map(|a| round(a.to_degrees(), 0.01)),
+                .map(|a| round(a.to_degrees(), 100.0)),
         },
         _ => {
             let axis_angle = rotation.axis_angle();
             RotationSpec::AxisAngle {
-                axis: DVec3::from_array(axis_angle.axis.to_array().map(|x| round(x, 1e-4))),
-                angle_deg: round(axis_angle.angle_rad.to_degrees(), 0.01),
+                axis: DVec3::from_array(axis_angle.axis.to_array().map(|x| round(x, 1e4))),
+                angle_deg: round(axis_angle.angle_rad.to_degrees(), 100.0),
             }
         }
     }
@@ -307,4 +308,26 @@ fn numbers(ui: &mut egui::Ui, state: &State, live: &Live) {
         ui.colored_label(ui.visuals().warn_fg_color, t.interp_singular);
     }
     secondary(ui, state, t.interp_numbers_note);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_dragged_key_is_written_short() {
+        let like: RotationSpec = "euler:ZYX:0,0,0".parse().expect("spec");
+        let r = Rotation::from_euler(
+            gimbal_math::euler::EulerSequence::parse("ZYX").expect("valid"),
+            [0.123_456, -0.7, 0.3405].map(|d: f64| d.to_radians() * 100.0),
+        )
+        .expect("finite");
+        let text = spec_like(&like, &r).to_string();
+        for number in text.trim_start_matches("euler:ZYX:").split(',') {
+            let decimals = number.split('.').nth(1).map_or(0, str::len);
+            assert!(decimals <= 2, "{text}");
+        }
+        let axis = spec_like(&"axis:0,0,1,10".parse().expect("spec"), &r).to_string();
+        assert!(axis.len() < 40, "{axis}");
+    }
 }
