@@ -416,6 +416,19 @@ impl eframe::App for GimbalApp {
                 .vscroll(true)
                 .anchor(egui::Align2::LEFT_TOP, egui::vec2(6.0, 6.0))
                 .show(&ctx, |ui| self.lesson_panel(ui));
+            // The whole app on this view, in a new tab: notes stay open.
+            egui::Area::new(egui::Id::unique("open-in-gimbal"))
+                .anchor(egui::Align2::RIGHT_TOP, egui::vec2(-6.0, 6.0))
+                .show(&ctx, |ui| {
+                    let t = tr();
+                    let button = ui
+                        .button(t.open_in_gimbal)
+                        .on_hover_text(t.open_in_gimbal_hint);
+                    if button.clicked() {
+                        let url = crate::full_app_url(&to_fragment(&self.state));
+                        ui.ctx().open_url(egui::OpenUrl::new_tab(url));
+                    }
+                });
         } else {
             self.layout_ui(ui);
         }

@@ -45,6 +45,17 @@ pub fn embed_snippet(fragment: &str) -> String {
     iframe_tag(&folder, fragment)
 }
 
+/// Where "Open in Gimbal" goes from an embed: the full app beside it, on
+/// the same view.
+#[must_use]
+pub fn full_app_url(fragment: &str) -> String {
+    #[cfg(target_arch = "wasm32")]
+    let folder = web::page_folder();
+    #[cfg(not(target_arch = "wasm32"))]
+    let folder = String::new();
+    format!("{folder}index.html#{fragment}")
+}
+
 /// `<iframe src="{folder}embed.html#{fragment}" …>`, the attribute escaped.
 #[must_use]
 pub fn iframe_tag(folder: &str, fragment: &str) -> String {

@@ -44,6 +44,8 @@ catalog! {
     copy_link: "Copy link",
     copy_link_hint: "A link that opens exactly this view",
     copy_embed: "Embed",
+    open_in_gimbal: "Open in Gimbal ↗",
+    open_in_gimbal_hint: "The whole lab on this view, in a new tab",
     copy_embed_hint: "Copy an iframe tag that shows this view in lecture notes",
     help_title: "Keyboard",
     close: "Close",

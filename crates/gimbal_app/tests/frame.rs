@@ -272,6 +272,22 @@ fn embed_mode_is_all_viewport() {
     let view = h.state().viewport_rects().0[0];
     assert!(view.width() >= 399.0 && view.height() >= 299.0);
     h.snapshot_options("embed_400x300", &snapshot_options());
+    // "Open in Gimbal" opens the full app on the same view, in a new tab.
+    h.get_by_label("Open in Gimbal ↗").click();
+    h.step();
+    let link = h.state().link();
+    let opened = h
+        .output()
+        .platform_output
+        .commands
+        .iter()
+        .find_map(|c| match c {
+            egui::OutputCommand::OpenUrl(open) => Some(open.clone()),
+            _ => None,
+        })
+        .expect("a URL was opened");
+    assert_eq!(opened.url, format!("index.html#{link}"));
+    assert!(opened.new_tab);
 }
 
 #[test]
