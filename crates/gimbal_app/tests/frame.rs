@@ -298,15 +298,7 @@ fn copy_link_and_embed_put_this_view_on_the_clipboard() {
     let copied = |h: &mut egui_kittest::Harness<'_, GimbalApp>, button: &str| {
         h.get_by_label(button).click();
         h.step();
-        h.output()
-            .platform_output
-            .commands
-            .iter()
-            .find_map(|c| match c {
-                egui::OutputCommand::CopyText(text) => Some(text.clone()),
-                _ => None,
-            })
-            .expect("something was copied")
+        common::copied_text(h)
     };
     let link = h.state().link();
     assert_eq!(copied(&mut h, "Copy link"), format!("gimbal open '{link}'"));

@@ -119,15 +119,7 @@ fn copy_menus_put_latex_and_code_on_the_clipboard() {
         h.run();
         h.get_by_label(entry).click();
         h.step();
-        h.output()
-            .platform_output
-            .commands
-            .iter()
-            .find_map(|c| match c {
-                egui::OutputCommand::CopyText(text) => Some(text.clone()),
-                _ => None,
-            })
-            .expect("something was copied")
+        common::copied_text(h)
     };
     let scipy = copied(&mut h, "as Python (scipy)");
     assert!(

@@ -80,3 +80,16 @@ pub fn open_with_rotation(
     h.run();
     h
 }
+
+/// What the last frame put on the clipboard.
+pub fn copied_text(h: &Harness<'_, GimbalApp>) -> String {
+    h.output()
+        .platform_output
+        .commands
+        .iter()
+        .find_map(|c| match c {
+            egui::OutputCommand::CopyText(text) => Some(text.clone()),
+            _ => None,
+        })
+        .expect("something was copied")
+}
