@@ -4,7 +4,7 @@
 pub mod panel;
 pub mod stack;
 
-use super::{Label, Lesson, Live, View, base_scene, basis_labels};
+use super::{Label, Lesson, Live, View, Words, base_scene, basis_labels};
 use crate::state::State;
 use crate::text::{fill, tr};
 use gimbal_render::{Ghost, SceneArrow, ScenePoint};
@@ -58,20 +58,14 @@ const DIRECTION_COLOR: [f32; 4] = [0.70, 0.35, 0.90, 1.0];
 const GHOST_LABEL_LOCAL: DVec3 = DVec3::new(0.55, 0.0, 1.1);
 
 impl Lesson for AffineLesson {
-    fn id(&self) -> &'static str {
-        "affine"
-    }
-
-    fn title(&self) -> &'static str {
-        tr().affine_title
-    }
-
-    fn intro(&self) -> &'static str {
-        tr().affine_intro
-    }
-
-    fn try_this(&self) -> &'static str {
-        tr().affine_try
+    fn words(&self) -> Words {
+        let t = tr();
+        Words {
+            id: "affine",
+            title: t.affine_title,
+            intro: t.affine_intro,
+            try_this: t.affine_try,
+        }
     }
 
     fn link_keys(&self, state: &State) -> Vec<(&'static str, String)> {

@@ -3,7 +3,7 @@
 
 mod scene;
 
-use super::{Lesson, Live, View};
+use super::{Lesson, Live, View, Words};
 use crate::state::State;
 use crate::text::{fill, tr};
 use crate::widgets::{angle_slider, secondary, warning};
@@ -131,20 +131,14 @@ fn convention_picker(ui: &mut egui::Ui, state: &mut State) {
 }
 
 impl Lesson for EulerLesson {
-    fn id(&self) -> &'static str {
-        "euler"
-    }
-
-    fn title(&self) -> &'static str {
-        tr().euler_title
-    }
-
-    fn intro(&self) -> &'static str {
-        tr().euler_intro
-    }
-
-    fn try_this(&self) -> &'static str {
-        tr().euler_try
+    fn words(&self) -> Words {
+        let t = tr();
+        Words {
+            id: "euler",
+            title: t.euler_title,
+            intro: t.euler_intro,
+            try_this: t.euler_try,
+        }
     }
 
     fn is_animating(&self, _state: &State, live: &Live) -> bool {

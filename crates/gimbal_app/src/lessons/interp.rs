@@ -8,7 +8,7 @@ pub mod panel;
 pub mod paths;
 pub mod plots;
 
-use super::{Label, Lesson, Live, View, base_scene, color32};
+use super::{Label, Lesson, Live, View, Words, base_scene, color32};
 use crate::state::State;
 use crate::text::tr;
 use gimbal_math::interpolate::Method;
@@ -125,20 +125,14 @@ fn to_color(dark: bool) -> [f32; 4] {
 }
 
 impl Lesson for InterpLesson {
-    fn id(&self) -> &'static str {
-        "interp"
-    }
-
-    fn title(&self) -> &'static str {
-        tr().interp_title
-    }
-
-    fn intro(&self) -> &'static str {
-        tr().interp_intro
-    }
-
-    fn try_this(&self) -> &'static str {
-        tr().interp_try
+    fn words(&self) -> Words {
+        let t = tr();
+        Words {
+            id: "interp",
+            title: t.interp_title,
+            intro: t.interp_intro,
+            try_this: t.interp_try,
+        }
     }
 
     fn is_animating(&self, _state: &State, live: &Live) -> bool {

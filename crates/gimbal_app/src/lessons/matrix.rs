@@ -1,7 +1,7 @@
 //! Lesson `matrix`: a rotation matrix's columns are the images of e₁, e₂, e₃;
 //! RᵀR = I; the elementary rotations about x, y and z.
 
-use super::{Label, Lesson, Live, View, axis_color, base_scene, basis_labels};
+use super::{Label, Lesson, Live, View, Words, axis_color, base_scene, basis_labels};
 use crate::state::State;
 use crate::text::{fill, tr};
 use crate::widgets::{number_edit, number_grid, secondary, warning};
@@ -56,20 +56,14 @@ fn severity_color(ui: &egui::Ui, error: f64) -> egui::Color32 {
 }
 
 impl Lesson for MatrixLesson {
-    fn id(&self) -> &'static str {
-        "matrix"
-    }
-
-    fn title(&self) -> &'static str {
-        tr().matrix_title
-    }
-
-    fn intro(&self) -> &'static str {
-        tr().matrix_intro
-    }
-
-    fn try_this(&self) -> &'static str {
-        tr().matrix_try
+    fn words(&self) -> Words {
+        let t = tr();
+        Words {
+            id: "matrix",
+            title: t.matrix_title,
+            intro: t.matrix_intro,
+            try_this: t.matrix_try,
+        }
     }
 
     fn link_keys(&self, state: &State) -> Vec<(&'static str, String)> {

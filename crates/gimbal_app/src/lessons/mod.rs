@@ -65,16 +65,39 @@ pub struct View {
     pub handle: Option<DVec3>,
 }
 
+/// What a lesson is called and says of itself.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Words {
+    /// The id in links (`lesson=…`).
+    pub id: &'static str,
+    /// The name in the lesson bar.
+    pub title: &'static str,
+    /// Two lines that say what the lesson shows.
+    pub intro: &'static str,
+    /// Something to try, in Gimbal's own words.
+    pub try_this: &'static str,
+}
+
 /// A lesson: its words, its panel, and what it draws.
 pub trait Lesson: Sync {
+    /// Its id, title, intro and something to try (the words from `text.rs`).
+    fn words(&self) -> Words;
     /// The id in links (`lesson=…`).
-    fn id(&self) -> &'static str;
+    fn id(&self) -> &'static str {
+        self.words().id
+    }
     /// The name in the lesson bar.
-    fn title(&self) -> &'static str;
+    fn title(&self) -> &'static str {
+        self.words().title
+    }
     /// Two lines that say what the lesson shows.
-    fn intro(&self) -> &'static str;
+    fn intro(&self) -> &'static str {
+        self.words().intro
+    }
     /// Something to try, in Gimbal's own words.
-    fn try_this(&self) -> &'static str;
+    fn try_this(&self) -> &'static str {
+        self.words().try_this
+    }
     /// The lesson's controls.
     fn panel(&self, ui: &mut egui::Ui, state: &mut State, live: &mut Live);
     /// The viewports, left to right.

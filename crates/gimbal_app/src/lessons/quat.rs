@@ -6,7 +6,7 @@
 mod complex;
 pub mod reflections;
 
-use super::{Label, Lesson, Live, View, base_scene, basis_labels, color32};
+use super::{Label, Lesson, Live, View, Words, base_scene, basis_labels, color32};
 use crate::state::State;
 use crate::text::tr;
 use crate::widgets::{error, named, number_edit, rotation_spec_edit, secondary};
@@ -109,20 +109,14 @@ fn quat_text(state: &State, q: DQuat) -> String {
 }
 
 impl Lesson for QuatLesson {
-    fn id(&self) -> &'static str {
-        "quat"
-    }
-
-    fn title(&self) -> &'static str {
-        tr().quat_title
-    }
-
-    fn intro(&self) -> &'static str {
-        tr().quat_intro
-    }
-
-    fn try_this(&self) -> &'static str {
-        tr().quat_try
+    fn words(&self) -> Words {
+        let t = tr();
+        Words {
+            id: "quat",
+            title: t.quat_title,
+            intro: t.quat_intro,
+            try_this: t.quat_try,
+        }
     }
 
     fn link_keys(&self, state: &State) -> Vec<(&'static str, String)> {

@@ -7,7 +7,7 @@ pub mod scene;
 
 pub use scene::HANDLE_RADIUS;
 
-use super::{Lesson, Live, View};
+use super::{Lesson, Live, View, Words};
 use crate::state::State;
 use crate::text::{fill, tr};
 use crate::widgets::{angle_slider, error, named, number_edit, number_grid, secondary};
@@ -85,20 +85,14 @@ fn set_axis_angle(state: &mut State, axis: DVec3, angle_deg: f64) -> Result<(), 
 }
 
 impl Lesson for RodriguesLesson {
-    fn id(&self) -> &'static str {
-        "rodrigues"
-    }
-
-    fn title(&self) -> &'static str {
-        tr().rodrigues_title
-    }
-
-    fn intro(&self) -> &'static str {
-        tr().rodrigues_intro
-    }
-
-    fn try_this(&self) -> &'static str {
-        tr().rodrigues_try
+    fn words(&self) -> Words {
+        let t = tr();
+        Words {
+            id: "rodrigues",
+            title: t.rodrigues_title,
+            intro: t.rodrigues_intro,
+            try_this: t.rodrigues_try,
+        }
     }
 
     fn link_keys(&self, state: &State) -> Vec<(&'static str, String)> {
