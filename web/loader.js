@@ -147,9 +147,20 @@ async function main() {
   report(await attempt(loading, canvas));
 }
 
-/// Registers the service worker once the app runs (it must not compete with
-/// the first frame), and hands it what this page loaded, so that the next
-/// visit works offline. Beside the page, so it serves any sub-path it is in.
+/// Calls `then` once the app has drawn its first frame (its `gimbal:first-frame` mark).
+function afterFirstFrame(then) {
+  const observer = new PerformanceObserver((list) => {
+    if (list.getEntriesByName('gimbal:first-frame').length > 0) {
+      observer.disconnect();
+      then();
+    }
+  });
+  observer.observe({ type: 'mark', buffered: true });
+}
+
+/// Registers the service worker after the first frame (it must not compete
+/// with it), and hands it what this page loaded, so that the next visit
+/// works offline. Beside the page, so it serves any sub-path it is in.
 function keepForOffline() {
   if (!('serviceWorker' in navigator) || !window.isSecureContext) return;
   navigator.serviceWorker.register(new URL('sw.js', import.meta.url))
@@ -171,7 +182,7 @@ function keepForOffline() {
 /// Shows why the app did not start, if it did not.
 function report(outcome) {
   if (outcome.ok) {
-    keepForOffline();
+    afterFirstFrame(keepForOffline);
   } else if (outcome.loadError) {
     fail(`The Gimbal program could not be loaded (${describe(outcome.loadError)}). Check the connection and reload the page.`);
   } else if (outcome.startError) {
