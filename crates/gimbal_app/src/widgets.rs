@@ -33,6 +33,23 @@ pub fn named(response: egui::Response, name: &str) -> egui::Response {
     response
 }
 
+/// Three editable numbers after `symbol` (`v =`), named `{name} x`,
+/// `{name} y` and `{name} z` for screen readers.
+pub fn vector_edit(
+    ui: &mut egui::Ui,
+    symbol: &str,
+    value: &mut [f64; 3],
+    state: &State,
+    name: &str,
+) {
+    ui.horizontal(|ui| {
+        ui.label(symbol);
+        for (x, axis) in value.iter_mut().zip(["x", "y", "z"]) {
+            number_edit(ui, x, state, 0.01, &format!("{name} {axis}"));
+        }
+    });
+}
+
 /// An editable angle: `rad` is in radians, shown and typed in the state's unit.
 pub fn angle_edit(ui: &mut egui::Ui, rad: &mut f64, state: &State, name: &str) -> egui::Response {
     let unit = state.unit;
@@ -109,9 +126,7 @@ pub fn rotation_spec_edit(
         ),
         name,
     );
-    let parsed = text
-        .parse::<gimbal_math::spec::RotationSpec>()
-        .and_then(|s| s.rotation().map(|_| s));
+    let parsed = gimbal_math::spec::RotationSpec::parse_rotation(&text);
     let keep = response.has_focus() || parsed.is_err();
     let edit = match parsed {
         Ok(new) => SpecEdit {

@@ -175,9 +175,7 @@ impl Lesson for InterpLesson {
     ) -> Option<Result<(), String>> {
         let s = &mut state.interp;
         Some(match key {
-            "from" | "to" => value
-                .parse::<RotationSpec>()
-                .and_then(|spec| spec.rotation().map(|_| spec))
+            "from" | "to" => RotationSpec::parse_rotation(value)
                 .map(|spec| {
                     *if key == "from" {
                         &mut s.from

@@ -9,7 +9,7 @@ pub mod reflections;
 use super::{Label, Lesson, Live, View, Words, base_scene, basis_labels, color32};
 use crate::state::State;
 use crate::text::tr;
-use crate::widgets::{error, named, number_edit, rotation_spec_edit, secondary};
+use crate::widgets::{error, named, rotation_spec_edit, secondary, vector_edit};
 use gimbal_math::quaternion::{Sandwich, inverse};
 use gimbal_math::spec::RotationSpec;
 use gimbal_render::{Ghost, SceneArrow};
@@ -149,9 +149,7 @@ impl Lesson for QuatLesson {
     ) -> Option<Result<(), String>> {
         let s = &mut state.quat;
         Some(match key {
-            "q2" => value
-                .parse::<RotationSpec>()
-                .and_then(|spec| spec.rotation().map(|_| spec))
+            "q2" => RotationSpec::parse_rotation(value)
                 .map(|spec| s.second = spec)
                 .map_err(|e| e.to_string()),
             "v" => super::vector_key(value).map(|v| s.vector = v),
@@ -326,12 +324,7 @@ fn sandwich(ui: &mut egui::Ui, state: &mut State) {
     let t = tr();
     ui.label(egui::RichText::new(t.quat_sandwich_heading).strong());
     let mut v = state.quat.vector;
-    ui.horizontal(|ui| {
-        ui.label("v =");
-        for (i, axis) in ["x", "y", "z"].iter().enumerate() {
-            number_edit(ui, &mut v[i], state, 0.01, &format!("vector {axis}"));
-        }
-    });
+    vector_edit(ui, "v =", &mut v, state, "vector");
     state.quat.vector = v;
     let q = written_quat(state);
     let Some(s) = Sandwich::new(q, DVec3::from_array(v)) else {

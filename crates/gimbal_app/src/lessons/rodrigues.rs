@@ -125,12 +125,7 @@ impl Lesson for RodriguesLesson {
         ui.separator();
         ui.label(egui::RichText::new(t.rodrigues_point_heading).strong());
         let mut point = state.rodrigues.point;
-        ui.horizontal(|ui| {
-            ui.label("p =");
-            for (i, axis) in ["x", "y", "z"].iter().enumerate() {
-                number_edit(ui, &mut point[i], state, 0.01, &format!("point {axis}"));
-            }
-        });
+        crate::widgets::vector_edit(ui, "p =", &mut point, state, "point");
         state.rodrigues.point = point;
         split_table(ui, state);
         ui.separator();

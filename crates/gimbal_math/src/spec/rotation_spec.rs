@@ -95,6 +95,24 @@ impl fmt::Display for RotationSpec {
 }
 
 impl RotationSpec {
+    /// Reads `text` as a spec and keeps it only if it names a rotation:
+    /// what a typed or linked key needs (a zero quaternion parses, but is
+    /// no rotation).
+    ///
+    /// ```
+    /// # use gimbal_math::spec::RotationSpec;
+    /// assert!(RotationSpec::parse_rotation("axis:0,0,1,90").is_ok());
+    /// assert!(RotationSpec::parse_rotation("quat:0,0,0,0").is_err());
+    /// ```
+    ///
+    /// # Errors
+    /// Text that is no spec, or a spec that names no rotation.
+    pub fn parse_rotation(text: &str) -> Result<Self, SpecError> {
+        let spec: Self = text.parse()?;
+        spec.rotation()?;
+        Ok(spec)
+    }
+
     /// The rotation, and warnings about what was adjusted (a quaternion
     /// normalised, a matrix projected).
     ///

@@ -5,7 +5,9 @@
 use super::stack::{Entry, carry, parse_stack, product_up_to, steps};
 use crate::state::State;
 use crate::text::{fill, tr};
-use crate::widgets::{error, named, number_edit, number_grid, rotation_spec_edit, secondary};
+use crate::widgets::{
+    error, named, number_edit, number_grid, rotation_spec_edit, secondary, vector_edit,
+};
 use gimbal_math::spec::{RotationSpec, TransformFactor};
 use glam::{DMat4, DVec3};
 
@@ -416,24 +418,8 @@ fn point_and_direction(ui: &mut egui::Ui, state: &mut State) {
     secondary(ui, state, t.affine_point_note);
     let mut point = state.affine.point;
     let mut direction = state.affine.direction;
-    ui.horizontal(|ui| {
-        ui.label("p =");
-        for (i, axis) in ["x", "y", "z"].iter().enumerate() {
-            number_edit(ui, &mut point[i], state, 0.01, &format!("point {axis}"));
-        }
-    });
-    ui.horizontal(|ui| {
-        ui.label("d =");
-        for (i, axis) in ["x", "y", "z"].iter().enumerate() {
-            number_edit(
-                ui,
-                &mut direction[i],
-                state,
-                0.01,
-                &format!("direction {axis}"),
-            );
-        }
-    });
+    vector_edit(ui, "p =", &mut point, state, "point");
+    vector_edit(ui, "d =", &mut direction, state, "direction");
     state.affine.point = point;
     state.affine.direction = direction;
     let (p, d) = (DVec3::from_array(point), DVec3::from_array(direction));
