@@ -1,22 +1,17 @@
 // Loads Gimbal's wasm and starts it on the page's canvas, or says clearly why
-// it cannot. The app removes #gimbal-loading after its first frame.
-//
-// Two bundles from one source: `webgpu/` (WebGPU only, built with wasm SIMD,
-// the smaller) when the browser gives a WebGPU adapter and runs SIMD, else
-// the top one, which also carries the WebGL2 fallback and needs no SIMD.
-// `navigator.gpu` alone is not enough: Chromium can offer it and still have
-// no adapter.
+// it cannot. The app removes #gimbal-loading after its first frame. Which
+// bundle, and how it loads: `bundle.js`.
 
 // Where the first frame's time goes: `gimbal:*` marks on the page's
 // performance timeline (loader → wasm-fetch-started → gpu-checked (the
 // WebGPU adapter or the WebGL2 context) → glue-loaded → wasm-ready here; device-ready → app-ready → first-frame from
 // the app).
-const mark = (name) => performance.mark(`gimbal:${name}`);
+import { describe, hasWebGl2, instantiate, mark, mayRunWebGpu, preload, webGpuAdapter } from './bundle.js';
+
 mark('loader');
 
 let canvas = document.getElementById('gimbal-canvas');
-const embed = document.documentElement.dataset.embed === 'true'
-  || new URLSearchParams(window.location.search).has('embed');
+const controls = new URLSearchParams(window.location.search).has('embed') ? 'compact' : 'full';
 
 function fail(message) {
   document.getElementById('gimbal-loading')?.remove();
@@ -27,73 +22,22 @@ function fail(message) {
   window.__gimbalError = message;
 }
 
-function describe(error) {
-  if (error instanceof Error) return error.message;
-  return String(error);
-}
-
 // A panic in the app (an abort, with panic = "abort") surfaces as an error event.
 window.addEventListener('error', (event) => {
   fail(`Gimbal stopped because of an internal error: ${describe(event.error ?? event.message)}. Reload the page to start again.`);
 });
 
-function hasWebGl2() {
-  try {
-    return document.createElement('canvas').getContext('webgl2') !== null;
-  } catch {
-    return false;
-  }
-}
-
-// The smallest module with a SIMD instruction (i8x16.popcnt of a splat).
-const SIMD_PROBE = new Uint8Array([
-  0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 10, 1, 8, 0, 65, 0, 253, 15, 253, 98, 11,
-]);
-
-async function webGpuAdapter() {
-  try {
-    return (await navigator.gpu.requestAdapter()) !== null;
-  } catch {
-    return false;
-  }
-}
-
-/// Starts importing a bundle's JS glue and downloading and compiling its
-/// wasm (streaming, when the server says application/wasm), without waiting.
-function preload(bundle) {
-  const dir = bundle === 'webgpu' ? './webgpu/' : './';
-  const controller = new AbortController();
-  const glue = import(`${dir}gimbal.js`);
-  const module = fetch(new URL(`${dir}gimbal_bg.wasm`, import.meta.url), { signal: controller.signal })
-    .then((response) => {
-      if (!response.ok) throw new Error(`HTTP ${response.status} for ${response.url}`);
-      mark('wasm-fetch-started');
-      const streamable = response.headers.get('Content-Type')?.startsWith('application/wasm');
-      if (streamable) return WebAssembly.compileStreaming(response);
-      console.warn('Gimbal: the server sends the wasm without `Content-Type: application/wasm`, so it cannot be compiled while it downloads.');
-      return response.arrayBuffer().then((bytes) => WebAssembly.compile(bytes));
-    });
-  // A bundle dropped half-way must not report an error later.
-  glue.catch(() => {});
-  module.catch(() => {});
-  return { bundle, glue, module, abort: () => controller.abort() };
-}
-
 /// Runs a preloaded bundle on `target`: `{ ok: true }`, or which part failed.
 async function attempt(loading, target) {
   let start;
   try {
-    const glue = await loading.glue;
-    mark('glue-loaded');
-    await glue.default({ module_or_path: await loading.module });
-    mark('wasm-ready');
-    start = glue.start;
+    ({ start } = await instantiate(loading));
   } catch (error) {
     return { loadError: error };
   }
   window.__gimbalBundle = loading.bundle;
   try {
-    await start(target, embed);
+    await start(target, controls);
     return { ok: true };
   } catch (error) {
     return { startError: error };
@@ -114,7 +58,7 @@ async function main() {
     fail('This browser cannot run WebAssembly, which Gimbal is written in. Try a current Chrome, Edge, Firefox or Safari.');
     return;
   }
-  if ('gpu' in navigator && WebAssembly.validate(SIMD_PROBE)) {
+  if (mayRunWebGpu()) {
     // On a cold start the GPU process takes longer to start than the bundle
     // takes to arrive, so both go at once: this adapter request starts the
     // GPU process (the app's own request then finds it running), and its

@@ -29,8 +29,9 @@ export const MODES = {
   },
 };
 
-/// A browser on a fresh profile (so nothing is cached) in `mode`, and its
-/// first page. `close()` ends the browser and removes the profile.
+/// A browser on a fresh profile (so nothing is cached) in `mode`, its first
+/// page, and the profile's folder (which every process of this browser
+/// names). `close()` ends the browser and removes the profile.
 export async function launch(mode, viewport, options = {}) {
   const profile = mkdtempSync(join(tmpdir(), 'gimbal-chromium-'));
   const context = await chromium.launchPersistentContext(profile, {
@@ -46,5 +47,5 @@ export async function launch(mode, viewport, options = {}) {
     await context.close();
     rmSync(profile, { recursive: true, force: true });
   };
-  return { context, page, close };
+  return { context, page, profile, close };
 }

@@ -7,110 +7,19 @@
 
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { PNG } from 'pngjs';
 import { launch, MODES } from './chromium.mjs';
+import {
+  centroid, differingShare, dist, framesWhileIdle, isAmber, isRed, openUrl, screenshot, settle, share,
+  waitForFirstFrame,
+} from './helpers.mjs';
 import { serveDirectory } from './static_server.mjs';
 
-const dist = process.env.GIMBAL_DIST ?? new URL('../../dist', import.meta.url).pathname;
-const artifacts = process.env.GIMBAL_ARTIFACTS ?? new URL('../artifacts/browser', import.meta.url).pathname;
-mkdirSync(artifacts, { recursive: true });
-
-/// A page on a fresh browser profile, with its console errors collected.
-/// `prepare(page)` runs before navigation (init scripts, routes).
-async function openPage(mode, path, viewport, prepare = async () => {}) {
-  const { page, close } = await launch(mode, viewport, { hasTouch: true });
-  const errors = [];
-  page.on('console', (message) => {
-    if (message.type() === 'error') errors.push(`${message.text()} (${message.location().url})`);
-  });
-  page.on('pageerror', (error) => errors.push(String(error)));
-  page.on('response', (response) => {
-    if (response.status() >= 400) errors.push(`HTTP ${response.status()} for ${response.url()}`);
-  });
-  await prepare(page);
-  const navigationStart = Date.now();
-  await page.goto(`${server.url}${path}`);
-  return { page, errors, navigationStart, close };
-}
-
-/// Waits for the app's first frame; fails with the page's own error message if it shows one.
-async function waitForFirstFrame(page) {
-  await page.waitForFunction(
-    () => (window.__gimbal?.frames ?? 0) > 0 || window.__gimbalError !== undefined,
-    null,
-    { timeout: 90_000 },
-  );
-  const error = await page.evaluate(() => window.__gimbalError);
-  assert.equal(error, undefined, `the page reported: ${error}`);
-  return page.evaluate(() => window.__gimbal);
-}
-
-async function screenshot(page, name) {
-  const buffer = await page.screenshot();
-  writeFileSync(join(artifacts, `${name}.png`), buffer);
-  return PNG.sync.read(buffer);
-}
-
-/// Fraction of pixels in `region` (default: all) for which `predicate(r, g, b)` holds.
-function share(png, predicate, region = { x: 0, y: 0, width: png.width, height: png.height }) {
-  let hits = 0;
-  for (let y = region.y; y < region.y + region.height; y++) {
-    for (let x = region.x; x < region.x + region.width; x++) {
-      const i = (y * png.width + x) * 4;
-      if (predicate(png.data[i], png.data[i + 1], png.data[i + 2])) hits++;
-    }
-  }
-  return hits / (region.width * region.height);
-}
-
-/// Mean position of the pixels for which `predicate(r, g, b)` holds.
-function centroid(png, predicate) {
-  let [sx, sy, n] = [0, 0, 0];
-  for (let y = 0; y < png.height; y++) {
-    for (let x = 0; x < png.width; x++) {
-      const i = (y * png.width + x) * 4;
-      if (predicate(png.data[i], png.data[i + 1], png.data[i + 2])) {
-        sx += x;
-        sy += y;
-        n++;
-      }
-    }
-  }
-  return { x: sx / n, y: sy / n };
-}
-
-// The lit amber front of the F, and the red of the x axes.
-const isAmber = (r, g, b) => r > 120 && g > 70 && b < 90 && r > g && g > b + 40;
-const isRed = (r, g, b) => r > 150 && g < 90 && b < 90;
-
-function differingShare(a, b) {
-  let differing = 0;
-  for (let i = 0; i < a.data.length; i += 4) {
-    const d = Math.max(
-      Math.abs(a.data[i] - b.data[i]),
-      Math.abs(a.data[i + 1] - b.data[i + 1]),
-      Math.abs(a.data[i + 2] - b.data[i + 2]),
-    );
-    if (d > 24) differing++;
-  }
-  return differing / (a.width * a.height);
-}
-
-/// Frames the app draws in `ms` of doing nothing.
-async function framesWhileIdle(page, ms) {
-  const start = await page.evaluate(() => window.__gimbal.frames);
-  await page.waitForTimeout(ms);
-  const end = await page.evaluate(() => window.__gimbal.frames);
-  return end - start;
-}
-
-/// Waits until the app has stopped drawing (animations and hover settle).
-async function settle(page) {
-  for (let i = 0; i < 20; i++) {
-    if (await framesWhileIdle(page, 300) === 0) return;
-  }
+/// A page of the served bundle, on a fresh browser profile.
+function openPage(mode, path, viewport, prepare) {
+  return openUrl(mode, `${server.url}${path}`, viewport, prepare);
 }
 
 let server;
@@ -462,6 +371,34 @@ describe('offline, from a sub-path, webgpu', () => {
     } finally {
       await close();
       await sub.close();
+    }
+  });
+
+  test('a new upload is used on the next visit, and becomes the offline copy', async () => {
+    const copy = mkdtempSync(join(tmpdir(), 'gimbal-upload-'));
+    cpSync(dist, copy, { recursive: true });
+    const host = await serveDirectory(copy);
+    const { page, close } = await launch('webgpu', { width: 800, height: 500 });
+    try {
+      await page.goto(`${host.url}/#lesson=euler`);
+      await waitForFirstFrame(page);
+      await page.waitForFunction(() => window.__gimbalOffline === true, null, { timeout: 30_000 });
+      const keptPage = () => page.evaluate(async () => (await caches.match(window.location.href.split('#')[0]))?.text());
+      for (let i = 0; i < 120 && (await keptPage()) === undefined; i++) {
+        await new Promise((resolve) => setTimeout(resolve, 250));
+      }
+      assert.match(await keptPage(), /<title>Gimbal · 3D rotations lab<\/title>/);
+      // The teacher uploads a new version.
+      const index = join(copy, 'index.html');
+      writeFileSync(index, readFileSync(index, 'utf8').replace(/<title>[^<]*<\/title>/, '<title>Gimbal, new version</title>'));
+      await page.reload();
+      await waitForFirstFrame(page);
+      assert.equal(await page.title(), 'Gimbal, new version', 'the old copy was served');
+      assert.match(await keptPage(), /Gimbal, new version/, 'the offline copy is still the old one');
+    } finally {
+      await close();
+      await host.close();
+      rmSync(copy, { recursive: true, force: true });
     }
   });
 });

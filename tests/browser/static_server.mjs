@@ -1,5 +1,7 @@
 // A static file server on 127.0.0.1 (a secure context, so WebGPU is offered)
-// at a free port, for the browser tests.
+// at a free port, for the browser tests. Like `cargo xtask serve` and the
+// static hosts the README names, it sends `Access-Control-Allow-Origin: *`,
+// so that notes on another origin can load Gimbal's module and wasm.
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join, normalize } from 'node:path';
@@ -15,8 +17,9 @@ const TYPES = {
 };
 
 /// Serves `root` at `prefix` (default the top: `/course/gimbal` serves it
-/// from a sub-path, as a university's web space would).
-export async function serveDirectory(root, { prefix = '' } = {}) {
+/// from a sub-path, as a university's web space would), on `host`, with
+/// `headers` added to every answer (a Content-Security-Policy).
+export async function serveDirectory(root, { prefix = '', host = '127.0.0.1', headers = {} } = {}) {
   const server = createServer(async (request, response) => {
     const full = decodeURIComponent(new URL(request.url, 'http://127.0.0.1').pathname);
     if (!full.startsWith(`${prefix}/`)) {
@@ -34,6 +37,8 @@ export async function serveDirectory(root, { prefix = '' } = {}) {
       response.writeHead(200, {
         'Content-Type': TYPES[extname(relative)] ?? 'application/octet-stream',
         'Cache-Control': 'no-store',
+        'Access-Control-Allow-Origin': '*',
+        ...headers,
       });
       response.end(body);
     } catch {
@@ -43,7 +48,8 @@ export async function serveDirectory(root, { prefix = '' } = {}) {
   await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
   const { port } = server.address();
   return {
-    url: `http://127.0.0.1:${port}`,
+    // `localhost` and `127.0.0.1` are two origins on the one loopback address.
+    url: `http://${host}:${port}`,
     close: () => new Promise((resolve) => {
       server.close(resolve);
       // Keep-alive connections too: after close() the host is unreachable.

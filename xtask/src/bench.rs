@@ -110,7 +110,19 @@ pub fn run(args: &[String]) -> Result<(), String> {
         println!("{:<52} {:>21}", format!("  {name}, gzip total"), gzip_total);
     }
     let baseline = options.baseline.as_deref().zip(baseline.as_deref());
-    first_frame(&dist, baseline, options.runs)
+    first_frame(&dist, baseline, options.runs)?;
+    embed_memory(&dist)
+}
+
+/// Prints what 1 and 10 embeds cost a page: wasm fetches, bytes, JS heap and
+/// the browser's memory, through the module and through iframes.
+fn embed_memory(dist: &std::path::Path) -> Result<(), String> {
+    process::run(
+        Command::new("node")
+            .arg("embed_memory.mjs")
+            .arg(dist)
+            .current_dir(setup::browser_tests_dir()),
+    )
 }
 
 /// Prints the first-frame breakdown of today's page and the baseline's.

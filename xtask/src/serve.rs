@@ -2,7 +2,9 @@
 //!
 //! A small static server of our own (std only): loopback, GET and HEAD, the
 //! MIME types a wasm page needs (`application/wasm` for streaming
-//! compilation), and no caching, so a rebuild shows on reload.
+//! compilation), no caching, so a rebuild shows on reload, and
+//! `Access-Control-Allow-Origin: *`, as a static host for notes on another
+//! origin must send it (`gimbal-embed.js` and its wasm are fetched with CORS).
 
 use crate::web;
 use std::io::{BufRead as _, BufReader, Write as _};
@@ -22,7 +24,8 @@ pub fn run(args: &[String]) -> Result<(), String> {
         format!("cannot listen on 127.0.0.1:{port} ({err}); try --port with another number")
     })?;
     println!(
-        "\nGimbal is served at http://127.0.0.1:{port}/ (embed page: http://127.0.0.1:{port}/embed.html)"
+        "\nGimbal is served at http://127.0.0.1:{port}/ (embed page: http://127.0.0.1:{port}/embed.html, \
+         example notes: http://127.0.0.1:{port}/examples/notes.html)"
     );
     println!("Press Ctrl+C to stop.");
     for stream in listener.incoming().flatten() {
@@ -124,7 +127,7 @@ fn write_response(
 ) -> std::io::Result<()> {
     write!(
         stream,
-        "HTTP/1.1 {status}\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nCache-Control: no-store\r\nConnection: close\r\n\r\n",
+        "HTTP/1.1 {status}\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nCache-Control: no-store\r\nAccess-Control-Allow-Origin: *\r\nConnection: close\r\n\r\n",
         body.len()
     )?;
     if send_body {

@@ -129,10 +129,15 @@ pub fn run() -> Result<(), String> {
         Ok(dist) => {
             let artifacts = root().join("tests/artifacts/browser");
             let mut node = Command::new("node");
-            node.args(["--test", "--test-reporter=tap", "e2e.test.mjs"])
-                .current_dir(setup::browser_tests_dir())
-                .env("GIMBAL_DIST", &dist)
-                .env("GIMBAL_ARTIFACTS", &artifacts);
+            node.args([
+                "--test",
+                "--test-reporter=tap",
+                "e2e.test.mjs",
+                "embed.test.mjs",
+            ])
+            .current_dir(setup::browser_tests_dir())
+            .env("GIMBAL_DIST", &dist)
+            .env("GIMBAL_ARTIFACTS", &artifacts);
             tally.counted(
                 "browser tests",
                 process::run_capturing(&mut node),

@@ -64,13 +64,23 @@ pub fn build() -> Result<PathBuf, String> {
         ("index.html", "index.html"),
         ("web/embed.html", "embed.html"),
         ("web/loader.js", "loader.js"),
+        ("web/bundle.js", "bundle.js"),
+        ("web/gimbal-embed.js", "gimbal-embed.js"),
+        ("web/embed-page.js", "embed-page.js"),
+        ("web/examples/notes.html", "examples/notes.html"),
+        ("web/examples/notes.js", "examples/notes.js"),
+        ("web/examples/notes.css", "examples/notes.css"),
         ("web/gimbal.css", "gimbal.css"),
         ("web/favicon.svg", "favicon.svg"),
         ("web/sw.js", "sw.js"),
         ("web/manifest.webmanifest", "manifest.webmanifest"),
     ] {
-        std::fs::copy(root().join(from), dist.join(to))
-            .map_err(|err| format!("copying {from}: {err}"))?;
+        let to = dist.join(to);
+        if let Some(folder) = to.parent() {
+            std::fs::create_dir_all(folder)
+                .map_err(|err| format!("creating {}: {err}", folder.display()))?;
+        }
+        std::fs::copy(root().join(from), &to).map_err(|err| format!("copying {from}: {err}"))?;
     }
     Ok(dist)
 }

@@ -6,18 +6,48 @@ use crate::fragment::{LinkIssue, state_from_fragment, to_fragment};
 use crate::frame_probe::FrameProbe;
 use crate::layout::Layout;
 use crate::lessons::{LESSONS, Live, by_id};
+use crate::link_port::{Incoming, LinkPort};
 use crate::representations::{PasteBox, representations_panel};
 use crate::state::{CameraState, State};
 use crate::text::tr;
 use crate::viewport::{split, viewport};
 use crate::viewport_callback::ViewportResources;
 
+/// How much of the app's chrome is around the views.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Controls {
+    /// The whole lab: the lesson bar, the panels, the views.
+    #[default]
+    Full,
+    /// For lecture notes: the views fill the box, the lesson's controls fold
+    /// into a small window, and "Open in Gimbal" sits in the corner.
+    Compact,
+    /// The views alone, with "Open in Gimbal": a figure a host page drives.
+    None,
+}
+
+impl Controls {
+    /// `full`, `compact` or `none`, as `mount` and `embed.html?controls=`
+    /// spell them; anything else is `None` here, for the caller to report.
+    #[must_use]
+    pub fn parse(text: &str) -> Option<Self> {
+        match text {
+            "full" => Some(Self::Full),
+            "compact" => Some(Self::Compact),
+            "none" => Some(Self::None),
+            _ => None,
+        }
+    }
+}
+
 /// How the app starts.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct AppOptions {
-    /// Minimal chrome for an iframe in lecture notes: the viewport fills the
-    /// page and the controls fold into a small window.
-    pub embed: bool,
+    /// The chrome: the whole lab, or less of it for an embed in notes.
+    pub controls: Controls,
+    /// The folder (ending in `/`) that holds `index.html`, where "Open in
+    /// Gimbal" and the embed snippet point; `None`: the page's own folder.
+    pub app_folder: Option<String>,
     /// Save a screenshot of the first settled frame here, then close (native).
     pub screenshot_to: Option<std::path::PathBuf>,
     /// A link to open (`lesson=euler&rotation=…`): the URL fragment on the
@@ -40,13 +70,17 @@ pub struct GimbalApp {
     help_open: bool,
     /// The side panel, where the layout lets it fold away.
     panel_open: bool,
+    /// The Save window: a picture, or (desktop) the scene.
+    save: crate::export::SaveDialog,
     gpu_available: bool,
     probe: FrameProbe,
-    /// The fragment last written to the address bar.
+    /// Whether the issues shown are of a state refused whole (else of a
+    /// link opened with its good keys applied).
+    issues_refused: bool,
+    /// The link last published.
     written_fragment: String,
-    /// Links that arrive while running (the page's `hashchange`).
-    #[cfg(target_arch = "wasm32")]
-    pub(crate) link_inbox: Option<crate::web::LinkInbox>,
+    /// Where the link goes and new links come from, if anywhere.
+    port: Option<Box<dyn LinkPort>>,
     #[cfg(not(target_arch = "wasm32"))]
     screenshot: Option<crate::screenshot::Screenshot>,
 }
@@ -89,19 +123,26 @@ impl GimbalApp {
                 .screenshot_to
                 .clone()
                 .map(crate::screenshot::Screenshot::new),
-            #[cfg(target_arch = "wasm32")]
-            link_inbox: None,
             options,
             state,
             live: Live::default(),
             paste: PasteBox::default(),
             link_issues,
+            issues_refused: false,
             help_open: false,
             panel_open: true,
+            save: crate::export::SaveDialog::default(),
             gpu_available: backend.is_some(),
             probe: FrameProbe::new(backend),
             written_fragment,
+            port: None,
         }
+    }
+
+    /// Connects the app to the place it runs in: it publishes its link
+    /// there and takes the links that arrive.
+    pub fn set_port(&mut self, port: Box<dyn LinkPort>) {
+        self.port = Some(port);
     }
 
     /// The state: everything a link carries.
@@ -170,9 +211,52 @@ impl GimbalApp {
         let (state, issues) = state_from_fragment(&self.state, link);
         self.state = state;
         self.link_issues = issues;
+        self.issues_refused = false;
         self.live = Live::default();
         // The address bar already shows this link.
         self.written_fragment = to_fragment(&self.state);
+    }
+
+    /// Takes a link from outside: opened, set whole, or refused with the
+    /// view kept and the reasons shown.
+    pub fn receive(&mut self, incoming: Incoming) {
+        match incoming {
+            Incoming::Open(link) | Incoming::Set(link) => self.open_link(&link),
+            Incoming::Refused(issues) => {
+                self.link_issues = issues;
+                self.issues_refused = true;
+            }
+        }
+    }
+
+    /// Opens a scene file dropped on the window; says why not in the Save
+    /// window if it is not one.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn open_dropped_scenes(&mut self, ctx: &egui::Context) {
+        let dropped = ctx.input(|i| i.raw.dropped_files.clone());
+        for file in dropped {
+            match crate::export::read_scene(file.path()) {
+                Ok(link) => self.open_link(&link),
+                Err(why) => {
+                    self.save.showing = Some(crate::export::Showing::Scene);
+                    self.save.outcome.set(Some(Err(why)));
+                }
+            }
+        }
+    }
+
+    /// Whether the issues shown are of a state refused whole.
+    #[must_use]
+    pub fn issues_refused(&self) -> bool {
+        self.issues_refused
+    }
+
+    /// The folder of `index.html`, with its `/` (empty natively: relative).
+    fn app_folder(&self) -> String {
+        self.options
+            .app_folder
+            .clone()
+            .unwrap_or_else(crate::page_folder)
     }
 
     /// The keyboard shortcuts ([`crate::keys`]).
@@ -296,30 +380,89 @@ impl GimbalApp {
         if self.link_issues.is_empty() {
             return;
         }
-        let t = tr();
         egui::Panel::top("link-issues")
             .frame(egui::Frame::side_top_panel(ui.style()).fill(ui.visuals().extreme_bg_color))
-            .show(ui, |ui| {
-                ui.horizontal_wrapped(|ui| {
-                    ui.colored_label(ui.visuals().warn_fg_color, t.link_banner);
-                    if ui.button(t.dismiss).clicked() {
-                        self.link_issues.clear();
-                    }
+            .show(ui, |ui| self.issues_ui(ui));
+    }
+
+    /// In an embed, the issues sit in a box across the top, over the
+    /// captions, until dismissed.
+    fn embed_banner(&mut self, ctx: &egui::Context) {
+        if self.link_issues.is_empty() {
+            return;
+        }
+        egui::Area::new(egui::Id::unique("embed-link-issues"))
+            .anchor(egui::Align2::LEFT_TOP, egui::vec2(6.0, 6.0))
+            .show(ctx, |ui| {
+                egui::Frame::popup(ui.style()).show(ui, |ui| {
+                    ui.set_max_width(ctx.content_rect().width() - 24.0);
+                    self.issues_ui(ui);
                 });
-                for issue in &self.link_issues {
-                    ui.label(issue.to_string());
-                }
             });
     }
 
-    /// Writes the link into the address bar when it changed.
+    /// What was wrong with the last link or state, and "Dismiss".
+    fn issues_ui(&mut self, ui: &mut egui::Ui) {
+        let t = tr();
+        let heading = if self.issues_refused {
+            t.state_refused
+        } else {
+            t.link_banner
+        };
+        ui.horizontal_wrapped(|ui| {
+            ui.colored_label(ui.visuals().warn_fg_color, heading);
+            if ui.button(t.dismiss).clicked() {
+                self.link_issues.clear();
+            }
+        });
+        for issue in &self.link_issues {
+            ui.label(issue.to_string());
+        }
+    }
+
+    /// Hands the link to the port (the address bar, the host page) when it
+    /// changed.
     fn publish_link(&mut self) {
         let fragment = to_fragment(&self.state);
         if fragment != self.written_fragment {
-            #[cfg(target_arch = "wasm32")]
-            crate::web::replace_fragment(&fragment);
+            if let Some(port) = &mut self.port {
+                port.publish(&fragment);
+            }
             self.written_fragment = fragment;
         }
+    }
+
+    /// The views, the lesson's controls as the embed's chrome asks, the
+    /// issues, and "Open in Gimbal".
+    fn embed_ui(&mut self, ui: &mut egui::Ui) {
+        let ctx = ui.ctx().clone();
+        egui::CentralPanel::no_frame().show(ui, |ui| {
+            let rect = ui.available_rect_before_wrap();
+            self.views_ui(ui, rect);
+        });
+        if self.options.controls == Controls::Compact {
+            egui::Window::new(by_id(&self.state.lesson).title())
+                .default_open(false)
+                .resizable(false)
+                .vscroll(true)
+                .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(6.0, -6.0))
+                .show(&ctx, |ui| self.lesson_panel(ui));
+        }
+        self.embed_banner(&ctx);
+        // The whole app on this view, in a new tab: notes stay open. The
+        // corners along the bottom leave the views' captions in sight.
+        egui::Area::new(egui::Id::unique("open-in-gimbal"))
+            .anchor(egui::Align2::RIGHT_BOTTOM, egui::vec2(-6.0, -6.0))
+            .show(&ctx, |ui| {
+                let t = tr();
+                let button = ui
+                    .button(t.open_in_gimbal)
+                    .on_hover_text(t.open_in_gimbal_hint);
+                if button.clicked() {
+                    let url = crate::full_app_url(&self.app_folder(), &to_fragment(&self.state));
+                    ui.ctx().open_url(egui::OpenUrl::new_tab(url));
+                }
+            });
     }
 
     fn layout_ui(&mut self, ui: &mut egui::Ui) {
@@ -330,10 +473,10 @@ impl GimbalApp {
         crate::top_bar::top_bar(
             ui,
             &mut self.state,
-            &mut self.help_open,
-            &mut self.panel_open,
+            (&mut self.help_open, &mut self.panel_open),
+            &mut self.save,
             layout,
-            &self.written_fragment,
+            (&self.written_fragment, self.options.app_folder.as_deref()),
         );
         self.banner(ui);
         match layout {
@@ -386,54 +529,34 @@ impl GimbalApp {
 }
 
 impl eframe::App for GimbalApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         self.probe.begin_frame();
         let ctx = ui.ctx().clone();
         // Panels drawn before an edit show last frame's numbers: a change
         // earns one more frame, so that everything agrees when drawing stops.
         let state_before = self.state.clone();
         self.live.now = ctx.input(|i| i.time);
-        #[cfg(target_arch = "wasm32")]
-        if let Some(link) = self
-            .link_inbox
-            .as_ref()
-            .and_then(crate::web::LinkInbox::take)
-        {
-            self.open_link(&link);
+        if let Some(incoming) = self.port.as_mut().and_then(|port| port.take_incoming()) {
+            self.receive(incoming);
         }
         self.handle_keys(&ctx);
         self.apply_look(&ctx);
         let lesson = by_id(&self.state.lesson);
         lesson.advance(&mut self.live);
-        if self.options.embed {
-            egui::CentralPanel::no_frame().show(ui, |ui| {
-                let rect = ui.available_rect_before_wrap();
-                self.views_ui(ui, rect);
-            });
-            egui::Window::new(lesson.title())
-                .default_open(false)
-                .resizable(false)
-                .vscroll(true)
-                .anchor(egui::Align2::LEFT_TOP, egui::vec2(6.0, 6.0))
-                .show(&ctx, |ui| self.lesson_panel(ui));
-            // The whole app on this view, in a new tab: notes stay open.
-            egui::Area::new(egui::Id::unique("open-in-gimbal"))
-                .anchor(egui::Align2::RIGHT_TOP, egui::vec2(-6.0, 6.0))
-                .show(&ctx, |ui| {
-                    let t = tr();
-                    let button = ui
-                        .button(t.open_in_gimbal)
-                        .on_hover_text(t.open_in_gimbal_hint);
-                    if button.clicked() {
-                        let url = crate::full_app_url(&to_fragment(&self.state));
-                        ui.ctx().open_url(egui::OpenUrl::new_tab(url));
-                    }
-                });
-        } else {
+        if self.options.controls == Controls::Full {
             self.layout_ui(ui);
+        } else {
+            self.embed_ui(ui);
         }
         crate::keys::help_window(&ctx, &mut self.help_open);
-        if lesson.is_animating(&self.state, &self.live) {
+        let gpu = frame.wgpu_render_state();
+        if let Some(link) = crate::export::save_window(&ctx, &mut self.save, &self.state, gpu) {
+            self.open_link(&link);
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        self.open_dropped_scenes(&ctx);
+        let on_screen = self.port.as_ref().is_none_or(|port| port.on_screen());
+        if on_screen && lesson.is_animating(&self.state, &self.live) {
             ctx.request_repaint();
         }
         if self.state != state_before {
@@ -444,7 +567,9 @@ impl eframe::App for GimbalApp {
         self.probe.slider_rails = self.live.slider_rails.clone();
         self.probe.link_issues = self.link_issues.len();
         self.probe.zoom = ctx.zoom_factor();
-        self.probe.end_frame();
+        if let Some(port) = &mut self.port {
+            port.drawn(&mut self.probe);
+        }
         #[cfg(not(target_arch = "wasm32"))]
         if let Some(screenshot) = &mut self.screenshot {
             screenshot.update(&ctx, self.probe.frames);

@@ -1,14 +1,15 @@
-//! Static figures: a link's views rendered offscreen by the desktop binary,
-//! with no window (`gimbal render`). The views go through the app's own
-//! viewport widget, so the picture is the one the app shows, labels and
-//! captions included, without the panels; egui draws it into a texture
-//! through egui_wgpu, as a window's frame would be. Native only.
+//! Static figures: a state's views rendered offscreen at a chosen size, for
+//! `gimbal render` (no window) and the app's "Save image". The views go
+//! through the app's own viewport widget, so the picture is the one the app
+//! shows, labels and captions included, without the panels; egui draws it
+//! into a texture through egui_wgpu, as a window's frame would be.
+//! [`draw_figure`] works on any device (the web app's own); [`render`] is
+//! the desktop's, on a headless one, read back at once.
 
 use crate::lessons::{Live, by_id};
 use crate::state::{State, ThemeChoice};
 use crate::viewport::{split, viewport};
 use crate::viewport_callback::ViewportResources;
-use gimbal_render::headless::HeadlessGpu;
 
 /// The smallest and largest side of a figure, in pixels: the largest is the
 /// WebGL2 texture limit the renderer keeps to everywhere.
@@ -24,26 +25,61 @@ pub fn pixels_per_point(width_px: u32) -> f32 {
     (width_px as f32 / 1280.0).clamp(1.0, 3.0)
 }
 
+/// What a figure looks like beyond its views.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Look {
+    /// No background: the views' clear colour and the page are transparent,
+    /// for a figure laid over a slide's own colour.
+    pub transparent: bool,
+}
+
+/// `Ok` if `size_px` is within [`SIDES`] each way.
+///
+/// # Errors
+/// Which size was asked and what is allowed.
+pub fn check_size(size_px: [u32; 2]) -> Result<(), String> {
+    if size_px.iter().all(|side| SIDES.contains(side)) {
+        Ok(())
+    } else {
+        Err(format!(
+            "a figure is {} to {} pixels on each side, not {}x{}",
+            SIDES.start(),
+            SIDES.end(),
+            size_px[0],
+            size_px[1]
+        ))
+    }
+}
+
 /// `state`'s views at `size_px`, as the app draws them: light unless the
 /// state asks for the dark theme (paper is white).
 ///
 /// # Errors
 /// A size outside [`SIDES`], or no GPU adapter (the message says what to
 /// install).
-pub fn render(state: &State, size_px: [u32; 2]) -> Result<image::RgbaImage, String> {
-    if !size_px.iter().all(|side| SIDES.contains(side)) {
-        return Err(format!(
-            "a figure is {} to {} pixels on each side, not {}x{}",
-            SIDES.start(),
-            SIDES.end(),
-            size_px[0],
-            size_px[1]
-        ));
-    }
-    let gpu = HeadlessGpu::new().map_err(|err| err.to_string())?;
+#[cfg(not(target_arch = "wasm32"))]
+pub fn render(state: &State, size_px: [u32; 2], look: Look) -> Result<image::RgbaImage, String> {
+    check_size(size_px)?;
+    let gpu = gimbal_render::headless::HeadlessGpu::new().map_err(|err| err.to_string())?;
+    let texture = draw_figure(&gpu.device, &gpu.queue, state, size_px, look);
+    image::RgbaImage::from_raw(size_px[0], size_px[1], gpu.read_rgba8(&texture))
+        .ok_or_else(|| "the figure's pixels did not read back".to_owned())
+}
+
+/// Draws `state`'s views at `size_px` (within [`SIDES`]) into a new RGBA
+/// texture on `device`, which can be copied from. The commands are
+/// submitted to `queue`.
+#[must_use]
+pub fn draw_figure(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    state: &State,
+    size_px: [u32; 2],
+    look: Look,
+) -> wgpu::Texture {
     let mut renderer =
-        egui_wgpu::Renderer::new(&gpu.device, FORMAT, egui_wgpu::RendererOptions::PREDICTABLE);
-    ViewportResources::insert(&mut renderer, &gpu.device, FORMAT);
+        egui_wgpu::Renderer::new(device, FORMAT, egui_wgpu::RendererOptions::PREDICTABLE);
+    ViewportResources::insert(&mut renderer, device, FORMAT);
 
     let ctx = egui::Context::default();
     crate::fonts::install(&ctx);
@@ -72,27 +108,39 @@ pub fn render(state: &State, size_px: [u32; 2]) -> Result<image::RgbaImage, Stri
     for _ in 0..2 {
         let mut output = ctx.run_ui(input.clone(), |ui| {
             let rect = ui.max_rect();
-            let views = lesson.views(state, &Live::default(), dark);
+            let mut views = lesson.views(state, &Live::default(), dark);
+            if look.transparent {
+                for view in &mut views {
+                    // Premultiplied: no colour where nothing is drawn.
+                    view.scene.style.background = [0.0; 4];
+                }
+            }
             let rects = split(rect, views.len());
             for (view, rect) in views.into_iter().zip(rects) {
                 let _ = viewport(ui, rect, view, &mut camera, true, 0);
             }
         });
-        upload_textures(&gpu, &mut renderer, &mut output.textures_delta);
+        upload_textures(device, queue, &mut renderer, &mut output.textures_delta);
         shapes = output.shapes;
     }
-    draw(&gpu, &mut renderer, &ctx, shapes, size_px)
+    let clear = if look.transparent {
+        wgpu::Color::TRANSPARENT
+    } else {
+        wgpu::Color::WHITE
+    };
+    draw(device, queue, &mut renderer, &ctx, shapes, size_px, clear)
 }
 
 /// Sends egui's new and changed textures to the GPU and frees the old ones.
 fn upload_textures(
-    gpu: &HeadlessGpu,
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
     renderer: &mut egui_wgpu::Renderer,
     delta: &mut egui::TexturesDelta,
 ) {
     for (id, images) in &delta.set {
         for image in images {
-            renderer.update_texture(&gpu.device, &gpu.queue, *id, image);
+            renderer.update_texture(device, queue, *id, image);
         }
     }
     for id in &delta.free {
@@ -101,23 +149,24 @@ fn upload_textures(
     delta.clear();
 }
 
-/// Tessellates and draws one egui frame into a new texture and reads it back.
+/// Tessellates and draws one egui frame into a new texture, on `clear`.
 fn draw(
-    gpu: &HeadlessGpu,
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
     renderer: &mut egui_wgpu::Renderer,
     ctx: &egui::Context,
     shapes: Vec<egui::epaint::ClippedShape>,
     [width, height]: [u32; 2],
-) -> Result<image::RgbaImage, String> {
+    clear: wgpu::Color,
+) -> wgpu::Texture {
     let screen = egui_wgpu::ScreenDescriptor {
         size_in_pixels: [width, height],
         pixels_per_point: ctx.pixels_per_point(),
     };
     let triangles = ctx.tessellate(shapes, ctx.pixels_per_point());
-    let mut encoder = gpu.device.create_command_encoder(&Default::default());
-    let scene_commands =
-        renderer.update_buffers(&gpu.device, &gpu.queue, &mut encoder, &triangles, &screen);
-    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+    let mut encoder = device.create_command_encoder(&Default::default());
+    let scene_commands = renderer.update_buffers(device, queue, &mut encoder, &triangles, &screen);
+    let texture = device.create_texture(&wgpu::TextureDescriptor {
         label: Some("figure"),
         size: wgpu::Extent3d {
             width,
@@ -140,7 +189,7 @@ fn draw(
                     view: &view,
                     resolve_target: None,
                     ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::WHITE),
+                        load: wgpu::LoadOp::Clear(clear),
                         store: wgpu::StoreOp::Store,
                     },
                     depth_slice: None,
@@ -150,13 +199,12 @@ fn draw(
             .forget_lifetime();
         renderer.render(&mut pass, &triangles, &screen);
     }
-    gpu.queue.submit(
+    queue.submit(
         scene_commands
             .into_iter()
             .chain(std::iter::once(encoder.finish())),
     );
-    image::RgbaImage::from_raw(width, height, gpu.read_rgba8(&texture))
-        .ok_or_else(|| "the figure's pixels did not read back".to_owned())
+    texture
 }
 
 #[cfg(test)]
@@ -164,10 +212,12 @@ mod tests {
     use super::*;
 
     #[test]
+    #[cfg(not(target_arch = "wasm32"))]
     fn sizes_outside_the_range_are_refused_before_any_gpu_work() {
-        let err = render(&State::default(), [8, 600]).expect_err("too small");
+        let err = render(&State::default(), [8, 600], Look::default()).expect_err("too small");
         assert!(err.contains("16 to 2048"), "{err}");
-        assert!(render(&State::default(), [640, 4096]).is_err());
+        assert!(check_size([640, 4096]).is_err());
+        assert!(check_size([16, 2048]).is_ok());
     }
 
     #[test]

@@ -51,12 +51,6 @@ impl FrameProbe {
         self.frames += 1;
     }
 
-    /// Call at the end of every frame: publishes the probe on the web.
-    pub fn end_frame(&mut self) {
-        #[cfg(target_arch = "wasm32")]
-        crate::web::publish_probe(self);
-    }
-
     /// `"WebGPU"`, `"WebGL2"`, a native backend's name, or `"none"`.
     #[must_use]
     pub fn backend_name(&self) -> &'static str {

@@ -10,15 +10,18 @@ mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod current_rotation;
-#[cfg(not(target_arch = "wasm32"))]
+pub mod export;
 pub mod figure;
 pub mod fonts;
 pub mod fragment;
-mod frame_probe;
+pub mod frame_probe;
 mod keys;
 mod layout;
 pub mod lessons;
+pub mod link_port;
 mod representations;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod scene_file;
 #[cfg(not(target_arch = "wasm32"))]
 mod screenshot;
 pub mod state;
@@ -30,49 +33,81 @@ mod viewport_callback;
 pub mod web;
 mod widgets;
 
-pub use app::{AppOptions, GimbalApp};
+pub use app::{AppOptions, Controls, GimbalApp};
 pub use layout::Layout;
 
 /// What "Embed" puts on the clipboard: an iframe tag that shows this view
-/// in lecture notes, next to the page it came from (on the web), or on a
-/// host to fill in (natively).
+/// in lecture notes, and the same view live in the page through the module,
+/// both from `folder` (the app's, ending in `/`; empty natively, where a
+/// host to fill in stands for it).
 #[must_use]
-pub fn embed_snippet(fragment: &str) -> String {
-    #[cfg(target_arch = "wasm32")]
-    let folder = web::page_folder();
-    #[cfg(not(target_arch = "wasm32"))]
-    let folder = "https://YOUR.HOST/gimbal/".to_owned();
-    iframe_tag(&folder, fragment)
+pub fn embed_snippet(folder: &str, fragment: &str) -> String {
+    let folder = if folder.is_empty() {
+        "https://YOUR.HOST/gimbal/"
+    } else {
+        folder
+    };
+    format!(
+        "<!-- Gimbal in an iframe: works on any page. -->\n{}\n\
+         <!-- Or live in the page: every figure of the page shares one download. -->\n{}",
+        iframe_tag(folder, fragment),
+        module_tag(folder, fragment)
+    )
 }
 
-/// Where "Open in Gimbal" goes from an embed: the full app beside it, on
+/// The folder of the page the app runs in, with its `/` (empty natively).
+#[must_use]
+pub fn page_folder() -> String {
+    #[cfg(target_arch = "wasm32")]
+    return web::page_folder();
+    #[cfg(not(target_arch = "wasm32"))]
+    String::new()
+}
+
+/// Where "Open in Gimbal" goes from an embed: the full app in `folder`, on
 /// the same view.
 #[must_use]
-pub fn full_app_url(fragment: &str) -> String {
-    #[cfg(target_arch = "wasm32")]
-    let folder = web::page_folder();
-    #[cfg(not(target_arch = "wasm32"))]
-    let folder = String::new();
+pub fn full_app_url(folder: &str, fragment: &str) -> String {
     format!("{folder}index.html#{fragment}")
+}
+
+/// `s` escaped for an HTML attribute's value.
+fn attribute(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('"', "&quot;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// `<iframe src="{folder}embed.html#{fragment}" …>`, the attribute escaped.
 #[must_use]
 pub fn iframe_tag(folder: &str, fragment: &str) -> String {
-    let src = format!("{folder}embed.html#{fragment}")
-        .replace('&', "&amp;")
-        .replace('"', "&quot;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;");
+    let src = attribute(&format!("{folder}embed.html#{fragment}"));
     format!(
         "<iframe src=\"{src}\" width=\"640\" height=\"400\" style=\"border: 0\" title=\"Gimbal\" allow=\"fullscreen\"></iframe>"
     )
 }
 
-/// What "copy link" puts on the clipboard: the page's address with the
-/// fragment on the web, the command that opens it natively.
+/// A box that `gimbal-embed.js` mounts the view into, and the module: no
+/// inline script, so it works under a strict Content-Security-Policy.
 #[must_use]
-pub fn link_text(fragment: &str) -> String {
+pub fn module_tag(folder: &str, fragment: &str) -> String {
+    let state = attribute(fragment);
+    let module = attribute(&format!("{folder}gimbal-embed.js"));
+    format!(
+        "<div data-gimbal=\"{state}\" data-controls=\"compact\" style=\"width: 640px; height: 400px\"></div>\n\
+         <script type=\"module\" src=\"{module}\"></script>"
+    )
+}
+
+/// What "copy link" puts on the clipboard: the full app in `app_folder`
+/// on this view when the app runs inside another page; else the page's
+/// address with the fragment on the web, the command that opens it natively.
+#[must_use]
+pub fn link_text(app_folder: Option<&str>, fragment: &str) -> String {
+    if let Some(folder) = app_folder {
+        return full_app_url(folder, fragment);
+    }
     #[cfg(target_arch = "wasm32")]
     {
         web::page_url(fragment)
@@ -94,5 +129,18 @@ mod tests {
              width=\"640\" height=\"400\" style=\"border: 0\" title=\"Gimbal\" allow=\"fullscreen\"></iframe>"
         );
         assert!(!super::iframe_tag("x/", "a\"><script>").contains("<script>"));
+    }
+
+    #[test]
+    fn the_module_snippet_names_the_state_and_the_module_beside_the_app() {
+        let tag = super::module_tag("https://uni.example/gimbal/", "lesson=quat&q=1");
+        assert!(
+            tag.starts_with("<div data-gimbal=\"lesson=quat&amp;q=1\" data-controls=\"compact\"")
+        );
+        assert!(tag.ends_with(
+            "<script type=\"module\" src=\"https://uni.example/gimbal/gimbal-embed.js\"></script>"
+        ));
+        let snippet = super::embed_snippet("", "lesson=quat");
+        assert_eq!(snippet.matches("https://YOUR.HOST/gimbal/").count(), 2);
     }
 }

@@ -15,10 +15,13 @@ fn main() -> std::process::ExitCode {
     };
     match cli.command {
         None => run_app(gimbal_app::AppOptions::default()),
-        Some(Command::Open { link }) => run_app(gimbal_app::AppOptions {
-            link: Some(link),
-            ..Default::default()
-        }),
+        Some(Command::Open { link }) => match gimbal_app::cli::link_or_scene(&link) {
+            Ok(link) => run_app(gimbal_app::AppOptions {
+                link: Some(link),
+                ..Default::default()
+            }),
+            Err(message) => json_exit(Err(message)),
+        },
         Some(Command::Screenshot { file, link }) => run_app(gimbal_app::AppOptions {
             screenshot_to: Some(file),
             link,

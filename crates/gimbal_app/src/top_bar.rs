@@ -5,14 +5,15 @@ use crate::lessons::LESSONS;
 use crate::state::{AngleUnit, MAX_DECIMALS, State, ThemeChoice};
 use crate::text::tr;
 
-/// The lesson bar and the settings; `fragment` is the current link.
+/// The lesson bar and the settings; `fragment` is the current link, and
+/// `app_folder` the app's folder when it runs inside another page.
 pub fn top_bar(
     ui: &mut egui::Ui,
     state: &mut State,
-    help_open: &mut bool,
-    panel_open: &mut bool,
+    (help_open, panel_open): (&mut bool, &mut bool),
+    save: &mut crate::export::SaveDialog,
     layout: Layout,
-    fragment: &str,
+    (fragment, app_folder): (&str, Option<&str>),
 ) {
     let t = tr();
     egui::Panel::top("top-bar").show(ui, |ui| {
@@ -46,20 +47,29 @@ pub fn top_bar(
             ui.toggle_value(&mut state.present, t.present)
                 .on_hover_text(t.present_hint);
             ui.menu_button(t.settings, |ui| settings_menu(ui, state));
-            if ui
-                .button(t.copy_link)
-                .on_hover_text(t.copy_link_hint)
-                .clicked()
-            {
-                ui.ctx().copy_text(crate::link_text(fragment));
-            }
-            if ui
-                .button(t.copy_embed)
-                .on_hover_text(t.copy_embed_hint)
-                .clicked()
-            {
-                ui.ctx().copy_text(crate::embed_snippet(fragment));
-            }
+            ui.menu_button(t.share, |ui| {
+                if ui
+                    .button(t.copy_link)
+                    .on_hover_text(t.copy_link_hint)
+                    .clicked()
+                {
+                    ui.ctx().copy_text(crate::link_text(app_folder, fragment));
+                }
+                if ui
+                    .button(t.copy_embed)
+                    .on_hover_text(t.copy_embed_hint)
+                    .clicked()
+                {
+                    ui.ctx().copy_text(crate::embed_snippet(
+                        &app_folder.map_or_else(crate::page_folder, str::to_owned),
+                        fragment,
+                    ));
+                }
+                ui.separator();
+                crate::export::save_menu(ui, save);
+            })
+            .response
+            .on_hover_text(t.share_hint);
             if ui.button("?").on_hover_text(t.help_title).clicked() {
                 *help_open = true;
             }
@@ -89,18 +99,10 @@ fn bar_width(ui: &egui::Ui, layout: Layout) -> f32 {
     } else {
         t.toggle_controls
     };
-    let rest: f32 = [
-        t.app_name,
-        toggle,
-        t.present,
-        t.settings,
-        t.copy_link,
-        t.copy_embed,
-        "?",
-    ]
-    .into_iter()
-    .map(|text| button(text.to_owned()))
-    .sum();
+    let rest: f32 = [t.app_name, toggle, t.present, t.settings, t.share, "?"]
+        .into_iter()
+        .map(|text| button(text.to_owned()))
+        .sum();
     let separators = 2.0 * (2.0 * spacing.item_spacing.x + 1.0);
     lessons + rest + separators
 }

@@ -1,57 +1,78 @@
-//! The browser entry point, called by `web/loader.js`, and the page's side
-//! of the link: the URL fragment is read at start and on `hashchange`, and
-//! written back with `history.replaceState` (no history entry per change).
+//! The browser entry point of the lab's page, called by `web/loader.js`,
+//! and the page's side of the link: the URL fragment is read at start and
+//! on `hashchange`, and written back with `history.replaceState` (no
+//! history entry per change). Embeds in notes start through [`embed`].
+
+pub mod download;
+pub mod embed;
 
 use crate::frame_probe::FrameProbe;
-use crate::{AppOptions, GimbalApp};
+use crate::link_port::{Incoming, LinkPort};
+use crate::{AppOptions, Controls, GimbalApp};
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
-/// The last fragment the page's `hashchange` delivered, not yet opened.
-#[derive(Clone, Default)]
-pub struct LinkInbox(Rc<RefCell<Option<String>>>);
+/// The page's address bar as the app's link port.
+struct PagePort {
+    /// The last fragment the page's `hashchange` delivered, not yet opened.
+    arrived: Rc<RefCell<Option<String>>>,
+}
 
-impl LinkInbox {
-    /// The fragment that arrived, once.
-    #[must_use]
-    pub fn take(&self) -> Option<String> {
-        self.0.borrow_mut().take()
+impl LinkPort for PagePort {
+    fn take_incoming(&mut self) -> Option<Incoming> {
+        self.arrived.borrow_mut().take().map(Incoming::Open)
+    }
+
+    fn publish(&mut self, link: &str) {
+        replace_fragment(link);
+    }
+
+    fn drawn(&mut self, probe: &mut FrameProbe) {
+        publish_probe(probe);
     }
 }
 
-/// Starts Gimbal on `canvas`; `embed` gives the minimal chrome for iframes.
+/// Starts the lab on `canvas`, with `controls` (`full`, or `compact` for
+/// `index.html?embed`).
 ///
 /// # Errors
 /// When neither WebGPU nor WebGL2 can be used, or the app fails to start:
 /// the page shows the message.
 #[wasm_bindgen]
-pub async fn start(canvas: web_sys::HtmlCanvasElement, embed: bool) -> Result<(), JsValue> {
-    // A second call (a page re-running its loader) keeps the first logger.
-    let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
-    let options = eframe::WebOptions::default();
+pub async fn start(canvas: web_sys::HtmlCanvasElement, controls: String) -> Result<(), JsValue> {
+    init_logger();
+    let controls = Controls::parse(&controls).unwrap_or_default();
     eframe::WebRunner::new()
         .start(
             canvas,
-            options,
+            eframe::WebOptions::default(),
             Box::new(move |cc| {
                 // eframe has its adapter and device by now.
                 mark("device-ready");
                 let mut app = GimbalApp::new(
                     cc,
                     AppOptions {
-                        embed,
-                        screenshot_to: None,
+                        controls,
                         link: current_fragment(),
+                        ..AppOptions::default()
                     },
                 );
-                app.link_inbox = Some(listen_for_links(cc.egui_ctx.clone()));
+                app.set_port(Box::new(PagePort {
+                    arrived: listen_for_links(cc.egui_ctx.clone()),
+                }));
                 // Pipelines, fonts and state are set up.
                 mark("app-ready");
                 Ok(Box::new(app))
             }),
         )
         .await
+}
+
+/// Warnings and errors to the console, once per page (a second call, from
+/// a second embed or a loader run again, keeps the first logger).
+fn init_logger() {
+    let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
 }
 
 /// A `gimbal:NAME` mark on the page's performance timeline.
@@ -69,11 +90,11 @@ fn current_fragment() -> Option<String> {
 
 /// Delivers each `hashchange` (a link pasted into the address bar, a link
 /// clicked in the notes) to the app, and wakes it.
-fn listen_for_links(ctx: egui::Context) -> LinkInbox {
-    let inbox = LinkInbox::default();
-    let sink = inbox.clone();
+fn listen_for_links(ctx: egui::Context) -> Rc<RefCell<Option<String>>> {
+    let inbox = Rc::new(RefCell::new(None));
+    let sink = Rc::clone(&inbox);
     let on_change = Closure::<dyn FnMut()>::new(move || {
-        *sink.0.borrow_mut() = Some(current_fragment().unwrap_or_default());
+        *sink.borrow_mut() = Some(current_fragment().unwrap_or_default());
         ctx.request_repaint();
     });
     if let Some(window) = web_sys::window() {
@@ -86,7 +107,7 @@ fn listen_for_links(ctx: egui::Context) -> LinkInbox {
 }
 
 /// Puts `fragment` into the address bar without a history entry.
-pub(crate) fn replace_fragment(fragment: &str) {
+fn replace_fragment(fragment: &str) {
     if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
         let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&format!("#{fragment}")));
     }

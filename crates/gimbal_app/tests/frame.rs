@@ -11,7 +11,7 @@ mod common;
 use common::{harness, harness_sized, snapshot_options};
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable as _;
-use gimbal_app::{AppOptions, GimbalApp};
+use gimbal_app::{AppOptions, Controls, GimbalApp};
 
 #[test]
 fn starts_on_the_rotation_matrix_with_the_identity() {
@@ -259,7 +259,7 @@ fn embed_mode_is_all_viewport() {
             GimbalApp::new(
                 cc,
                 AppOptions {
-                    embed: true,
+                    controls: Controls::Compact,
                     ..AppOptions::default()
                 },
             )
@@ -296,16 +296,24 @@ fn copy_link_and_embed_put_this_view_on_the_clipboard() {
     h.state_mut().state_mut().lesson = "interp".into();
     h.run();
     let copied = |h: &mut egui_kittest::Harness<'_, GimbalApp>, button: &str| {
+        h.get_by_label("Share").click();
+        h.run();
         h.get_by_label(button).click();
         h.step();
         common::copied_text(h)
     };
     let link = h.state().link();
     assert_eq!(copied(&mut h, "Copy link"), format!("gimbal open '{link}'"));
-    let tag = copied(&mut h, "Embed");
+    let snippet = copied(&mut h, "Copy embed snippet");
+    let escaped = link.replace('&', "&amp;");
     assert!(
-        tag.starts_with("<iframe src=\"https://YOUR.HOST/gimbal/embed.html#lesson=interp&amp;"),
-        "{tag}"
+        snippet.contains(&format!(
+            "<iframe src=\"https://YOUR.HOST/gimbal/embed.html#{escaped}\""
+        )),
+        "{snippet}"
     );
-    assert!(tag.ends_with("></iframe>"));
+    assert!(snippet.contains(&format!("<div data-gimbal=\"{escaped}\"")));
+    assert!(snippet.ends_with(
+        "<script type=\"module\" src=\"https://YOUR.HOST/gimbal/gimbal-embed.js\"></script>"
+    ));
 }

@@ -51,6 +51,37 @@ fn a_link_renders_the_views_the_app_shows() {
 }
 
 #[test]
+fn a_transparent_figure_has_no_background_but_keeps_the_object() {
+    let file = scratch("transparent.png");
+    let out = gimbal(&[
+        "render",
+        "--state",
+        "lesson=euler&rotation=euler:ZYX:30,20,10",
+        "--size",
+        "400x300",
+        "--transparent",
+        "-o",
+        file.to_str().expect("a UTF-8 path"),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let image = image::open(&file).expect("a PNG").to_rgba8();
+    let alpha = |x, y| image.get_pixel(x, y).0[3];
+    assert_eq!(alpha(0, 0), 0, "the corner is clear");
+    let opaque = image.pixels().filter(|p| p.0[3] == 255).count();
+    let clear = image.pixels().filter(|p| p.0[3] == 0).count();
+    let total = (400 * 300) as usize;
+    assert!(
+        opaque > total / 100,
+        "the object and axes: {opaque} opaque pixels"
+    );
+    assert!(clear > total / 2, "the background: {clear} clear pixels");
+}
+
+#[test]
 fn bad_input_exits_2_with_a_message_and_writes_nothing() {
     let file = scratch("never.png");
     let path = file.to_str().expect("a UTF-8 path");

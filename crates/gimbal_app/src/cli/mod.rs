@@ -46,9 +46,10 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Clone, Debug, PartialEq, Subcommand)]
 pub enum Command {
-    /// Open the app on a link, e.g. 'lesson=euler&rotation=euler:ZYX:30,20,10'
+    /// Open the app on a link, e.g. 'lesson=euler&rotation=euler:ZYX:30,20,10', or a scene file
     Open {
-        /// The link: the part after # of a Gimbal web address (quote it: it holds `&`)
+        /// The link: the part after # of a Gimbal web address (quote it: it holds `&`);
+        /// or a scene file the app saved (`….json`)
         link: String,
     },
     /// Open the app, save a picture of its window, close
@@ -68,6 +69,19 @@ pub enum Command {
     Affine(AffineArgs),
     /// Draw a link's views into a PNG, with no window (figures for notes and slides)
     Render(RenderArgs),
+}
+
+/// The link `gimbal open` was given: the argument itself, or, if it names
+/// a `.json` file, the link of the scene in it.
+///
+/// # Errors
+/// A `.json` file that cannot be read or is not a scene file.
+pub fn link_or_scene(argument: &str) -> Result<String, String> {
+    if argument.ends_with(".json") && !argument.contains('=') {
+        crate::export::read_scene(std::path::Path::new(argument))
+    } else {
+        Ok(argument.to_owned())
+    }
 }
 
 /// A path that ends in `.png`.
@@ -118,6 +132,29 @@ mod tests {
         for flag in ["--help", "--version"] {
             assert_eq!(cli(&[flag]).expect_err("prints").exit_code(), 0, "{flag}");
         }
+    }
+
+    #[test]
+    fn open_reads_a_scene_file_and_says_why_a_bad_one_fails() {
+        let dir = std::env::temp_dir().join(format!("gimbal-open-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("a scratch folder");
+        let scene = dir.join("euler.json");
+        let (state, _) = crate::fragment::state_from_fragment(
+            &crate::state::State::default(),
+            "lesson=euler&rotation=euler:ZYX:1,2,3",
+        );
+        std::fs::write(&scene, crate::scene_file::to_json(&state)).expect("written");
+        let link = link_or_scene(scene.to_str().expect("UTF-8")).expect("a scene");
+        let (opened, issues) =
+            crate::fragment::state_from_fragment(&crate::state::State::default(), &link);
+        assert!(issues.is_empty(), "{issues:?}");
+        assert_eq!(opened, state);
+        let missing = link_or_scene("/no/such/scene.json").expect_err("missing");
+        assert!(missing.contains("/no/such/scene.json"), "{missing}");
+        std::fs::write(dir.join("bad.json"), "[1, 2]").expect("written");
+        let bad = link_or_scene(dir.join("bad.json").to_str().expect("UTF-8")).expect_err("bad");
+        assert!(bad.contains("not a Gimbal scene file"), "{bad}");
+        assert_eq!(link_or_scene("lesson=quat").as_deref(), Ok("lesson=quat"));
     }
 
     #[test]

@@ -1,5 +1,6 @@
-//! `gimbal render --state LINK --size WxH -o FILE.png`: a link's views as a
-//! static figure, drawn offscreen (no window) exactly as the app shows them.
+//! `gimbal render --state LINK --size WxH [--transparent] -o FILE.png`: a
+//! link's views as a static figure, drawn offscreen (no window) exactly as
+//! the app shows them.
 
 use crate::fragment::state_from_fragment;
 use crate::state::State;
@@ -15,6 +16,9 @@ pub struct RenderArgs {
     /// The picture's size in pixels, 16 to 2048 each way
     #[arg(long, value_name = "WxH", default_value = "1600x1000", value_parser = size)]
     pub size: [u32; 2],
+    /// No background: transparent where the views draw nothing (for slides)
+    #[arg(long)]
+    pub transparent: bool,
     /// The PNG file to write
     #[arg(short = 'o', long = "output", value_name = "FILE.png", value_parser = super::png_path)]
     pub output: PathBuf,
@@ -53,16 +57,24 @@ fn state_of(link: &str) -> Result<State, String> {
 /// A bad link or size, no GPU, or a file that cannot be written.
 pub fn run(args: &RenderArgs) -> Result<Value, String> {
     let state = state_of(&args.state)?;
-    let image = crate::figure::render(&state, args.size)?;
+    let look = crate::figure::Look {
+        transparent: args.transparent,
+    };
+    let image = crate::figure::render(&state, args.size, look)?;
     write_png(&image, &args.output)?;
     Ok(json!({
         "file": args.output.display().to_string(),
         "size": args.size,
         "lesson": state.lesson,
+        "transparent": args.transparent,
     }))
 }
 
-fn write_png(image: &image::RgbaImage, path: &Path) -> Result<(), String> {
+/// Writes `image` to `path` as a PNG.
+///
+/// # Errors
+/// The file cannot be written, and why.
+pub fn write_png(image: &image::RgbaImage, path: &Path) -> Result<(), String> {
     image
         .save_with_format(path, image::ImageFormat::Png)
         .map_err(|err| format!("writing {}: {err}", path.display()))

@@ -1,0 +1,96 @@
+//! "Save image" on the web: the figure drawn on the app's own device, read
+//! back when the GPU is done (the browser maps buffers asynchronously), and
+//! handed to the browser as a PNG download through a 2D canvas, which does
+//! the PNG encoding.
+
+use crate::export::Outcome;
+use crate::figure::{Look, draw_figure};
+use crate::state::State;
+use crate::text::{fill, tr};
+use wasm_bindgen::{Clamped, JsCast as _};
+
+/// Draws `state`'s views at `size` and downloads them as `name`; the news
+/// (or why not) arrives in `outcome` a frame or two later.
+pub fn save_figure(
+    gpu: &egui_wgpu::RenderState,
+    state: &State,
+    size: [u32; 2],
+    look: Look,
+    name: String,
+    outcome: &Outcome,
+) {
+    let texture = draw_figure(&gpu.device, &gpu.queue, state, size, look);
+    let [width, height] = size;
+    let row_bytes = width * 4;
+    let padded_row_bytes = row_bytes.next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+    let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("figure readback"),
+        size: u64::from(padded_row_bytes * height),
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let mut encoder = gpu.device.create_command_encoder(&Default::default());
+    encoder.copy_texture_to_buffer(
+        texture.as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded_row_bytes),
+                rows_per_image: Some(height),
+            },
+        },
+        texture.size(),
+    );
+    gpu.queue.submit([encoder.finish()]);
+    let outcome = outcome.clone();
+    let mapped = buffer.clone();
+    buffer.map_async(wgpu::MapMode::Read, .., move |result| {
+        let news = result
+            .map_err(|err| err.to_string())
+            .and_then(|()| {
+                let range = mapped.get_mapped_range(..).map_err(|err| err.to_string())?;
+                let mut pixels = Vec::with_capacity((row_bytes * height) as usize);
+                for row in range.chunks_exact(padded_row_bytes as usize) {
+                    pixels.extend_from_slice(&row[..row_bytes as usize]);
+                }
+                drop(range);
+                mapped.unmap();
+                download_png(&pixels, size, &name)
+            })
+            .map(|()| fill(tr().save_downloading, &[&name]));
+        outcome.set(Some(news));
+    });
+    // WebGL2 maps on a poll; WebGPU ignores it.
+    let _ = gpu.device.poll(wgpu::PollType::Poll);
+}
+
+/// Puts RGBA `pixels` into a canvas and downloads it as PNG `name`.
+fn download_png(pixels: &[u8], [width, height]: [u32; 2], name: &str) -> Result<(), String> {
+    let js = |err: wasm_bindgen::JsValue| format!("{err:?}");
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let canvas: web_sys::HtmlCanvasElement = document
+        .create_element("canvas")
+        .map_err(js)?
+        .unchecked_into();
+    canvas.set_width(width);
+    canvas.set_height(height);
+    let context: web_sys::CanvasRenderingContext2d = canvas
+        .get_context("2d")
+        .map_err(js)?
+        .ok_or("no 2D canvas")?
+        .unchecked_into();
+    let image =
+        web_sys::ImageData::new_with_u8_clamped_array_and_sh(Clamped(pixels), width, height)
+            .map_err(js)?;
+    context.put_image_data(&image, 0.0, 0.0).map_err(js)?;
+    let url = canvas.to_data_url_with_type("image/png").map_err(js)?;
+    let link: web_sys::HtmlAnchorElement =
+        document.create_element("a").map_err(js)?.unchecked_into();
+    link.set_href(&url);
+    link.set_download(name);
+    link.click();
+    Ok(())
+}

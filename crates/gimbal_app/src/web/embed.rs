@@ -1,0 +1,254 @@
+//! Gimbal inside lecture notes, through `web/gimbal-embed.js`. Each
+//! `mount` is one [`Embed`]: an eframe runner on a canvas of its own, all
+//! of a page's embeds in one wasm instance. On WebGPU they also share one
+//! device, the first embed's (`egui_wgpu::WgpuSetup::Existing`), so that
+//! ten figures cost little more than one. (A WebGL2 context belongs to its
+//! canvas, so on WebGL2 each embed has its own.)
+//!
+//! The host page talks to an embed through links only: `set` checks a
+//! state whole before it applies ([`Incoming::checked`]), `get` and the
+//! change callback give the link of what is shown.
+
+use super::{init_logger, publish_probe};
+use crate::fragment::{state_from_fragment, to_fragment};
+use crate::frame_probe::FrameProbe;
+use crate::link_port::{Incoming, LinkPort};
+use crate::state::State;
+use crate::{AppOptions, Controls, GimbalApp};
+use std::cell::{Cell, RefCell};
+use std::rc::Rc;
+use wasm_bindgen::prelude::*;
+
+thread_local! {
+    /// The WebGPU device of the page's first embed, for the others.
+    static SHARED_GPU: RefCell<Option<egui_wgpu::WgpuSetupExisting>> = const { RefCell::new(None) };
+}
+
+/// What an embed and the page around it share.
+struct Host {
+    /// A state from the page, for the next frame.
+    incoming: RefCell<Option<Incoming>>,
+    /// The link of the view shown (or about to be, after `set`).
+    link: RefCell<String>,
+    /// Called with the new link when the view changes in the embed.
+    on_change: js_sys::Function,
+    on_screen: Cell<bool>,
+    ctx: RefCell<Option<egui::Context>>,
+    frames: Cell<u64>,
+    backend: Cell<&'static str>,
+    link_issues: Cell<usize>,
+    /// The embed is the page (`embed.html`): it publishes the probe the
+    /// page's tests read, `window.__gimbal`.
+    is_page: bool,
+}
+
+impl Host {
+    fn wake(&self) {
+        if let Some(ctx) = &*self.ctx.borrow() {
+            ctx.request_repaint();
+        }
+    }
+}
+
+struct HostPort(Rc<Host>);
+
+impl LinkPort for HostPort {
+    fn take_incoming(&mut self) -> Option<Incoming> {
+        self.0.incoming.borrow_mut().take()
+    }
+
+    fn publish(&mut self, link: &str) {
+        link.clone_into(&mut self.0.link.borrow_mut());
+        // The page's handler runs after this frame (the module defers it),
+        // so it may call `get` or `set` at once.
+        let _ = self
+            .0
+            .on_change
+            .call1(&JsValue::NULL, &JsValue::from_str(link));
+    }
+
+    fn on_screen(&self) -> bool {
+        self.0.on_screen.get()
+    }
+
+    fn drawn(&mut self, probe: &mut FrameProbe) {
+        self.0.frames.set(probe.frames);
+        self.0.backend.set(probe.backend_name());
+        self.0.link_issues.set(probe.link_issues);
+        if self.0.is_page {
+            publish_probe(probe);
+        }
+    }
+}
+
+/// The link a state gives once opened: its good keys applied to the
+/// defaults, every key written.
+fn opened_link(state: &str) -> String {
+    to_fragment(&state_from_fragment(&State::default(), state).0)
+}
+
+/// `state` with every key written, if each of its keys is sound: what an
+/// embed not started yet keeps for its start.
+///
+/// # Errors
+/// What is wrong with each bad key of `state`.
+#[wasm_bindgen]
+pub fn check_state(state: &str) -> Result<String, JsError> {
+    match Incoming::checked(state) {
+        Incoming::Refused(issues) => Err(refusal(&issues)),
+        _ => Ok(opened_link(state)),
+    }
+}
+
+/// The issues of a refused state as one message.
+fn refusal(issues: &[crate::fragment::LinkIssue]) -> JsError {
+    let reasons: Vec<String> = issues.iter().map(ToString::to_string).collect();
+    JsError::new(&format!(
+        "Gimbal refused this state: {}",
+        reasons.join("; ")
+    ))
+}
+
+/// One Gimbal view inside a page.
+#[wasm_bindgen]
+pub struct Embed {
+    runner: eframe::WebRunner,
+    host: Rc<Host>,
+}
+
+#[wasm_bindgen]
+impl Embed {
+    /// Starts an embed on `canvas` showing `state` (a link; its bad keys
+    /// are reported in the embed, the others apply), with `controls`
+    /// (`full`, `compact` or `none`). "Open in Gimbal" goes to
+    /// `app_folder`'s `index.html`. `on_change(link)` is called when the
+    /// view changes in the embed. `is_page`: the embed fills `embed.html`.
+    ///
+    /// # Errors
+    /// When `controls` is none of the three, or neither WebGPU nor WebGL2
+    /// can draw on the canvas.
+    pub async fn mount(
+        canvas: web_sys::HtmlCanvasElement,
+        state: String,
+        controls: String,
+        app_folder: String,
+        is_page: bool,
+        on_change: js_sys::Function,
+    ) -> Result<Embed, JsValue> {
+        init_logger();
+        let controls = Controls::parse(&controls).ok_or_else(|| {
+            JsError::new(&format!(
+                "controls: `{controls}` is not one of `full`, `compact` or `none`"
+            ))
+        })?;
+        let host = Rc::new(Host {
+            incoming: RefCell::new(None),
+            link: RefCell::new(opened_link(&state)),
+            on_change,
+            on_screen: Cell::new(true),
+            ctx: RefCell::new(None),
+            frames: Cell::new(0),
+            backend: Cell::new("none"),
+            link_issues: Cell::new(0),
+            is_page,
+        });
+        let mut options = eframe::WebOptions::default();
+        if let Some(shared) = SHARED_GPU.with_borrow(Clone::clone) {
+            options.wgpu_options.wgpu_setup = egui_wgpu::WgpuSetup::Existing(shared);
+        }
+        let runner = eframe::WebRunner::new();
+        let port = Rc::clone(&host);
+        runner
+            .start(
+                canvas,
+                options,
+                Box::new(move |cc| {
+                    if let Some(gpu) = &cc.wgpu_render_state
+                        && gpu.adapter.get_info().backend == wgpu::Backend::BrowserWebGpu
+                    {
+                        SHARED_GPU.with_borrow_mut(|shared| {
+                            shared.get_or_insert_with(|| egui_wgpu::WgpuSetupExisting {
+                                instance: gpu.instance.clone(),
+                                adapter: gpu.adapter.clone(),
+                                device: gpu.device.clone(),
+                                queue: gpu.queue.clone(),
+                            });
+                        });
+                    }
+                    *port.ctx.borrow_mut() = Some(cc.egui_ctx.clone());
+                    let mut app = GimbalApp::new(
+                        cc,
+                        AppOptions {
+                            controls,
+                            app_folder: Some(app_folder),
+                            link: Some(state),
+                            ..AppOptions::default()
+                        },
+                    );
+                    app.set_port(Box::new(HostPort(port)));
+                    Ok(Box::new(app))
+                }),
+            )
+            .await?;
+        Ok(Embed { runner, host })
+    }
+
+    /// Shows `state` (a link), if every key of it is sound; else keeps the
+    /// view, shows why in the embed, and fails with the same words.
+    ///
+    /// # Errors
+    /// What is wrong with each bad key of `state`.
+    pub fn set(&self, state: &str) -> Result<(), JsError> {
+        let incoming = Incoming::checked(state);
+        let result = match &incoming {
+            Incoming::Refused(issues) => Err(refusal(issues)),
+            _ => {
+                *self.host.link.borrow_mut() = opened_link(state);
+                Ok(())
+            }
+        };
+        *self.host.incoming.borrow_mut() = Some(incoming);
+        self.host.wake();
+        result
+    }
+
+    /// The link of the view shown.
+    #[must_use]
+    pub fn get(&self) -> String {
+        self.host.link.borrow().clone()
+    }
+
+    /// Whether the embed can be seen: one that cannot draws nothing until
+    /// it can again.
+    pub fn set_visible(&self, visible: bool) {
+        self.host.on_screen.set(visible);
+        if visible {
+            self.host.wake();
+        }
+    }
+
+    /// Frames drawn so far.
+    #[must_use]
+    pub fn frames(&self) -> f64 {
+        self.host.frames.get() as f64
+    }
+
+    /// `"WebGPU"` or `"WebGL2"` (`"none"` before the first frame).
+    #[must_use]
+    pub fn backend(&self) -> String {
+        self.host.backend.get().to_owned()
+    }
+
+    /// How many problems the embed reports (of its link or a refused state).
+    #[must_use]
+    pub fn issues(&self) -> usize {
+        self.host.link_issues.get()
+    }
+
+    /// Stops the embed and frees what it holds on the GPU: its surface,
+    /// textures and pipelines. The page's shared device stays for the others.
+    pub fn destroy(self) {
+        self.runner.destroy();
+        self.host.ctx.borrow_mut().take();
+    }
+}

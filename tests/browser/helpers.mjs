@@ -1,0 +1,118 @@
+// What the browser tests share: pages on a fresh browser, the first frame,
+// screenshots and what is in them, and waiting for the app to settle.
+
+import assert from 'node:assert/strict';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { PNG } from 'pngjs';
+import { launch } from './chromium.mjs';
+
+export const dist = process.env.GIMBAL_DIST ?? new URL('../../dist', import.meta.url).pathname;
+export const artifacts = process.env.GIMBAL_ARTIFACTS ?? new URL('../artifacts/browser', import.meta.url).pathname;
+mkdirSync(artifacts, { recursive: true });
+
+/// A page at `url` on a fresh browser profile, with its console errors
+/// collected. `prepare(page)` runs before navigation (init scripts, routes).
+export async function openUrl(mode, url, viewport, prepare = async () => {}) {
+  const { page, close } = await launch(mode, viewport, { hasTouch: true });
+  const errors = [];
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(`${message.text()} (${message.location().url})`);
+  });
+  page.on('pageerror', (error) => errors.push(String(error)));
+  page.on('response', (response) => {
+    if (response.status() >= 400) errors.push(`HTTP ${response.status()} for ${response.url()}`);
+  });
+  await prepare(page);
+  const navigationStart = Date.now();
+  await page.goto(url);
+  return { page, errors, navigationStart, close };
+}
+
+/// Waits for the app's first frame; fails with the page's own error message if it shows one.
+export async function waitForFirstFrame(page) {
+  await page.waitForFunction(
+    () => (window.__gimbal?.frames ?? 0) > 0 || window.__gimbalError !== undefined,
+    null,
+    { timeout: 90_000 },
+  );
+  const error = await page.evaluate(() => window.__gimbalError);
+  assert.equal(error, undefined, `the page reported: ${error}`);
+  return page.evaluate(() => window.__gimbal);
+}
+
+export async function screenshot(page, name) {
+  const buffer = await page.screenshot();
+  writeFileSync(join(artifacts, `${name}.png`), buffer);
+  return PNG.sync.read(buffer);
+}
+
+/// Fraction of pixels in `region` (default: all) for which `predicate(r, g, b)` holds.
+export function share(png, predicate, region = { x: 0, y: 0, width: png.width, height: png.height }) {
+  let hits = 0;
+  for (let y = region.y; y < region.y + region.height; y++) {
+    for (let x = region.x; x < region.x + region.width; x++) {
+      const i = (y * png.width + x) * 4;
+      if (predicate(png.data[i], png.data[i + 1], png.data[i + 2])) hits++;
+    }
+  }
+  return hits / (region.width * region.height);
+}
+
+/// Mean position of the pixels for which `predicate(r, g, b)` holds.
+export function centroid(png, predicate) {
+  let [sx, sy, n] = [0, 0, 0];
+  for (let y = 0; y < png.height; y++) {
+    for (let x = 0; x < png.width; x++) {
+      const i = (y * png.width + x) * 4;
+      if (predicate(png.data[i], png.data[i + 1], png.data[i + 2])) {
+        sx += x;
+        sy += y;
+        n++;
+      }
+    }
+  }
+  return { x: sx / n, y: sy / n };
+}
+
+// The lit amber front of the F, and the red of the x axes.
+export const isAmber = (r, g, b) => r > 120 && g > 70 && b < 90 && r > g && g > b + 40;
+export const isRed = (r, g, b) => r > 150 && g < 90 && b < 90;
+
+export function differingShare(a, b) {
+  let differing = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    const d = Math.max(
+      Math.abs(a.data[i] - b.data[i]),
+      Math.abs(a.data[i + 1] - b.data[i + 1]),
+      Math.abs(a.data[i + 2] - b.data[i + 2]),
+    );
+    if (d > 24) differing++;
+  }
+  return differing / (a.width * a.height);
+}
+
+/// The frames the page's app has drawn.
+const appFrames = (page) => page.evaluate(() => window.__gimbal.frames);
+
+/// The frames all of a page's embeds have drawn, through its module at `moduleUrl`.
+export const embedFrames = (moduleUrl = '/gimbal-embed.js') => (page) => page.evaluate(async (url) => {
+  const { mounted } = await import(url);
+  return mounted().reduce((sum, view) => sum + view.status().frames, 0);
+}, moduleUrl);
+
+/// Frames the app (or, with `frames` = `embedFrames(…)`, the embeds) draws
+/// in `ms` of doing nothing.
+export async function framesWhileIdle(page, ms, frames = appFrames) {
+  const start = await frames(page);
+  await page.waitForTimeout(ms);
+  return await frames(page) - start;
+}
+
+/// Waits until the app (or the embeds) stopped drawing (animations and hover settle).
+export async function settle(page, frames = appFrames) {
+  for (let i = 0; i < 20; i++) {
+    if (await framesWhileIdle(page, 300, frames) === 0) return;
+  }
+}
+

@@ -1,0 +1,78 @@
+// Which of Gimbal's two bundles a browser can run, and how to load one.
+// Shared by the lab's page (`loader.js`) and the embeds (`gimbal-embed.js`).
+//
+// Two bundles from one source: `webgpu/` (WebGPU only, built with wasm SIMD,
+// the smaller) when the browser gives a WebGPU adapter and runs SIMD, else
+// the top one, which also carries the WebGL2 fallback and needs no SIMD.
+// `navigator.gpu` alone is not enough: Chromium can offer it and still have
+// no adapter. Every URL is relative to this file, not to the page, so that
+// notes on another host can load Gimbal from where it is.
+
+/// A `gimbal:NAME` mark on the page's performance timeline.
+export const mark = (name) => performance.mark(`gimbal:${name}`);
+
+export function describe(error) {
+  if (error instanceof Error) return error.message;
+  return String(error);
+}
+
+export function hasWebGl2() {
+  try {
+    return document.createElement('canvas').getContext('webgl2') !== null;
+  } catch {
+    return false;
+  }
+}
+
+// The smallest module with a SIMD instruction (i8x16.popcnt of a splat).
+const SIMD_PROBE = new Uint8Array([
+  0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 10, 1, 8, 0, 65, 0, 253, 15, 253, 98, 11,
+]);
+
+/// Whether the WebGPU bundle is worth trying: `navigator.gpu` and SIMD.
+export function mayRunWebGpu() {
+  return 'gpu' in navigator && WebAssembly.validate(SIMD_PROBE);
+}
+
+export async function webGpuAdapter() {
+  try {
+    return (await navigator.gpu.requestAdapter()) !== null;
+  } catch {
+    return false;
+  }
+}
+
+/// `webgpu/` or the top folder, as a URL beside this file.
+export function bundleFolder(bundle) {
+  return new URL(bundle === 'webgpu' ? './webgpu/' : './', import.meta.url);
+}
+
+/// Starts importing a bundle's JS glue and downloading and compiling its
+/// wasm (streaming, when the server says application/wasm), without waiting.
+export function preload(bundle) {
+  const dir = bundleFolder(bundle);
+  const controller = new AbortController();
+  const glue = import(new URL('gimbal.js', dir).href);
+  const module = fetch(new URL('gimbal_bg.wasm', dir), { signal: controller.signal })
+    .then((response) => {
+      if (!response.ok) throw new Error(`HTTP ${response.status} for ${response.url}`);
+      mark('wasm-fetch-started');
+      const streamable = response.headers.get('Content-Type')?.startsWith('application/wasm');
+      if (streamable) return WebAssembly.compileStreaming(response);
+      console.warn('Gimbal: the server sends the wasm without `Content-Type: application/wasm`, so it cannot be compiled while it downloads.');
+      return response.arrayBuffer().then((bytes) => WebAssembly.compile(bytes));
+    });
+  // A bundle dropped half-way must not report an error later.
+  glue.catch(() => {});
+  module.catch(() => {});
+  return { bundle, glue, module, abort: () => controller.abort() };
+}
+
+/// The glue of a preloaded bundle, its wasm instantiated.
+export async function instantiate(loading) {
+  const glue = await loading.glue;
+  mark('glue-loaded');
+  await glue.default({ module_or_path: await loading.module });
+  mark('wasm-ready');
+  return glue;
+}
