@@ -5,6 +5,7 @@
 //   await view.set('lesson=euler&rotation=euler:ZYX:0,90,0');  // rejects a bad state, with why
 //   view.get();                                                // the link of what is shown
 //   view.on('change', (state) => …);                           // after a drag in the embed
+//   await view.saveImage({ width: 1600, height: 1000, transparent: true }); // a PNG download
 //   view.destroy();
 //
 // Or with no script of one's own (and under a strict Content-Security-Policy):
@@ -94,6 +95,7 @@ class View {
     this.started = null;
     this.listeners = new Set();
     this.visible = false;
+    this.destroyed = false;
     prepareBox(element, !page);
     this.handle = Object.freeze({
       set: (next) => this.set(next),
@@ -101,6 +103,7 @@ class View {
       on: (event, listener) => this.on(event, listener),
       off: (event, listener) => this.listeners.delete(listener),
       destroy: () => this.destroy(),
+      saveImage: (options) => this.saveImage(options),
       // Whether it has started, frames drawn, the backend, problems shown.
       status: () => ({
         started: this.embed !== null,
@@ -136,7 +139,13 @@ class View {
       Object.assign(canvas.style, { display: 'block', width: '100%', height: '100%', touchAction: 'none' });
       this.element.replaceChildren(canvas);
       const onChange = (link) => queueMicrotask(() => this.changed(link));
-      this.embed = await Embed.mount(canvas, this.state, this.controls, APP_FOLDER, this.page, onChange);
+      const embed = await Embed.mount(canvas, this.state, this.controls, APP_FOLDER, this.page, onChange);
+      if (this.destroyed) {
+        // destroy() came while it started.
+        embed.destroy();
+        return;
+      }
+      this.embed = embed;
       this.embed.set_visible(this.visible);
     } catch (error) {
       const message = `Gimbal could not start here: ${describe(error)}`;
@@ -176,6 +185,13 @@ class View {
 
   get() {
     return this.embed ? this.embed.get() : this.state;
+  }
+
+  /// Downloads the views as a PNG (starting the embed if it has not).
+  async saveImage({ width = 1600, height = 1000, transparent = false, name } = {}) {
+    await this.start();
+    const lesson = new URLSearchParams(this.get()).get('lesson') ?? 'figure';
+    this.embed.save_image(width, height, transparent, name ?? `gimbal-${lesson}.png`);
   }
 
   on(event, listener) {

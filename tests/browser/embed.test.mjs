@@ -6,11 +6,12 @@
 
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { PNG } from 'pngjs';
 import { MODES } from './chromium.mjs';
-import { differingShare, dist, embedFrames, openUrl, screenshot, settle, share } from './helpers.mjs';
+import { artifacts, differingShare, dist, embedFrames, openUrl, screenshot, settle, share } from './helpers.mjs';
 import { serveDirectory } from './static_server.mjs';
 
 /// The policy the README gives for pages that host Gimbal.
@@ -103,6 +104,26 @@ for (const mode of Object.keys(MODES)) {
       assert.deepEqual(session.errors, []);
     });
 
+    test('saveImage() downloads a PNG of the asked size, transparent if asked', async () => {
+      const { page } = session;
+      const [download] = await Promise.all([
+        page.waitForEvent('download', { timeout: 60_000 }),
+        page.evaluate(async () => {
+          const { viewOf } = await import('/gimbal-embed.js');
+          await viewOf(document.getElementById('euler-figure')).saveImage({ width: 640, height: 400, transparent: true });
+        }),
+      ]);
+      assert.equal(download.suggestedFilename(), 'gimbal-euler.png');
+      const png = PNG.sync.read(readFileSync(await download.path()));
+      assert.equal(png.width, 640);
+      assert.equal(png.height, 400);
+      assert.equal(png.data[3], 0, 'the corner is clear');
+      let opaque = 0;
+      for (let i = 3; i < png.data.length; i += 4) if (png.data[i] === 255) opaque++;
+      assert.ok(opaque > 640 * 400 * 0.01, `only ${opaque} opaque pixels: the object is missing`);
+      writeFileSync(join(artifacts, `notes-saved-image-${mode}.png`), PNG.sync.write(png));
+    });
+
     test('the buttons drive the Euler figure through the API', async () => {
       const { page } = session;
       await page.locator('#euler-figure').scrollIntoViewIfNeeded();
@@ -116,6 +137,27 @@ for (const mode of Object.keys(MODES)) {
     });
   });
 }
+
+describe('the notes page on a phone and on a projector, webgpu', () => {
+  for (const [name, viewport] of [['phone', { width: 390, height: 844 }], ['projector', { width: 1920, height: 1080 }]]) {
+    test(`${name} ${viewport.width}×${viewport.height}: the figures fit the column and draw`, async () => {
+      const session = await openUrl('webgpu', `${gimbal.url}/examples/notes.html`, viewport);
+      try {
+        const { page } = session;
+        await page.locator('#euler-figure').scrollIntoViewIfNeeded();
+        await waitForEmbed(page, '#euler-figure');
+        await settle(page, embedFrames());
+        const box = await page.locator('#euler-figure').boundingBox();
+        assert.ok(box.x >= 0 && box.x + box.width <= viewport.width, `the figure overflows: ${JSON.stringify(box)}`);
+        assert.ok(box.height >= 240, `the figure is ${box.height} px tall`);
+        assert.ok(await colourIn(page, '#euler-figure', `notes-${name}`) > 0.01, 'the figure is not drawn');
+        assert.deepEqual(session.errors, []);
+      } finally {
+        await session.close();
+      }
+    });
+  }
+});
 
 describe('the module API, webgpu', () => {
   let session;

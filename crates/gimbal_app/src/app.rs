@@ -28,7 +28,7 @@ pub enum Controls {
 
 impl Controls {
     /// `full`, `compact` or `none`, as `mount` and `embed.html?controls=`
-    /// spell them; anything else is `None` here, for the caller to report.
+    /// spell them; no value for anything else, which the caller reports.
     #[must_use]
     pub fn parse(text: &str) -> Option<Self> {
         match text {
@@ -39,6 +39,9 @@ impl Controls {
         }
     }
 }
+
+/// An embed narrower than this (points) shortens "Open in Gimbal ↗".
+const NARROW_EMBED: f32 = 360.0;
 
 /// How the app starts.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -455,9 +458,14 @@ impl GimbalApp {
             .anchor(egui::Align2::RIGHT_BOTTOM, egui::vec2(-6.0, -6.0))
             .show(&ctx, |ui| {
                 let t = tr();
-                let button = ui
-                    .button(t.open_in_gimbal)
-                    .on_hover_text(t.open_in_gimbal_hint);
+                // A box under 360 points wide keeps the corner small, so
+                // that it does not cover the lesson's folded controls.
+                let label = if ctx.content_rect().width() < NARROW_EMBED {
+                    t.open_in_gimbal_short
+                } else {
+                    t.open_in_gimbal
+                };
+                let button = ui.button(label).on_hover_text(t.open_in_gimbal_hint);
                 if button.clicked() {
                     let url = crate::full_app_url(&self.app_folder(), &to_fragment(&self.state));
                     ui.ctx().open_url(egui::OpenUrl::new_tab(url));
@@ -552,6 +560,21 @@ impl eframe::App for GimbalApp {
         let gpu = frame.wgpu_render_state();
         if let Some(link) = crate::export::save_window(&ctx, &mut self.save, &self.state, gpu) {
             self.open_link(&link);
+        }
+        if let Some(request) = self
+            .port
+            .as_mut()
+            .and_then(|port| port.take_image_request())
+        {
+            crate::export::save_image(gpu, &self.state, request, &self.save.outcome);
+        }
+        if let Some(gpu) = gpu
+            && self.save.outcome.waiting()
+        {
+            // A picture is being read back: WebGL2 maps it on a poll, and
+            // WebGPU's map lands between frames.
+            let _ = gpu.device.poll(wgpu::PollType::Poll);
+            ctx.request_repaint();
         }
         #[cfg(not(target_arch = "wasm32"))]
         self.open_dropped_scenes(&ctx);

@@ -41,24 +41,43 @@ pub enum Showing {
 /// that ends after the frame that started it (on the web, where wgpu wants
 /// its callbacks `Send`).
 #[derive(Clone, Default)]
-pub struct Outcome(std::sync::Arc<std::sync::Mutex<Option<Result<String, String>>>>);
+pub struct Outcome {
+    news: std::sync::Arc<std::sync::Mutex<Option<Result<String, String>>>>,
+    /// A readback is on its way: the app polls the device each frame until
+    /// it lands (WebGL2 maps buffers only on a poll).
+    waiting: std::sync::Arc<std::sync::atomic::AtomicBool>,
+}
 
 impl Outcome {
-    /// Replaces the news.
+    /// Replaces the news (and ends any wait).
     pub fn set(&self, news: Option<Result<String, String>>) {
         *self
-            .0
+            .news
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner) = news;
+        self.waiting
+            .store(false, std::sync::atomic::Ordering::Relaxed);
     }
 
     /// The news, if any.
     #[must_use]
     pub fn get(&self) -> Option<Result<String, String>> {
-        self.0
+        self.news
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner)
             .clone()
+    }
+
+    /// Marks a readback as on its way, until [`Self::set`].
+    pub fn wait(&self) {
+        self.waiting
+            .store(true, std::sync::atomic::Ordering::Relaxed);
+    }
+
+    /// Whether a readback is on its way.
+    #[must_use]
+    pub fn waiting(&self) -> bool {
+        self.waiting.load(std::sync::atomic::Ordering::Relaxed)
     }
 }
 
@@ -174,31 +193,72 @@ fn image_form(
     #[cfg(not(target_arch = "wasm32"))]
     let path = path_field(ui, &mut dialog.image_path, &default_name(state, "png"));
     if ui.button(t.save_png).clicked() {
-        let look = Look {
-            transparent: dialog.transparent,
+        let request = ImageRequest {
+            size: dialog.size,
+            look: Look {
+                transparent: dialog.transparent,
+            },
+            #[cfg(not(target_arch = "wasm32"))]
+            file: path,
+            #[cfg(target_arch = "wasm32")]
+            file: default_name(state, "png"),
         };
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            let _ = gpu;
-            let result = save_png(state, dialog.size, look, &path);
-            dialog.outcome.set(Some(result));
-        }
-        #[cfg(target_arch = "wasm32")]
-        match gpu {
-            Some(gpu) => {
-                let name = default_name(state, "png");
-                crate::web::download::save_figure(
-                    gpu,
-                    state,
-                    dialog.size,
-                    look,
-                    name,
-                    &dialog.outcome,
-                );
-                ui.ctx().request_repaint();
-            }
-            None => dialog.outcome.set(Some(Err(t.save_no_gpu.to_owned()))),
-        }
+        save_image(gpu, state, request, &dialog.outcome);
+        ui.ctx().request_repaint();
+    }
+}
+
+/// A picture to save: from the Save window, or asked for by an embed's
+/// page (`view.saveImage()`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ImageRequest {
+    /// Pixels, each side within [`SIDES`].
+    pub size: [u32; 2],
+    /// On its background or transparent.
+    pub look: Look,
+    /// Where the desktop writes it; the name the web downloads it as.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub file: std::path::PathBuf,
+    /// The name the web downloads it as.
+    #[cfg(target_arch = "wasm32")]
+    pub file: String,
+}
+
+/// Draws and saves `request`'s picture of `state`; the news, or why not,
+/// comes to `outcome` (on the web a frame or two later, once the GPU is
+/// done).
+pub fn save_image(
+    gpu: Option<&egui_wgpu::RenderState>,
+    state: &State,
+    request: ImageRequest,
+    outcome: &Outcome,
+) {
+    if let Err(why) = crate::figure::check_size(request.size) {
+        outcome.set(Some(Err(why)));
+        return;
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        // The desktop draws on a device of its own, read back at once.
+        let _ = gpu;
+        outcome.set(Some(save_png(
+            state,
+            request.size,
+            request.look,
+            &request.file,
+        )));
+    }
+    #[cfg(target_arch = "wasm32")]
+    match gpu {
+        Some(gpu) => crate::web::download::save_figure(
+            gpu,
+            state,
+            request.size,
+            request.look,
+            request.file,
+            outcome,
+        ),
+        None => outcome.set(Some(Err(tr().save_no_gpu.to_owned()))),
     }
 }
 

@@ -60,6 +60,11 @@ pub trait LinkPort {
         true
     }
 
+    /// A picture the page asked for (an embed's `saveImage`), once.
+    fn take_image_request(&mut self) -> Option<crate::export::ImageRequest> {
+        None
+    }
+
     /// A frame was drawn (the web page publishes the probe for its tests).
     fn drawn(&mut self, probe: &mut FrameProbe) {
         let _ = probe;

@@ -45,6 +45,7 @@ catalog! {
     copy_link_hint: "A link that opens exactly this view",
     copy_embed: "Copy embed snippet",
     open_in_gimbal: "Open in Gimbal ↗",
+    open_in_gimbal_short: "Gimbal ↗",
     open_in_gimbal_hint: "The whole lab on this view, in a new tab",
     copy_embed_hint: "An iframe tag, and a live figure through gimbal-embed.js, that show this view in lecture notes",
     help_title: "Keyboard",

@@ -97,6 +97,38 @@ fn controls_none_is_the_view_and_open_in_gimbal_beside_the_app() {
 }
 
 #[test]
+fn the_smallest_box_keeps_its_corners_apart() {
+    let host = Rc::new(RefCell::new(Host {
+        on_screen: true,
+        ..Host::default()
+    }));
+    let port = Rc::clone(&host);
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(320.0, 240.0))
+        .wgpu()
+        .build_eframe(move |cc| {
+            let mut app = GimbalApp::new(
+                cc,
+                AppOptions {
+                    controls: Controls::Compact,
+                    link: Some("lesson=rodrigues".into()),
+                    ..AppOptions::default()
+                },
+            );
+            app.set_port(Box::new(TestPort(port)));
+            app
+        });
+    h.run();
+    let open = h.get_by_label("Gimbal ↗").rect();
+    let lesson = h.get_by_label("Axis and angle").rect();
+    assert!(
+        lesson.max.x < open.min.x,
+        "the corners overlap: {lesson:?} and {open:?}"
+    );
+    h.snapshot_options("embed_320x240", &common::snapshot_options());
+}
+
+#[test]
 fn a_bad_state_is_refused_whole_and_shown_and_a_good_one_applies() {
     let (mut h, host) = embed(Controls::Compact, "lesson=euler");
     h.run();

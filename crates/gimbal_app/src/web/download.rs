@@ -43,6 +43,7 @@ pub fn save_figure(
         texture.size(),
     );
     gpu.queue.submit([encoder.finish()]);
+    outcome.wait();
     let outcome = outcome.clone();
     let mapped = buffer.clone();
     buffer.map_async(wgpu::MapMode::Read, .., move |result| {
@@ -59,10 +60,11 @@ pub fn save_figure(
                 download_png(&pixels, size, &name)
             })
             .map(|()| fill(tr().save_downloading, &[&name]));
+        if let Err(why) = &news {
+            log::warn!("Gimbal could not save {name}: {why}");
+        }
         outcome.set(Some(news));
     });
-    // WebGL2 maps on a poll; WebGPU ignores it.
-    let _ = gpu.device.poll(wgpu::PollType::Poll);
 }
 
 /// Puts RGBA `pixels` into a canvas and downloads it as PNG `name`.

@@ -37,6 +37,8 @@ struct Host {
     frames: Cell<u64>,
     backend: Cell<&'static str>,
     link_issues: Cell<usize>,
+    /// A picture the page asked for, for the next frame.
+    image_request: RefCell<Option<crate::export::ImageRequest>>,
     /// The embed is the page (`embed.html`): it publishes the probe the
     /// page's tests read, `window.__gimbal`.
     is_page: bool,
@@ -69,6 +71,10 @@ impl LinkPort for HostPort {
 
     fn on_screen(&self) -> bool {
         self.0.on_screen.get()
+    }
+
+    fn take_image_request(&mut self) -> Option<crate::export::ImageRequest> {
+        self.0.image_request.borrow_mut().take()
     }
 
     fn drawn(&mut self, probe: &mut FrameProbe) {
@@ -150,6 +156,7 @@ impl Embed {
             frames: Cell::new(0),
             backend: Cell::new("none"),
             link_issues: Cell::new(0),
+            image_request: RefCell::new(None),
             is_page,
         });
         let mut options = eframe::WebOptions::default();
@@ -210,6 +217,28 @@ impl Embed {
         *self.host.incoming.borrow_mut() = Some(incoming);
         self.host.wake();
         result
+    }
+
+    /// Downloads the views as PNG `name`, `width` × `height` pixels (16 to
+    /// 2048 each), on their background or `transparent`.
+    ///
+    /// # Errors
+    /// A size out of range.
+    pub fn save_image(
+        &self,
+        width: u32,
+        height: u32,
+        transparent: bool,
+        name: String,
+    ) -> Result<(), JsError> {
+        crate::figure::check_size([width, height]).map_err(|why| JsError::new(&why))?;
+        *self.host.image_request.borrow_mut() = Some(crate::export::ImageRequest {
+            size: [width, height],
+            look: crate::figure::Look { transparent },
+            file: name,
+        });
+        self.host.wake();
+        Ok(())
     }
 
     /// The link of the view shown.
