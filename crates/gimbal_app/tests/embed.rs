@@ -83,16 +83,7 @@ fn controls_none_is_the_view_and_open_in_gimbal_beside_the_app() {
     assert!(view.width() >= 479.0 && view.height() >= 319.0);
     h.get_by_label("Open in Gimbal ↗").click();
     h.step();
-    let opened = h
-        .output()
-        .platform_output
-        .commands
-        .iter()
-        .find_map(|c| match c {
-            egui::OutputCommand::OpenUrl(open) => Some(open.url.clone()),
-            _ => None,
-        })
-        .expect("a URL was opened");
+    let opened = common::opened_url(&h).url;
     assert_eq!(opened, format!("{FOLDER}index.html#{}", h.state().link()));
 }
 

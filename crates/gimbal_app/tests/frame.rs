@@ -276,16 +276,7 @@ fn embed_mode_is_all_viewport() {
     h.get_by_label("Open in Gimbal ↗").click();
     h.step();
     let link = h.state().link();
-    let opened = h
-        .output()
-        .platform_output
-        .commands
-        .iter()
-        .find_map(|c| match c {
-            egui::OutputCommand::OpenUrl(open) => Some(open.clone()),
-            _ => None,
-        })
-        .expect("a URL was opened");
+    let opened = common::opened_url(&h);
     assert_eq!(opened.url, format!("index.html#{link}"));
     assert!(opened.new_tab);
 }

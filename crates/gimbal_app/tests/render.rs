@@ -21,27 +21,36 @@ fn scratch(name: &str) -> std::path::PathBuf {
     dir.join(name)
 }
 
-#[test]
-fn a_link_renders_the_views_the_app_shows() {
-    let file = scratch("slerp.png");
-    let out = gimbal(&[
-        "render",
-        "--state",
-        "lesson=interp&from=axis:0,0,1,0&to=axis:1,1,0,150&method=mlerp,slerp&t=0.4&theme=light",
-        "--size",
-        "800x500",
-        "-o",
-        file.to_str().expect("a UTF-8 path"),
-    ]);
+/// `gimbal render ARGS… -o NAME` in a scratch folder, which must succeed:
+/// its JSON report and the picture.
+fn render(args: &[&str], name: &str) -> (serde_json::Value, image::RgbaImage) {
+    let file = scratch(name);
+    let mut all = vec!["render"];
+    all.extend_from_slice(args);
+    all.extend(["-o", file.to_str().expect("a UTF-8 path")]);
+    let out = gimbal(&all);
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let report: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let report = serde_json::from_slice(&out.stdout).expect("JSON");
+    (report, image::open(&file).expect("a PNG").to_rgba8())
+}
+
+#[test]
+fn a_link_renders_the_views_the_app_shows() {
+    let (report, image) = render(
+        &[
+            "--state",
+            "lesson=interp&from=axis:0,0,1,0&to=axis:1,1,0,150&method=mlerp,slerp&t=0.4&theme=light",
+            "--size",
+            "800x500",
+        ],
+        "slerp.png",
+    );
     assert_eq!(report["lesson"], "interp");
     assert_eq!(report["size"], serde_json::json!([800, 500]));
-    let image = image::open(&file).expect("a PNG").to_rgba8();
     assert_eq!(image.dimensions(), (800, 500));
     egui_kittest::image_snapshot_options(
         &image,
@@ -52,23 +61,17 @@ fn a_link_renders_the_views_the_app_shows() {
 
 #[test]
 fn a_transparent_figure_has_no_background_but_keeps_the_object() {
-    let file = scratch("transparent.png");
-    let out = gimbal(&[
-        "render",
-        "--state",
-        "lesson=euler&rotation=euler:ZYX:30,20,10",
-        "--size",
-        "400x300",
-        "--transparent",
-        "-o",
-        file.to_str().expect("a UTF-8 path"),
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let (report, image) = render(
+        &[
+            "--state",
+            "lesson=euler&rotation=euler:ZYX:30,20,10",
+            "--size",
+            "400x300",
+            "--transparent",
+        ],
+        "transparent.png",
     );
-    let image = image::open(&file).expect("a PNG").to_rgba8();
+    assert_eq!(report["transparent"], true);
     let alpha = |x, y| image.get_pixel(x, y).0[3];
     assert_eq!(alpha(0, 0), 0, "the corner is clear");
     let opaque = image.pixels().filter(|p| p.0[3] == 255).count();

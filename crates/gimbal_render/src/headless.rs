@@ -82,43 +82,21 @@ impl HeadlessGpu {
     /// CPU, rows tightly packed.
     #[must_use]
     pub fn read_texture(&self, texture: &wgpu::Texture, bytes_per_texel: u32) -> Vec<u8> {
-        let (width, height) = (texture.width(), texture.height());
-        let row_bytes = width * bytes_per_texel;
-        let padded_row_bytes = row_bytes.next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
-        let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: u64::from(padded_row_bytes * height),
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        let mut encoder = self.device.create_command_encoder(&Default::default());
-        encoder.copy_texture_to_buffer(
-            texture.as_image_copy(),
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded_row_bytes),
-                    rows_per_image: Some(height),
-                },
-            },
-            texture.size(),
-        );
-        self.queue.submit([encoder.finish()]);
-        buffer.map_async(wgpu::MapMode::Read, .., |result| {
-            result.expect("mapping a readback buffer");
-        });
+        let readback =
+            crate::readback::copy_to_buffer(&self.device, &self.queue, texture, bytes_per_texel);
+        readback
+            .buffer
+            .map_async(wgpu::MapMode::Read, .., |result| {
+                result.expect("mapping a readback buffer");
+            });
         self.device
             .poll(wgpu::PollType::wait_indefinitely())
             .expect("waiting for the GPU");
-        let mapped = buffer
+        let mapped = readback
+            .buffer
             .get_mapped_range(..)
             .expect("the buffer was just mapped");
-        let mut pixels = Vec::with_capacity((row_bytes * height) as usize);
-        for row in mapped.chunks_exact(padded_row_bytes as usize) {
-            pixels.extend_from_slice(&row[..row_bytes as usize]);
-        }
-        pixels
+        readback.packed(&mapped)
     }
 
     /// Renders `scene` seen by `camera` at `width × height` and returns the

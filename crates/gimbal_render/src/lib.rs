@@ -26,6 +26,7 @@ pub mod grid;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;
 pub mod mesh;
+pub mod readback;
 pub mod renderer;
 pub mod scene;
 pub mod shaders;

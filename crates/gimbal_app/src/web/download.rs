@@ -20,43 +20,21 @@ pub fn save_figure(
     outcome: &Outcome,
 ) {
     let texture = draw_figure(&gpu.device, &gpu.queue, state, size, look);
-    let [width, height] = size;
-    let row_bytes = width * 4;
-    let padded_row_bytes = row_bytes.next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
-    let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("figure readback"),
-        size: u64::from(padded_row_bytes * height),
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
-    let mut encoder = gpu.device.create_command_encoder(&Default::default());
-    encoder.copy_texture_to_buffer(
-        texture.as_image_copy(),
-        wgpu::TexelCopyBufferInfo {
-            buffer: &buffer,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(padded_row_bytes),
-                rows_per_image: Some(height),
-            },
-        },
-        texture.size(),
-    );
-    gpu.queue.submit([encoder.finish()]);
+    let readback = gimbal_render::readback::copy_to_buffer(&gpu.device, &gpu.queue, &texture, 4);
     outcome.wait();
     let outcome = outcome.clone();
-    let mapped = buffer.clone();
+    let buffer = readback.buffer.clone();
     buffer.map_async(wgpu::MapMode::Read, .., move |result| {
         let news = result
             .map_err(|err| err.to_string())
             .and_then(|()| {
-                let range = mapped.get_mapped_range(..).map_err(|err| err.to_string())?;
-                let mut pixels = Vec::with_capacity((row_bytes * height) as usize);
-                for row in range.chunks_exact(padded_row_bytes as usize) {
-                    pixels.extend_from_slice(&row[..row_bytes as usize]);
-                }
+                let range = readback
+                    .buffer
+                    .get_mapped_range(..)
+                    .map_err(|err| err.to_string())?;
+                let pixels = readback.packed(&range);
                 drop(range);
-                mapped.unmap();
+                readback.buffer.unmap();
                 download_png(&pixels, size, &name)
             })
             .map(|()| fill(tr().save_downloading, &[&name]));

@@ -81,15 +81,28 @@ pub fn open_with_rotation(
     h
 }
 
+/// The first of the last frame's output commands that `pick` takes.
+fn output_command<T>(
+    h: &Harness<'_, GimbalApp>,
+    pick: impl FnMut(&egui::OutputCommand) -> Option<T>,
+) -> Option<T> {
+    h.output().platform_output.commands.iter().find_map(pick)
+}
+
 /// What the last frame put on the clipboard.
 pub fn copied_text(h: &Harness<'_, GimbalApp>) -> String {
-    h.output()
-        .platform_output
-        .commands
-        .iter()
-        .find_map(|c| match c {
-            egui::OutputCommand::CopyText(text) => Some(text.clone()),
-            _ => None,
-        })
-        .expect("something was copied")
+    output_command(h, |c| match c {
+        egui::OutputCommand::CopyText(text) => Some(text.clone()),
+        _ => None,
+    })
+    .expect("something was copied")
+}
+
+/// The URL the last frame opened (a link clicked), and whether in a new tab.
+pub fn opened_url(h: &Harness<'_, GimbalApp>) -> egui::OpenUrl {
+    output_command(h, |c| match c {
+        egui::OutputCommand::OpenUrl(open) => Some(open.clone()),
+        _ => None,
+    })
+    .expect("a URL was opened")
 }
