@@ -216,7 +216,7 @@ pub struct ImageRequest {
     pub size: [u32; 2],
     /// On its background or transparent.
     pub look: Look,
-    /// Where the desktop writes it; the name the web downloads it as.
+    /// Where the desktop writes it.
     #[cfg(not(target_arch = "wasm32"))]
     pub file: std::path::PathBuf,
     /// The name the web downloads it as.
@@ -283,12 +283,7 @@ fn save_png(
     look: Look,
     path: &std::path::Path,
 ) -> Result<String, String> {
-    if path.extension().and_then(|e| e.to_str()) != Some("png") {
-        return Err(format!(
-            "pictures are PNG files: `{}` does not end in .png",
-            path.display()
-        ));
-    }
+    crate::cli::png_path(&path.to_string_lossy())?;
     let image = crate::figure::render(state, size, look)?;
     crate::cli::render::write_png(&image, path)?;
     Ok(fill(tr().save_done, &[&shown_path(path)]))

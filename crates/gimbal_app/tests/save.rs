@@ -77,3 +77,15 @@ fn a_saved_scene_opens_the_same_state() {
     assert_eq!(h.state().link(), saved);
     assert!(h.state().link_issues().is_empty());
 }
+
+#[test]
+fn a_picture_not_named_png_is_refused_with_why() {
+    let mut h = harness(egui::Theme::Light);
+    h.run();
+    let file = scratch("figure.jpg");
+    open_save_window(&mut h, "Save image…", &file);
+    h.get_by_label("Save PNG").click();
+    h.run();
+    h.get_by_label_contains("does not end in .png");
+    assert!(!file.exists());
+}

@@ -85,7 +85,7 @@ pub fn link_or_scene(argument: &str) -> Result<String, String> {
 }
 
 /// A path that ends in `.png`.
-fn png_path(text: &str) -> Result<PathBuf, String> {
+pub(crate) fn png_path(text: &str) -> Result<PathBuf, String> {
     if text.len() > 4 && text.ends_with(".png") {
         Ok(PathBuf::from(text))
     } else {
