@@ -49,10 +49,36 @@ pub fn embed_snippet(folder: &str, fragment: &str) -> String {
     };
     format!(
         "<!-- Gimbal in an iframe: works on any page. -->\n{}\n\
-         <!-- Or live in the page: every figure of the page shares one download. -->\n{}",
+         <!-- Or live in the page: every figure of the page shares one download. -->\n{}\n\
+         <!-- Or driven by a script of your own (an inline one needs a CSP that allows it). -->\n{}",
         iframe_tag(folder, fragment),
-        module_tag(folder, fragment)
+        module_tag(folder, fragment),
+        mount_call(folder, fragment)
     )
+}
+
+/// A box and an inline module that mounts the view into it and keeps its
+/// handle, for a page that drives the figure (`view.set(…)`).
+#[must_use]
+pub fn mount_call(folder: &str, fragment: &str) -> String {
+    format!(
+        "<div id=\"gimbal-figure\" style=\"width: 640px; height: 400px\"></div>\n\
+         <script type=\"module\">\n  \
+         import {{ mount }} from \"{}\";\n  \
+         const view = await mount(document.getElementById(\"gimbal-figure\"), {{ state: \"{}\", controls: \"compact\" }});\n\
+         </script>",
+        js_string(&format!("{folder}gimbal-embed.js")),
+        js_string(fragment)
+    )
+}
+
+/// `s` safe inside a double-quoted JS string in an HTML script: no quote,
+/// backslash or `</script>` can end it early.
+fn js_string(s: &str) -> String {
+    s.replace('\\', "\\\\")
+        .replace('"', "\\\"")
+        .replace('<', "\\u003c")
+        .replace('\n', "\\n")
 }
 
 /// The folder of the page the app runs in, with its `/` (empty natively).
@@ -141,6 +167,25 @@ mod tests {
             "<script type=\"module\" src=\"https://uni.example/gimbal/gimbal-embed.js\"></script>"
         ));
         let snippet = super::embed_snippet("", "lesson=quat");
-        assert_eq!(snippet.matches("https://YOUR.HOST/gimbal/").count(), 2);
+        assert_eq!(snippet.matches("https://YOUR.HOST/gimbal/").count(), 3);
+    }
+
+    #[test]
+    fn the_mount_call_keeps_the_link_inside_its_string() {
+        let call = super::mount_call("https://uni.example/gimbal/", "lesson=quat&q=1");
+        assert!(
+            call.contains(r#"import { mount } from "https://uni.example/gimbal/gimbal-embed.js";"#),
+            "{call}"
+        );
+        assert!(
+            call.contains(r#"{ state: "lesson=quat&q=1", controls: "compact" }"#),
+            "{call}"
+        );
+        let hostile = super::mount_call("x/", "a\"</script><script>alert(1)//\\");
+        assert!(!hostile.contains("</script><script>"), "{hostile}");
+        assert!(
+            hostile.contains(r#"a\"\u003c/script>\u003cscript>alert(1)//\\"#),
+            "{hostile}"
+        );
     }
 }

@@ -47,7 +47,7 @@ catalog! {
     open_in_gimbal: "Open in Gimbal ↗",
     open_in_gimbal_short: "Gimbal ↗",
     open_in_gimbal_hint: "The whole lab on this view, in a new tab",
-    copy_embed_hint: "An iframe tag, and a live figure through gimbal-embed.js, that show this view in lecture notes",
+    copy_embed_hint: "An iframe tag, a live figure and a mount() call that show this view in lecture notes",
     help_title: "Keyboard",
     share: "Share",
     share_hint: "Copy a link or an embed snippet, save a picture or the scene",

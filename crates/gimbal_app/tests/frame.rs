@@ -304,7 +304,8 @@ fn copy_link_and_embed_put_this_view_on_the_clipboard() {
         "{snippet}"
     );
     assert!(snippet.contains(&format!("<div data-gimbal=\"{escaped}\"")));
-    assert!(snippet.ends_with(
+    assert!(snippet.contains(
         "<script type=\"module\" src=\"https://YOUR.HOST/gimbal/gimbal-embed.js\"></script>"
     ));
+    assert!(snippet.contains(&format!("{{ state: \"{link}\", controls: \"compact\" }}")));
 }
