@@ -227,3 +227,32 @@ fn snapshot_interp_phone() {
     assert_eq!(h.state().viewport_rects().0.len(), 3);
     h.snapshot_options("interp_phone_390x844", &snapshot_options());
 }
+
+#[test]
+fn the_plots_follow_the_keys_and_not_t() {
+    let mut h = open(egui::Theme::Light);
+    let before = h.state().live().interp_plots.clone();
+    set_t(&mut h, 0.8);
+    assert_eq!(
+        h.state().live().interp_plots,
+        before,
+        "t moves the marker only"
+    );
+    h.state_mut().state_mut().interp.to = "axis:0,0,1,90".parse().expect("spec");
+    h.run();
+    let after = &h.state().live().interp_plots;
+    assert_ne!(*after, before, "new keys, new lines");
+    let slerp_speed = after
+        .iter()
+        .find(|s| {
+            s.method == gimbal_math::interpolate::Method::Slerp
+                && s.quantity == gimbal_app::lessons::interp::plots::Quantity::Speed
+        })
+        .expect("slerp's speed");
+    assert!(
+        slerp_speed.runs[0]
+            .iter()
+            .all(|[_, w]| (w - 90.0).abs() < 1e-9),
+        "slerp turns 90° per unit of t"
+    );
+}

@@ -33,6 +33,9 @@ pub struct Live {
     pub interp_play: Option<interp::Play>,
     /// The interpolation lesson's plot data as last drawn, for the tests.
     pub interp_plots: Vec<interp::plots::Series>,
+    /// What those plots were computed for: they are computed again only
+    /// when it changes, not on every frame that plays or scrubs t.
+    pub interp_plots_of: Option<interp::plots::PlotKey>,
 }
 
 /// A text drawn over the 3D view at a point of the scene.

@@ -77,10 +77,36 @@ pub fn series(state: &State) -> Vec<Series> {
     all
 }
 
+/// What the plots' lines depend on: the keys, the methods and the unit
+/// (not t, which only moves the marker).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlotKey {
+    from: gimbal_math::spec::RotationSpec,
+    to: gimbal_math::spec::RotationSpec,
+    methods: Vec<Method>,
+    unit: crate::state::AngleUnit,
+}
+
+impl PlotKey {
+    fn of(state: &State) -> Self {
+        Self {
+            from: state.interp.from,
+            to: state.interp.to,
+            methods: state.interp.methods.clone(),
+            unit: state.unit,
+        }
+    }
+}
+
 /// The plots, folded under a heading.
 pub fn show(ui: &mut egui::Ui, state: &State, live: &mut Live) {
     let t = tr();
-    let all = series(state);
+    let key = PlotKey::of(state);
+    if live.interp_plots_of.as_ref() != Some(&key) {
+        live.interp_plots = series(state);
+        live.interp_plots_of = Some(key);
+    }
+    let all = std::mem::take(&mut live.interp_plots);
     let at = shown_t(state, live);
     egui::CollapsingHeader::new(egui::RichText::new(t.interp_plots_heading).strong())
         .id_salt("interp-plots")
