@@ -20,7 +20,7 @@ fn main() {
 mod native {
     use gimbal_app::lessons::interp::InterpLesson;
     use gimbal_app::lessons::{Lesson as _, Live};
-    use gimbal_app::state::State;
+    use gimbal_app::link::state::State;
     use gimbal_math::interpolate::Method;
     use gimbal_math::spec::RotationSpec;
     use gimbal_render::headless::HeadlessGpu;
@@ -51,9 +51,9 @@ mod native {
             lesson: "interp".into(),
             ..State::default()
         };
-        state.interp.methods = vec![Method::Slerp];
-        state.interp.ghosts = ghosts;
-        state.interp.to = to(120.0);
+        state.lessons.interp.methods = vec![Method::Slerp];
+        state.lessons.interp.ghosts = ghosts;
+        state.lessons.interp.to = to(120.0);
         state
     }
 
@@ -64,7 +64,7 @@ mod native {
         let runs = 20;
         let start = Instant::now();
         for i in 0..runs {
-            state.interp.t = f64::from(i) / f64::from(runs);
+            state.lessons.interp.t = f64::from(i) / f64::from(runs);
             let view = InterpLesson.views(&state, &Live::default(), true).remove(0);
             std::hint::black_box(view.scene.draw_list());
         }
@@ -99,9 +99,9 @@ mod native {
         while frames < 3 || (frames < MAX_FRAMES && start.elapsed().as_secs_f64() < 2.0) {
             let f = f64::from(frames) / f64::from(MAX_FRAMES);
             frames += 1;
-            state.interp.t = f;
+            state.lessons.interp.t = f;
             if path_changes {
-                state.interp.to = to(120.0 + 10.0 * f);
+                state.lessons.interp.to = to(120.0 + 10.0 * f);
             }
             uploaded = draw(&state).ghost_bytes_written;
         }

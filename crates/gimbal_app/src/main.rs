@@ -60,7 +60,10 @@ fn json_exit(result: Result<Option<serde_json::Value>, String>) -> std::process:
 }
 
 #[cfg(not(target_arch = "wasm32"))]
-fn run_app(app_options: gimbal_app::AppOptions) -> std::process::ExitCode {
+fn run_app(mut app_options: gimbal_app::AppOptions) -> std::process::ExitCode {
+    // The desktop's languages, best first; the saved state may override.
+    let locales: Vec<String> = sys_locale::get_locales().collect();
+    app_options.lang = gimbal_app::words::Lang::preferred(locales.iter().map(String::as_str));
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
     let options = eframe::NativeOptions {
         renderer: eframe::Renderer::Wgpu,

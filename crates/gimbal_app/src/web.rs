@@ -5,9 +5,10 @@
 
 pub mod download;
 pub mod embed;
+pub mod languages;
 
-use crate::frame_probe::FrameProbe;
-use crate::link_port::{Incoming, LinkPort};
+use crate::frame::probe::FrameProbe;
+use crate::link::port::{Incoming, LinkPort};
 use crate::{AppOptions, Controls, GimbalApp};
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -55,6 +56,8 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, controls: String) -> Resu
                     AppOptions {
                         controls,
                         link: current_fragment(),
+                        lang: languages::browser_lang(),
+                        chosen_lang: languages::chosen_lang(),
                         ..AppOptions::default()
                     },
                 );

@@ -1,8 +1,8 @@
 //! Small widgets every panel uses: numbers in the chosen decimals, angles in
 //! the chosen unit, read-only matrices, and the copy menu.
 
-use crate::state::{AngleUnit, State};
-use crate::text::tr;
+use crate::link::state::{AngleUnit, State};
+use crate::words::tr;
 use gimbal_math::export::{Representation, glam_code, latex, scipy_code, spec};
 use gimbal_math::rotation::Rotation;
 
@@ -20,7 +20,8 @@ pub fn number_edit(
     let response = ui.add(
         egui::DragValue::new(value)
             .speed(speed)
-            .custom_formatter(move |v, _| gimbal_math::format::fixed(v, decimals)),
+            .custom_formatter(move |v, _| crate::words::numbers::fixed(v, decimals))
+            .custom_parser(crate::words::numbers::parse),
     );
     named(response, name)
 }
@@ -76,7 +77,8 @@ pub fn angle_slider(
         egui::Slider::new(&mut shown, -limit..=limit)
             .text(label)
             .suffix(unit.suffix())
-            .custom_formatter(move |v, _| gimbal_math::format::fixed(v, decimals))
+            .custom_formatter(move |v, _| crate::words::numbers::fixed(v, decimals))
+            .custom_parser(crate::words::numbers::parse)
             .clamping(egui::SliderClamping::Never),
     );
     if response.changed() {

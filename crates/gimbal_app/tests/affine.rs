@@ -23,7 +23,7 @@ fn open(theme: egui::Theme) -> egui_kittest::Harness<'static, GimbalApp> {
 
 /// The product the app shows, and the product gimbal_math gives for `text`.
 fn assert_product(h: &egui_kittest::Harness<'_, GimbalApp>, text: &str) {
-    let shown = product_up_to(&h.state().state().affine.stack, None);
+    let shown = product_up_to(&h.state().state().lessons.affine.stack, None);
     let spec: TransformSpec = text.parse().expect("spec");
     let expected = spec.matrix().expect("matrix");
     assert!(
@@ -48,7 +48,7 @@ fn a_stack_is_built_by_clicking_and_edited_in_place() {
     h.run();
     // Added on the left: applied last.
     assert_eq!(
-        stack_text(&h.state().state().affine.stack),
+        stack_text(&h.state().state().lessons.affine.stack),
         "scale:2,1,1 * translate:1.5,0,0 * rotz:90"
     );
     assert_product(&h, "scale:2,1,1 * translate:1.5,0,0 * rotz:90");
@@ -80,7 +80,7 @@ fn dragging_a_factor_onto_another_row_reorders_the_stack() {
     h.run();
     h.run();
     assert_eq!(
-        stack_text(&h.state().state().affine.stack),
+        stack_text(&h.state().state().lessons.affine.stack),
         "rotz:90 * translate:1.5,0,0"
     );
     assert_product(&h, "rotz:90 * translate:1.5,0,0");
@@ -91,12 +91,12 @@ fn a_factor_switched_off_is_the_identity_and_the_steps_are_its_partial_products(
     let mut h = open(egui::Theme::Light);
     h.get_by_label("factor 2 applied").click();
     h.run();
-    assert!(!h.state().state().affine.stack[1].enabled);
+    assert!(!h.state().state().lessons.affine.stack[1].enabled);
     assert_product(&h, "translate:1.5,0,0");
     h.get_by_label("factor 2 applied").click();
     h.run();
     // Step 1 (rotz alone), shown with the slider at 1: the object is only turned.
-    h.state_mut().state_mut().affine.shown_steps = Some(1);
+    h.state_mut().state_mut().lessons.affine.shown_steps = Some(1);
     h.run();
     let rz = gimbal_math::affine::rotation_z(90f64.to_radians());
     assert!(
@@ -129,7 +129,8 @@ fn the_translation_moves_the_point_and_not_the_direction() {
 #[test]
 fn a_singular_stack_says_so_and_a_regular_one_can_be_undone() {
     let mut h = open(egui::Theme::Dark);
-    h.state_mut().state_mut().affine.stack = parse_stack("scale:1,1,0 * rotx:30").expect("stack");
+    h.state_mut().state_mut().lessons.affine.stack =
+        parse_stack("scale:1,1,0 * rotx:30").expect("stack");
     h.run();
     assert!(h.query_by_label_contains("M is singular").is_some());
     assert!(h.query_by_label("Apply M⁻¹ after M").is_none());
@@ -141,7 +142,7 @@ fn a_singular_stack_says_so_and_a_regular_one_can_be_undone() {
     h.run();
     h.get_by_label("Apply M⁻¹ after M").click();
     h.run();
-    assert!(h.state().state().affine.apply_inverse);
+    assert!(h.state().state().lessons.affine.apply_inverse);
     let views = h.state().views(true);
     assert!(
         views[0]
@@ -157,7 +158,7 @@ fn a_singular_stack_says_so_and_a_regular_one_can_be_undone() {
 
 fn snapshot(theme: egui::Theme, name: &str) {
     common::snapshot_lesson("affine", theme, name, |state| {
-        state.affine.stack =
+        state.lessons.affine.stack =
             parse_stack("translate:1,1,0 * rotz:90 * translate:-1,-1,0").expect("stack");
     });
 }
@@ -178,8 +179,8 @@ fn snapshot_affine_presentation() {
     let state = h.state_mut().state_mut();
     state.lesson = "affine".into();
     state.present = true;
-    state.theme = gimbal_app::state::ThemeChoice::Light;
-    state.affine.compare = true;
+    state.theme = gimbal_app::link::state::ThemeChoice::Light;
+    state.lessons.affine.compare = true;
     h.run();
     h.run();
     h.snapshot_options("affine_present_1920x1080", &snapshot_options());

@@ -7,7 +7,7 @@ mod common;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use gimbal_app::link_port::{Incoming, LinkPort};
+use gimbal_app::link::port::{Incoming, LinkPort};
 use gimbal_app::{AppOptions, Controls, GimbalApp};
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -165,7 +165,7 @@ fn an_embed_out_of_view_draws_no_animation_frames() {
         h.step();
     }
     // Playing, yet it settles: nothing asks for the next frame.
-    assert!(h.state().live().interp_play.is_some());
+    assert!(h.state().live().lessons.interp.play.is_some());
     let steps = h.try_run().expect("an embed out of view stops drawing");
     assert!(steps <= 3, "{steps} frames");
     // Back in view, it animates again.

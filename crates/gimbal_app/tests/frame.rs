@@ -71,17 +71,18 @@ fn number_keys_switch_lessons_p_presents_question_mark_helps_r_resets() {
     h.run();
     assert!(!h.state().help_open());
 
-    h.state_mut().state_mut().rotation = gimbal_app::current_rotation::CurrentRotation::from_spec(
-        "axis:1,0,0,40".parse().expect("spec"),
-    )
-    .expect("valid");
+    h.state_mut().state_mut().rotation =
+        gimbal_app::link::current_rotation::CurrentRotation::from_spec(
+            "axis:1,0,0,40".parse().expect("spec"),
+        )
+        .expect("valid");
     h.state_mut().state_mut().camera.distance = 9.0;
     h.key_press(egui::Key::R);
     h.run();
     assert_eq!(h.state().state().rotation, Default::default());
     assert_eq!(
         h.state().state().camera,
-        gimbal_app::state::CameraState::HOME
+        gimbal_app::link::state::CameraState::HOME
     );
 }
 
@@ -212,7 +213,7 @@ fn the_camera_orbits_zooms_resets_and_lands_in_the_link() {
     h.run();
     assert_eq!(
         h.state().state().camera,
-        gimbal_app::state::CameraState::HOME,
+        gimbal_app::link::state::CameraState::HOME,
         "double-click resets"
     );
 }

@@ -1,9 +1,10 @@
 //! No tofu: every character of every string the UI can show has a glyph in
-//! the fonts Gimbal ships, in both families (text and formulas).
+//! the fonts Gimbal ships, in both families (text and formulas), in every
+//! language.
 
 use egui::FontId;
-use gimbal_app::fragment::state_from_fragment;
-use gimbal_app::state::State;
+use gimbal_app::link::fragment::state_from_fragment;
+use gimbal_app::link::state::State;
 use gimbal_math::euler::EulerSequence;
 use gimbal_math::euler_formulas::RecoveryFormulas;
 use gimbal_math::export::{Representation, glam_code, latex, scipy_code};
@@ -13,13 +14,15 @@ use gimbal_math::symbolic::SymbolicMatrix;
 
 /// Text that reaches the screen: the catalog, and what is built at run time.
 fn every_ui_string() -> Vec<String> {
-    let mut all: Vec<String> = gimbal_app::text::EN
-        .entries()
+    // Both catalogs: German brings ä ö ü ß and the „ “ quotes.
+    let mut all: Vec<String> = gimbal_app::words::Lang::ALL
         .into_iter()
+        .flat_map(|lang| lang.catalog().entries())
         .map(|(_, text)| text.to_owned())
         .collect();
+    all.extend(gimbal_app::words::Lang::ALL.map(|lang| lang.native_name().to_owned()));
     all.extend(
-        gimbal_app::text::key_help()
+        gimbal_app::words::key_help()
             .iter()
             .map(|(key, _)| (*key).to_owned()),
     );
@@ -88,7 +91,7 @@ fn every_ui_string() -> Vec<String> {
 /// A context with Gimbal's fonts loaded (they load at the first pass).
 fn context_with_fonts() -> egui::Context {
     let ctx = egui::Context::default();
-    gimbal_app::fonts::install(&ctx);
+    gimbal_app::words::fonts::install(&ctx);
     let mut output = ctx.run_ui(Default::default(), |_| {});
     output.textures_delta.clear();
     ctx

@@ -35,13 +35,13 @@ fn the_half_turn_preset_flattens_the_matrix_lerp_half_way() {
     h.run();
     set_t(&mut h, 0.5);
     let state = h.state().state();
-    assert_eq!(state.interp.t, 0.5);
-    let keys = endpoints(&state.interp);
+    assert_eq!(state.lessons.interp.t, 0.5);
+    let keys = endpoints(&state.lessons.interp);
     let det = interpolate(Method::MatrixLerp, &keys.0, &keys.1, 0.5).det;
     assert!(det.abs() < 1e-15, "det {det}");
     // The plot's det line passes through 0 at t = 0.5, and the view shows the
     // flattened object.
-    let series = &h.state().live().interp_plots;
+    let series = &h.state().live().lessons.interp.plots;
     let det_line = series
         .iter()
         .find(|s| s.quantity == Quantity::Det && s.method == Method::MatrixLerp)
@@ -74,14 +74,14 @@ fn the_half_turn_preset_flattens_the_matrix_lerp_half_way() {
 #[test]
 fn scrubbing_t_moves_the_objects_along_fixed_ghosts() {
     let mut h = open(egui::Theme::Dark);
-    h.state_mut().state_mut().interp.overlay = true;
+    h.state_mut().state_mut().lessons.interp.overlay = true;
     set_t(&mut h, 0.2);
     let early = h.state().views(true).remove(0).scene;
     set_t(&mut h, 0.8);
     let late = h.state().views(true).remove(0).scene;
     let state = h.state().state();
-    let keys = endpoints(&state.interp);
-    let first = state.interp.methods[0];
+    let keys = endpoints(&state.lessons.interp);
+    let first = state.lessons.interp.methods[0];
     assert!(
         late.world_from_object
             .abs_diff_eq(world_from_object(first, &keys, 0.8), 1e-15)
@@ -92,7 +92,10 @@ fn scrubbing_t_moves_the_objects_along_fixed_ghosts() {
             .abs_diff_eq(early.world_from_object, 1e-3)
     );
     // The other methods' objects at t move too; the path's ghosts stay put.
-    assert_eq!(late.moving_ghosts.len(), state.interp.methods.len() - 1);
+    assert_eq!(
+        late.moving_ghosts.len(),
+        state.lessons.interp.methods.len() - 1
+    );
     for (a, b) in early.moving_ghosts.iter().zip(&late.moving_ghosts) {
         assert!(!a.world_from_object.abs_diff_eq(b.world_from_object, 1e-3));
     }
@@ -104,14 +107,14 @@ fn the_plots_hold_what_gimbal_math_gives() {
     let mut h = open(egui::Theme::Light);
     {
         let state = h.state_mut().state_mut();
-        state.interp.methods = ["mlerp-orth", "euler:ZYX", "qlerp", "nlerp", "slerp-long"]
+        state.lessons.interp.methods = ["mlerp-orth", "euler:ZYX", "qlerp", "nlerp", "slerp-long"]
             .map(|m| Method::parse(m).expect("a method"))
             .to_vec();
     }
     h.run();
     let state = h.state().state();
-    let keys = endpoints(&state.interp);
-    let series = &h.state().live().interp_plots;
+    let keys = endpoints(&state.lessons.interp);
+    let series = &h.state().live().lessons.interp.plots;
     assert!(
         series.len() >= 5 * 3,
         "speed, orthogonality and det for each"
@@ -151,16 +154,16 @@ fn play_runs_t_and_pause_keeps_it() {
     for _ in 0..6 {
         h.step();
     }
-    assert!(h.state().live().interp_play.is_some());
+    assert!(h.state().live().lessons.interp.play.is_some());
     assert_eq!(
-        h.state().state().interp.t,
+        h.state().state().lessons.interp.t,
         0.5,
         "the link keeps t while playing"
     );
     h.get_by_label("Pause").click();
     h.run();
-    assert!(h.state().live().interp_play.is_none());
-    assert_ne!(h.state().state().interp.t, 0.5, "t moved on");
+    assert!(h.state().live().lessons.interp.play.is_none());
+    assert_ne!(h.state().state().lessons.interp.t, 0.5, "t moved on");
 }
 
 #[test]
@@ -173,7 +176,7 @@ fn a_key_typed_in_any_representation_is_used() {
     h.get_by_label("the key at t = 1").click();
     h.run();
     let state = h.state_mut().state_mut();
-    state.interp.to = "quat:0,0,0,1".parse().expect("spec");
+    state.lessons.interp.to = "quat:0,0,0,1".parse().expect("spec");
     h.run();
     assert!(
         h.query_by_label_contains("Angle between the keys: 180.0000°")
@@ -201,11 +204,11 @@ fn snapshot_interp_presentation_overlay() {
     let state = h.state_mut().state_mut();
     state.lesson = "interp".into();
     state.present = true;
-    state.theme = gimbal_app::state::ThemeChoice::Dark;
-    state.interp = gimbal_app::lessons::interp::Settings::half_turn();
-    state.interp.overlay = true;
-    state.interp.t = 0.35;
-    state.interp.methods = ["mlerp", "nlerp", "slerp"]
+    state.theme = gimbal_app::link::state::ThemeChoice::Dark;
+    state.lessons.interp = gimbal_app::lessons::interp::Settings::half_turn();
+    state.lessons.interp.overlay = true;
+    state.lessons.interp.t = 0.35;
+    state.lessons.interp.methods = ["mlerp", "nlerp", "slerp"]
         .map(|m| Method::parse(m).expect("a method"))
         .to_vec();
     h.run();
@@ -220,7 +223,7 @@ fn snapshot_interp_phone() {
     let mut h = harness_sized(egui::vec2(390.0, 844.0), egui::Theme::Light);
     let state = h.state_mut().state_mut();
     state.lesson = "interp".into();
-    state.theme = gimbal_app::state::ThemeChoice::Light;
+    state.theme = gimbal_app::link::state::ThemeChoice::Light;
     h.run();
     h.run();
     assert_eq!(h.state().viewport_rects().1, "stacked");
@@ -231,16 +234,16 @@ fn snapshot_interp_phone() {
 #[test]
 fn the_plots_follow_the_keys_and_not_t() {
     let mut h = open(egui::Theme::Light);
-    let before = h.state().live().interp_plots.clone();
+    let before = h.state().live().lessons.interp.plots.clone();
     set_t(&mut h, 0.8);
     assert_eq!(
-        h.state().live().interp_plots,
+        h.state().live().lessons.interp.plots,
         before,
         "t moves the marker only"
     );
-    h.state_mut().state_mut().interp.to = "axis:0,0,1,90".parse().expect("spec");
+    h.state_mut().state_mut().lessons.interp.to = "axis:0,0,1,90".parse().expect("spec");
     h.run();
-    let after = &h.state().live().interp_plots;
+    let after = &h.state().live().lessons.interp.plots;
     assert_ne!(*after, before, "new keys, new lines");
     let slerp_speed = after
         .iter()

@@ -170,7 +170,7 @@ fn euler_sliders_follow_the_convention_and_play_animates_then_stops() {
 #[test]
 fn euler_side_by_side_shows_two_views() {
     let mut h = open("euler", egui::Theme::Dark);
-    h.state_mut().state_mut().euler.compare_frames = true;
+    h.state_mut().state_mut().lessons.euler.compare_frames = true;
     h.run();
     let views = h.state().views(true);
     assert_eq!(views.len(), 2);
@@ -180,8 +180,8 @@ fn euler_side_by_side_shows_two_views() {
 fn snapshot(lesson: &str, theme: egui::Theme, name: &str) {
     let mut h = open(lesson, theme);
     h.state_mut().state_mut().theme = match theme {
-        egui::Theme::Light => gimbal_app::state::ThemeChoice::Light,
-        egui::Theme::Dark => gimbal_app::state::ThemeChoice::Dark,
+        egui::Theme::Light => gimbal_app::link::state::ThemeChoice::Light,
+        egui::Theme::Dark => gimbal_app::link::state::ThemeChoice::Dark,
     };
     h.state_mut()
         .state_mut()
@@ -217,7 +217,7 @@ fn euler_presentation_snapshot() {
     let mut h = common::harness_sized(egui::vec2(1920.0, 1080.0), egui::Theme::Light);
     h.state_mut().state_mut().lesson = "euler".into();
     h.state_mut().state_mut().present = true;
-    h.state_mut().state_mut().theme = gimbal_app::state::ThemeChoice::Light;
+    h.state_mut().state_mut().theme = gimbal_app::link::state::ThemeChoice::Light;
     h.run();
     h.run();
     h.snapshot_options("euler_present_1920x1080", &snapshot_options());

@@ -1,10 +1,10 @@
 //! The link grammar: state → fragment → state is the identity, and every
 //! malformed fragment is reported, key by key, without a panic.
 
-use gimbal_app::current_rotation::CurrentRotation;
-use gimbal_app::fragment::{MAX_FRAGMENT_BYTES, state_from_fragment, to_fragment};
 use gimbal_app::lessons::LESSONS;
-use gimbal_app::state::{AngleUnit, CameraState, State, ThemeChoice};
+use gimbal_app::link::current_rotation::CurrentRotation;
+use gimbal_app::link::fragment::{MAX_FRAGMENT_BYTES, state_from_fragment, to_fragment};
+use gimbal_app::link::state::{AngleUnit, CameraState, State, ThemeChoice};
 use gimbal_math::euler::EulerSequence;
 use gimbal_math::spec::RotationSpec;
 use glam::DVec3;
@@ -218,10 +218,13 @@ fn lesson_settings_travel_in_the_link_only_when_changed() {
         "lesson=euler&compare=1&rings=0&transpose=1&elementary=x,-45",
     );
     assert!(issues.is_empty(), "{issues:?}");
-    assert!(state.euler.compare_frames && !state.euler.show_rings);
-    assert!(state.matrix.apply_transpose);
+    assert!(state.lessons.euler.compare_frames && !state.lessons.euler.show_rings);
+    assert!(state.lessons.matrix.apply_transpose);
     assert_eq!(
-        (state.matrix.elementary_axis, state.matrix.elementary_deg),
+        (
+            state.lessons.matrix.elementary_axis,
+            state.lessons.matrix.elementary_deg
+        ),
         (0, -45.0)
     );
     let again = to_fragment(&state);
@@ -294,19 +297,19 @@ mod affine {
         ) {
             let mut state = State { lesson: "affine".into(), ..State::default() };
             let count = factors.len();
-            state.affine.stack = factors
+            state.lessons.affine.stack = factors
                 .into_iter()
                 .map(|(factor, enabled)| Entry { factor, enabled })
                 .collect();
-            state.affine.shown_steps = step.map(|k| k.min(count));
-            state.affine.point = p;
-            state.affine.direction = d;
-            state.affine.compare = reversed;
-            state.affine.apply_inverse = inverse;
+            state.lessons.affine.shown_steps = step.map(|k| k.min(count));
+            state.lessons.affine.point = p;
+            state.lessons.affine.direction = d;
+            state.lessons.affine.compare = reversed;
+            state.lessons.affine.apply_inverse = inverse;
             let fragment = to_fragment(&state);
             let (back, issues) = state_from_fragment(&State::default(), &fragment);
             prop_assert!(issues.is_empty(), "{fragment}: {issues:?}");
-            prop_assert_eq!(back.affine, state.affine);
+            prop_assert_eq!(back.lessons.affine, state.lessons.affine);
         }
     }
 
@@ -316,7 +319,7 @@ mod affine {
         let defaults = State::default();
         if key == "stack" {
             assert_eq!(
-                state.affine.stack, defaults.affine.stack,
+                state.lessons.affine.stack, defaults.lessons.affine.stack,
                 "{fragment}: the stack is kept"
             );
         }
@@ -385,7 +388,7 @@ mod affine {
             "off=3&stack=rotx:1*roty:2*rotz:3&lesson=affine",
         );
         assert!(issues.is_empty(), "{issues:?}");
-        assert!(!state.affine.stack[2].enabled);
+        assert!(!state.lessons.affine.stack[2].enabled);
     }
 }
 
@@ -401,7 +404,7 @@ mod rodrigues {
             spec in rotation_spec(),
         ) {
             let mut state = State { lesson: "rodrigues".into(), ..State::default() };
-            state.rodrigues.point = p;
+            state.lessons.rodrigues.point = p;
             if state.rotation.set(spec).is_ok() {
                 let fragment = to_fragment(&state);
                 let (back, issues) = state_from_fragment(&State::default(), &fragment);
@@ -416,7 +419,7 @@ mod rodrigues {
         for bad in ["1,2", "1,2,3,4", "x,0,0", "NaN,0,0", "1e999,0,0", ""] {
             let (state, issues) =
                 state_from_fragment(&State::default(), &format!("lesson=rodrigues&point={bad}"));
-            assert_eq!(state.rodrigues, Default::default(), "{bad}");
+            assert_eq!(state.lessons.rodrigues, Default::default(), "{bad}");
             assert!(
                 issues
                     .iter()
@@ -440,13 +443,13 @@ mod quat {
             orders in any::<bool>(),
         ) {
             let mut state = State { lesson: "quat".into(), ..State::default() };
-            state.quat.second = second;
-            state.quat.vector = v;
-            state.quat.both_orders = orders;
+            state.lessons.quat.second = second;
+            state.lessons.quat.vector = v;
+            state.lessons.quat.both_orders = orders;
             let fragment = to_fragment(&state);
             let (back, issues) = state_from_fragment(&State::default(), &fragment);
             prop_assert!(issues.is_empty(), "{fragment}: {issues:?}");
-            prop_assert_eq!(back.quat, state.quat);
+            prop_assert_eq!(back.lessons.quat, state.lessons.quat);
         }
     }
 
@@ -460,7 +463,7 @@ mod quat {
             ("lesson=quat&orders=yes", "orders"),
         ] {
             let (state, issues) = state_from_fragment(&State::default(), fragment);
-            assert_eq!(state.quat, Default::default(), "{fragment}");
+            assert_eq!(state.lessons.quat, Default::default(), "{fragment}");
             assert!(
                 issues.iter().any(|i| i.key == key),
                 "{fragment}: {issues:?}"
@@ -503,7 +506,7 @@ mod interp {
             overlay in any::<bool>(),
         ) {
             let mut state = State { lesson: "interp".into(), ..State::default() };
-            let s = &mut state.interp;
+            let s = &mut state.lessons.interp;
             s.from = from;
             s.to = to;
             s.t = t;
@@ -519,7 +522,7 @@ mod interp {
             let fragment = to_fragment(&state);
             let (back, issues) = state_from_fragment(&State::default(), &fragment);
             prop_assert!(issues.is_empty(), "{fragment}: {issues:?}");
-            prop_assert_eq!(back.interp, state.interp);
+            prop_assert_eq!(back.lessons.interp, state.lessons.interp);
         }
     }
 
@@ -528,7 +531,7 @@ mod interp {
         let (state, issues) =
             state_from_fragment(&State::default(), "lesson=interp&method=slerp,nlerp,slerp");
         assert!(issues.is_empty(), "{issues:?}");
-        assert_eq!(state.interp.methods.len(), 2);
+        assert_eq!(state.lessons.interp.methods.len(), 2);
     }
 
     #[test]
@@ -556,7 +559,7 @@ mod interp {
             ("lesson=interp&overlay=2", "overlay", ""),
         ] {
             let (state, issues) = state_from_fragment(&State::default(), fragment);
-            assert_eq!(state.interp, Default::default(), "{fragment}");
+            assert_eq!(state.lessons.interp, Default::default(), "{fragment}");
             assert!(
                 issues
                     .iter()

@@ -131,7 +131,7 @@ fn the_sandwich_turns_v_as_the_matrix_does() {
     let h = open(egui::Theme::Light);
     let state = h.state().state();
     let q = written_quat(state);
-    let v = DVec3::from_array(state.quat.vector);
+    let v = DVec3::from_array(state.lessons.quat.vector);
     let s = gimbal_math::quaternion::Sandwich::new(q, v).expect("non-zero");
     let r = DMat3::from_axis_angle(DVec3::Z, 60f64.to_radians());
     assert!((s.rotated() - r * v).length() < 1e-15);
@@ -165,8 +165,8 @@ fn snapshot_quat_presentation_both_orders() {
     let state = h.state_mut().state_mut();
     state.lesson = "quat".into();
     state.present = true;
-    state.theme = gimbal_app::state::ThemeChoice::Light;
-    state.quat.both_orders = true;
+    state.theme = gimbal_app::link::state::ThemeChoice::Light;
+    state.lessons.quat.both_orders = true;
     state
         .rotation
         .set("axis:0,0,1,90".parse().expect("spec"))
@@ -184,7 +184,7 @@ fn two_mirrors_half_the_angle_apart_make_the_rotation() {
     h.get_by_label("Show the two mirrors").click();
     h.run();
     let state = h.state().state();
-    assert!(state.quat.mirrors);
+    assert!(state.lessons.quat.mirrors);
     let scene = &h.state().views(true)[0].scene;
     assert_eq!(scene.planes.len(), 2);
     let m = gimbal_app::lessons::quat::reflections::mirrors(state);
@@ -214,7 +214,7 @@ fn two_mirrors_half_the_angle_apart_make_the_rotation() {
 #[test]
 fn snapshot_quat_mirrors_dark() {
     common::snapshot_lesson("quat", egui::Theme::Dark, "quat_mirrors_dark", |state| {
-        state.quat.mirrors = true;
+        state.lessons.quat.mirrors = true;
         state
             .rotation
             .set("axis:0,0,1,120".parse().expect("spec"))

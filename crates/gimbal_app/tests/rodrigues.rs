@@ -87,7 +87,7 @@ fn dragging_the_handle_turns_the_axis_towards_the_pointer() {
     );
     assert_eq!(
         h.state().state().camera,
-        gimbal_app::state::CameraState::HOME,
+        gimbal_app::link::state::CameraState::HOME,
         "the drag moved the handle, not the camera"
     );
 }
@@ -139,7 +139,7 @@ fn the_split_adds_up_and_the_rotated_point_is_r_p() {
     let mut h = open(egui::Theme::Light);
     h.get_by_label("point x").set_value_accesskit(1.0);
     h.run();
-    let p = DVec3::from_array(h.state().state().rodrigues.point);
+    let p = DVec3::from_array(h.state().state().lessons.rodrigues.point);
     let r = formula(h.state().state());
     let split = r.split(p);
     assert!((split.parallel + split.perpendicular - p).length() < 1e-15);
@@ -178,7 +178,7 @@ fn snapshot_rodrigues_presentation() {
     let state = h.state_mut().state_mut();
     state.lesson = "rodrigues".into();
     state.present = true;
-    state.theme = gimbal_app::state::ThemeChoice::Dark;
+    state.theme = gimbal_app::link::state::ThemeChoice::Dark;
     h.run();
     h.run();
     h.snapshot_options("rodrigues_present_1920x1080", &snapshot_options());

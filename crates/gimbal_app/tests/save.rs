@@ -57,7 +57,7 @@ fn a_saved_scene_opens_the_same_state() {
     h.run();
     let state = h.state_mut().state_mut();
     state.lesson = "euler".into();
-    state.rotation = gimbal_app::current_rotation::CurrentRotation::from_spec(
+    state.rotation = gimbal_app::link::current_rotation::CurrentRotation::from_spec(
         "euler:ZYX:30,20,10".parse().expect("spec"),
     )
     .expect("valid");

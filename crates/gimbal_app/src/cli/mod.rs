@@ -78,7 +78,7 @@ pub enum Command {
 /// A `.json` file that cannot be read or is not a scene file.
 pub fn link_or_scene(argument: &str) -> Result<String, String> {
     if argument.ends_with(".json") && !argument.contains('=') {
-        crate::export::read_scene(std::path::Path::new(argument))
+        crate::share::export::read_scene(std::path::Path::new(argument))
     } else {
         Ok(argument.to_owned())
     }
@@ -139,14 +139,16 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("gimbal-open-{}", std::process::id()));
         std::fs::create_dir_all(&dir).expect("a scratch folder");
         let scene = dir.join("euler.json");
-        let (state, _) = crate::fragment::state_from_fragment(
-            &crate::state::State::default(),
+        let (state, _) = crate::link::fragment::state_from_fragment(
+            &crate::link::state::State::default(),
             "lesson=euler&rotation=euler:ZYX:1,2,3",
         );
-        std::fs::write(&scene, crate::scene_file::to_json(&state)).expect("written");
+        std::fs::write(&scene, crate::link::scene_file::to_json(&state)).expect("written");
         let link = link_or_scene(scene.to_str().expect("UTF-8")).expect("a scene");
-        let (opened, issues) =
-            crate::fragment::state_from_fragment(&crate::state::State::default(), &link);
+        let (opened, issues) = crate::link::fragment::state_from_fragment(
+            &crate::link::state::State::default(),
+            &link,
+        );
         assert!(issues.is_empty(), "{issues:?}");
         assert_eq!(opened, state);
         let missing = link_or_scene("/no/such/scene.json").expect_err("missing");

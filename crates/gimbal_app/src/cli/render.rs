@@ -2,8 +2,8 @@
 //! link's views as a static figure, drawn offscreen (no window) exactly as
 //! the app shows them.
 
-use crate::fragment::state_from_fragment;
-use crate::state::State;
+use crate::link::fragment::state_from_fragment;
+use crate::link::state::State;
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 
@@ -24,9 +24,9 @@ pub struct RenderArgs {
     pub output: PathBuf,
 }
 
-/// `WIDTHxHEIGHT`, each within [`crate::figure::SIDES`].
+/// `WIDTHxHEIGHT`, each within [`crate::share::figure::SIDES`].
 fn size(text: &str) -> Result<[u32; 2], String> {
-    let sides = crate::figure::SIDES;
+    let sides = crate::share::figure::SIDES;
     text.split_once(['x', 'X'])
         .and_then(|(w, h)| Some([w.trim().parse().ok()?, h.trim().parse().ok()?]))
         .filter(|wh: &[u32; 2]| wh.iter().all(|side| sides.contains(side)))
@@ -57,10 +57,14 @@ fn state_of(link: &str) -> Result<State, String> {
 /// A bad link or size, no GPU, or a file that cannot be written.
 pub fn run(args: &RenderArgs) -> Result<Value, String> {
     let state = state_of(&args.state)?;
-    let look = crate::figure::Look {
+    let look = crate::share::figure::Look {
         transparent: args.transparent,
     };
-    let image = crate::figure::render(&state, args.size, look)?;
+    // The figure speaks the link's language; the command's messages stay English.
+    let lang = state.lang.unwrap_or_default();
+    let image = crate::words::speaking(lang, || {
+        crate::share::figure::render(&state, args.size, look)
+    })?;
     write_png(&image, &args.output)?;
     Ok(json!({
         "file": args.output.display().to_string(),

@@ -5,8 +5,8 @@ pub mod panel;
 pub mod stack;
 
 use super::{Label, Lesson, Live, View, Words, base_scene, basis_labels};
-use crate::state::State;
-use crate::text::{fill, tr};
+use crate::link::state::State;
+use crate::words::{fill, tr};
 use gimbal_render::{Ghost, SceneArrow, ScenePoint};
 use glam::{DMat4, DVec3};
 use serde::{Deserialize, Serialize};
@@ -69,7 +69,7 @@ impl Lesson for AffineLesson {
     }
 
     fn link_keys(&self, state: &State) -> Vec<(&'static str, String)> {
-        let (s, d) = (&state.affine, Settings::default());
+        let (s, d) = (&state.lessons.affine, Settings::default());
         let mut keys = Vec::new();
         if s.stack != d.stack {
             keys.push(("stack", stack_text(&s.stack)));
@@ -105,7 +105,7 @@ impl Lesson for AffineLesson {
         key: &str,
         value: &str,
     ) -> Option<Result<(), String>> {
-        let s = &mut state.affine;
+        let s = &mut state.lessons.affine;
         let t = tr();
         Some(match key {
             "stack" => parse_stack(value)
@@ -126,10 +126,10 @@ impl Lesson for AffineLesson {
                 .filter(|k| *k <= s.stack.len())
                 .map(|k| s.shown_steps = Some(k))
                 .ok_or_else(|| fill(t.affine_link_step, &[value, &s.stack.len().to_string()])),
-            "p" => super::vector_key(value).map(|v| s.point = v),
-            "d" => super::vector_key(value).map(|v| s.direction = v),
-            "reversed" => crate::fragment::flag(value).map(|on| s.compare = on),
-            "inverse" => crate::fragment::flag(value).map(|on| s.apply_inverse = on),
+            "p" => crate::link::values::vector_key(value).map(|v| s.point = v),
+            "d" => crate::link::values::vector_key(value).map(|v| s.direction = v),
+            "reversed" => crate::link::values::flag(value).map(|on| s.compare = on),
+            "inverse" => crate::link::values::flag(value).map(|on| s.apply_inverse = on),
             _ => return None,
         })
     }
@@ -139,7 +139,7 @@ impl Lesson for AffineLesson {
     }
 
     fn views(&self, state: &State, _live: &Live, dark_mode: bool) -> Vec<View> {
-        let s = &state.affine;
+        let s = &state.lessons.affine;
         if s.compare {
             let reversed: Vec<Entry> = s.stack.iter().rev().copied().collect();
             let caption = |stack: &[Entry]| Some(format!("M = {}", panel::product_text(stack)));
@@ -168,7 +168,7 @@ fn stack_view(
     caption: Option<String>,
     dark_mode: bool,
 ) -> View {
-    let s = &state.affine;
+    let s = &state.lessons.affine;
     let all = steps(stack);
     let shown = s.shown_steps.unwrap_or(all.len()).min(all.len());
     let m = product_up_to(stack, Some(shown));
@@ -282,7 +282,7 @@ mod tests {
     #[test]
     fn the_inverse_brings_the_object_home() {
         let mut state = State::default();
-        state.affine.apply_inverse = true;
+        state.lessons.affine.apply_inverse = true;
         let views = AffineLesson.views(&state, &Live::default(), true);
         assert!(
             views[0]
@@ -295,7 +295,7 @@ mod tests {
     #[test]
     fn compare_reverses_the_order() {
         let mut state = State::default();
-        state.affine.compare = true;
+        state.lessons.affine.compare = true;
         let views = AffineLesson.views(&state, &Live::default(), true);
         assert_eq!(views.len(), 2);
         let rt = gimbal_math::affine::rotation_z(90f64.to_radians())
@@ -309,7 +309,7 @@ mod tests {
 
     #[test]
     fn vectors_in_links_are_three_finite_numbers() {
-        use crate::lessons::vector_key;
+        use crate::link::values::vector_key;
         assert_eq!(vector_key("1,2.5,-3"), Ok([1.0, 2.5, -3.0]));
         for bad in ["1,2", "1,2,3,4", "1,x,3", "NaN,0,0", "inf,0,0", ""] {
             assert!(vector_key(bad).is_err(), "{bad}");

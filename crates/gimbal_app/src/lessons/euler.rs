@@ -4,9 +4,9 @@
 mod scene;
 
 use super::{Lesson, Live, View, Words};
-use crate::state::State;
-use crate::text::{fill, tr};
+use crate::link::state::State;
 use crate::widgets::{angle_slider, secondary, warning};
+use crate::words::{fill, tr};
 use gimbal_math::euler::{EulerSequence, Frame};
 use gimbal_math::euler_formulas::RecoveryFormulas;
 use gimbal_math::gimbal::{equivalent, lock_angles_rad, other_frame, rings};
@@ -15,6 +15,13 @@ use gimbal_math::symbolic::SymbolicMatrix;
 pub use scene::rings_coplanar;
 use scene::{gimbal_view, locked};
 use serde::{Deserialize, Serialize};
+
+/// What the lesson keeps between frames beside its settings.
+#[derive(Clone, Debug, Default)]
+pub struct Transient {
+    /// When "play the sequence" started (egui's clock), while it plays.
+    pub playing_since: Option<f64>,
+}
 
 /// The lesson's own settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -142,17 +149,23 @@ impl Lesson for EulerLesson {
     }
 
     fn is_animating(&self, _state: &State, live: &Live) -> bool {
-        live.playing_since.is_some()
+        live.lessons.euler.playing_since.is_some()
     }
 
     fn link_keys(&self, state: &State) -> Vec<(&'static str, String)> {
         let defaults = Settings::default();
         let mut keys = Vec::new();
-        if state.euler.show_rings != defaults.show_rings {
-            keys.push(("rings", u8::from(state.euler.show_rings).to_string()));
+        if state.lessons.euler.show_rings != defaults.show_rings {
+            keys.push((
+                "rings",
+                u8::from(state.lessons.euler.show_rings).to_string(),
+            ));
         }
-        if state.euler.compare_frames != defaults.compare_frames {
-            keys.push(("compare", u8::from(state.euler.compare_frames).to_string()));
+        if state.lessons.euler.compare_frames != defaults.compare_frames {
+            keys.push((
+                "compare",
+                u8::from(state.lessons.euler.compare_frames).to_string(),
+            ));
         }
         keys
     }
@@ -168,20 +181,26 @@ impl Lesson for EulerLesson {
         value: &str,
     ) -> Option<Result<(), String>> {
         let target = match key {
-            "rings" => &mut state.euler.show_rings,
-            "compare" => &mut state.euler.compare_frames,
+            "rings" => &mut state.lessons.euler.show_rings,
+            "compare" => &mut state.lessons.euler.compare_frames,
             _ => return None,
         };
-        Some(crate::fragment::flag(value).map(|on| *target = on))
+        Some(crate::link::values::flag(value).map(|on| *target = on))
+    }
+
+    fn stop(&self, live: &mut Live) {
+        live.lessons.euler.playing_since = None;
     }
 
     fn advance(&self, live: &mut Live) {
         // Hold the last frame a moment, then stop drawing.
         if live
+            .lessons
+            .euler
             .playing_since
             .is_some_and(|start| live.now - start > 3.0 * SECONDS_PER_TURN + 0.6)
         {
-            live.playing_since = None;
+            live.lessons.euler.playing_since = None;
         }
     }
 
@@ -209,7 +228,7 @@ impl Lesson for EulerLesson {
                 .push(egui::Rect::from_min_size(response.rect.min, rail));
         }
         if angles != before {
-            live.playing_since = None;
+            live.lessons.euler.playing_since = None;
             set_angles(state, angles);
         }
 
@@ -219,7 +238,7 @@ impl Lesson for EulerLesson {
                 .on_hover_text(t.euler_play_hint)
                 .clicked()
             {
-                live.playing_since = Some(live.now);
+                live.lessons.euler.playing_since = Some(live.now);
             }
             for lock in lock_angles_rad(sequence) {
                 let label = fill(t.euler_lock_button, &[&state.angle(lock)]);
@@ -233,7 +252,7 @@ impl Lesson for EulerLesson {
                 set_angles(state, [0.0; 3]);
             }
         });
-        if let Some(start) = live.playing_since {
+        if let Some(start) = live.lessons.euler.playing_since {
             let turn = (((live.now - start) / SECONDS_PER_TURN).floor() as usize + 1).min(3);
             ui.label(fill(t.euler_playing, &[&turn.to_string()]));
         }
@@ -241,7 +260,7 @@ impl Lesson for EulerLesson {
         lock_explanation(ui, state);
 
         ui.add_space(4.0);
-        ui.checkbox(&mut state.euler.show_rings, t.euler_show_rings);
+        ui.checkbox(&mut state.lessons.euler.show_rings, t.euler_show_rings);
         secondary(
             ui,
             state,
@@ -250,7 +269,7 @@ impl Lesson for EulerLesson {
                 Frame::Extrinsic => t.euler_rings_extrinsic,
             },
         );
-        ui.checkbox(&mut state.euler.compare_frames, t.euler_compare);
+        ui.checkbox(&mut state.lessons.euler.compare_frames, t.euler_compare);
 
         ui.add_space(6.0);
         ui.separator();
@@ -260,7 +279,7 @@ impl Lesson for EulerLesson {
     fn views(&self, state: &State, live: &Live, dark_mode: bool) -> Vec<View> {
         let angles = slider_angles_deg(state);
         let sequence = state.convention;
-        if state.euler.compare_frames {
+        if state.lessons.euler.compare_frames {
             let caption = |s: EulerSequence| {
                 let frame = match s.frame() {
                     Frame::Intrinsic => tr().intrinsic,

@@ -9,8 +9,8 @@ pub mod paths;
 pub mod plots;
 
 use super::{Label, Lesson, Live, View, Words, base_scene, color32};
-use crate::state::State;
-use crate::text::tr;
+use crate::link::state::State;
+use crate::words::tr;
 use gimbal_math::interpolate::Method;
 use gimbal_math::spec::RotationSpec;
 use gimbal_render::{Ghost, ScenePoint};
@@ -25,15 +25,27 @@ pub const MAX_GHOSTS: usize = 10_000;
 /// Seconds for t to run from 0 to 1 while playing.
 pub const SECONDS_PER_SWEEP: f64 = 4.0;
 
+/// What the lesson keeps between frames beside its settings.
+#[derive(Clone, Debug, Default)]
+pub struct Transient {
+    /// While t plays.
+    pub play: Option<Play>,
+    /// The plot data as last drawn, for the tests.
+    pub plots: Vec<plots::Series>,
+    /// What those plots were computed for: they are computed again only
+    /// when it changes, not on every frame that plays or scrubs t.
+    pub plots_of: Option<plots::PlotKey>,
+}
+
 /// The lesson's own settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Settings {
     /// The key at t = 0.
-    #[serde(with = "super::spec_text")]
+    #[serde(with = "crate::link::values::spec_text")]
     pub from: RotationSpec,
     /// The key at t = 1.
-    #[serde(with = "super::spec_text")]
+    #[serde(with = "crate::link::values::spec_text")]
     pub to: RotationSpec,
     /// Where between them, 0..1.
     pub t: f64,
@@ -93,12 +105,12 @@ pub struct Play {
 /// Always in 0..1 (a saved state edited by hand may hold anything).
 #[must_use]
 pub fn shown_t(state: &State, live: &Live) -> f64 {
-    let t = match live.interp_play {
+    let t = match live.lessons.interp.play {
         Some(play) => {
             let u = (play.from_t + (live.now - play.since) / SECONDS_PER_SWEEP).rem_euclid(2.0);
             if u <= 1.0 { u } else { 2.0 - u }
         }
-        None => state.interp.t,
+        None => state.lessons.interp.t,
     };
     if t.is_finite() {
         t.clamp(0.0, 1.0)
@@ -136,11 +148,11 @@ impl Lesson for InterpLesson {
     }
 
     fn is_animating(&self, _state: &State, live: &Live) -> bool {
-        live.interp_play.is_some()
+        live.lessons.interp.play.is_some()
     }
 
     fn link_keys(&self, state: &State) -> Vec<(&'static str, String)> {
-        let (s, d) = (&state.interp, Settings::default());
+        let (s, d) = (&state.lessons.interp, Settings::default());
         let mut keys = Vec::new();
         if s.from != d.from {
             keys.push(("from", s.from.to_string()));
@@ -173,7 +185,7 @@ impl Lesson for InterpLesson {
         key: &str,
         value: &str,
     ) -> Option<Result<(), String>> {
-        let s = &mut state.interp;
+        let s = &mut state.lessons.interp;
         Some(match key {
             "from" | "to" => RotationSpec::parse_rotation(value)
                 .map(|spec| {
@@ -187,13 +199,13 @@ impl Lesson for InterpLesson {
             "t" => parameter(value).map(|t| s.t = t),
             "method" => method_list::parse(value).map(|m| s.methods = m),
             "ghosts" => ghost_count(value).map(|n| s.ghosts = n),
-            "overlay" => crate::fragment::flag(value).map(|on| s.overlay = on),
+            "overlay" => crate::link::values::flag(value).map(|on| s.overlay = on),
             _ => return None,
         })
     }
 
     fn drag_handle(&self, state: &mut State, _view_id: &str, direction: DVec3) {
-        let s = &mut state.interp;
+        let s = &mut state.lessons.interp;
         let key = if s.drag_from { &mut s.from } else { &mut s.to };
         let rotation = paths::endpoint(key).rotation;
         let turn = DQuat::from_rotation_arc(rotation.matrix() * body_point(), direction);
@@ -207,7 +219,7 @@ impl Lesson for InterpLesson {
     }
 
     fn views(&self, state: &State, live: &Live, dark_mode: bool) -> Vec<View> {
-        let s = &state.interp;
+        let s = &state.lessons.interp;
         let t = shown_t(state, live);
         if s.overlay {
             vec![overlay_view(state, t, dark_mode)]
@@ -223,7 +235,7 @@ impl Lesson for InterpLesson {
 
 /// One method's viewport: its object at t, its ghosts and trail, the keys.
 fn method_view(state: &State, method: Method, id: &'static str, t: f64, dark: bool) -> View {
-    let s = &state.interp;
+    let s = &state.lessons.interp;
     let keys = endpoints(s);
     let m = paths::world_from_object(method, &keys, t);
     let mut scene = base_scene(state, m, dark);
@@ -246,7 +258,7 @@ fn method_view(state: &State, method: Method, id: &'static str, t: f64, dark: bo
 /// Every method in one viewport: the first one's object solid, the others'
 /// translucent in their colours.
 fn overlay_view(state: &State, t: f64, dark: bool) -> View {
-    let s = &state.interp;
+    let s = &state.lessons.interp;
     let keys = endpoints(s);
     let at_t: Vec<(Method, DMat4)> = s
         .methods
@@ -288,7 +300,7 @@ fn add_points(
     state: &State,
     dark: bool,
 ) {
-    let keys = endpoints(&state.interp);
+    let keys = endpoints(&state.lessons.interp);
     for (rotation, color) in [
         (&keys.0.rotation, FROM_COLOR),
         (&keys.1.rotation, to_color(dark)),
@@ -310,14 +322,14 @@ fn add_points(
 
 /// Where the handle sits: the body point of the key it turns.
 fn handle_position(state: &State) -> DVec3 {
-    let s = &state.interp;
+    let s = &state.lessons.interp;
     let key = if s.drag_from { &s.from } else { &s.to };
     paths::endpoint(key).rotation.matrix() * body_point()
 }
 
 /// "from" and "to" beside the keys' body points.
 fn key_labels(state: &State, dark: bool) -> Vec<Label> {
-    let keys = endpoints(&state.interp);
+    let keys = endpoints(&state.lessons.interp);
     let t = tr();
     [
         (&keys.0.rotation, t.interp_from, FROM_COLOR),
@@ -340,7 +352,7 @@ fn parameter(value: &str) -> Result<f64, String> {
         .parse::<f64>()
         .ok()
         .filter(|t| (0.0..=1.0).contains(t))
-        .ok_or_else(|| crate::text::fill(tr().interp_bad_t, &[value]))
+        .ok_or_else(|| crate::words::fill(tr().interp_bad_t, &[value]))
 }
 
 /// A link's `ghosts`: 0, or a whole number from 2 to [`MAX_GHOSTS`].
@@ -350,13 +362,13 @@ fn ghost_count(value: &str) -> Result<usize, String> {
         .parse::<usize>()
         .ok()
         .filter(|&n| n == 0 || (2..=MAX_GHOSTS).contains(&n))
-        .ok_or_else(|| crate::text::fill(tr().interp_bad_ghosts, &[value]))
+        .ok_or_else(|| crate::words::fill(tr().interp_bad_ghosts, &[value]))
 }
 
 /// The methods as the link writes them: names joined by `,`.
 pub mod method_list {
     use super::MAX_METHODS;
-    use crate::text::{fill, tr};
+    use crate::words::{fill, tr};
     use gimbal_math::interpolate::Method;
     use serde::{Deserialize, Deserializer, Serializer};
 
@@ -414,10 +426,16 @@ mod tests {
         let state = State::default();
         let live = |now| Live {
             now,
-            interp_play: Some(Play {
-                since: 10.0,
-                from_t: 0.5,
-            }),
+            lessons: crate::lessons::Transients {
+                interp: Transient {
+                    play: Some(Play {
+                        since: 10.0,
+                        from_t: 0.5,
+                    }),
+                    ..Transient::default()
+                },
+                ..Default::default()
+            },
             ..Live::default()
         };
         let at = |now| shown_t(&state, &live(now));
@@ -431,15 +449,15 @@ mod tests {
     fn one_view_per_method_or_one_overlay() {
         let mut state = State::default();
         let views = InterpLesson.views(&state, &Live::default(), true);
-        assert_eq!(views.len(), state.interp.methods.len());
-        state.interp.overlay = true;
+        assert_eq!(views.len(), state.lessons.interp.methods.len());
+        state.lessons.interp.overlay = true;
         let overlay = InterpLesson.views(&state, &Live::default(), true);
         assert_eq!(overlay.len(), 1);
-        let ghosts = state.interp.ghosts * state.interp.methods.len();
+        let ghosts = state.lessons.interp.ghosts * state.lessons.interp.methods.len();
         assert_eq!(overlay[0].scene.ghosts.len(), ghosts);
         assert_eq!(
             overlay[0].scene.moving_ghosts.len(),
-            state.interp.methods.len() - 1
+            state.lessons.interp.methods.len() - 1
         );
     }
 
@@ -448,10 +466,10 @@ mod tests {
         let mut state = State::default();
         let target = DVec3::new(0.0, 0.6, 0.8);
         InterpLesson.drag_handle(&mut state, "interp-0", target);
-        let moved = paths::endpoint(&state.interp.to).rotation.matrix() * body_point();
+        let moved = paths::endpoint(&state.lessons.interp.to).rotation.matrix() * body_point();
         assert!((moved - target).length() < 1e-3, "{moved}");
         assert!(
-            matches!(state.interp.to, RotationSpec::Euler { .. }),
+            matches!(state.lessons.interp.to, RotationSpec::Euler { .. }),
             "kept as Euler angles"
         );
     }

@@ -2,15 +2,22 @@
 //! RᵀR = I; the elementary rotations about x, y and z.
 
 use super::{Label, Lesson, Live, View, Words, axis_color, base_scene, basis_labels};
-use crate::state::State;
-use crate::text::{fill, tr};
+use crate::link::state::State;
 use crate::widgets::{number_edit, number_grid, secondary, warning};
+use crate::words::{fill, tr};
 use gimbal_math::euler::Axis;
 use gimbal_math::matrix_check::{MAX_PROJECTED_ERROR, OrthonormalityReport, nearest_rotation};
 use gimbal_math::spec::RotationSpec;
 use gimbal_render::Ghost;
 use glam::{DMat3, DMat4, DVec3};
 use serde::{Deserialize, Serialize};
+
+/// What the lesson keeps between frames beside its settings.
+#[derive(Clone, Debug, Default)]
+pub struct Transient {
+    /// The matrix column under the pointer: its basis arrow is emphasised.
+    pub hovered_column: Option<usize>,
+}
 
 /// The lesson's own settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -67,7 +74,7 @@ impl Lesson for MatrixLesson {
     }
 
     fn link_keys(&self, state: &State) -> Vec<(&'static str, String)> {
-        let (settings, defaults) = (&state.matrix, Settings::default());
+        let (settings, defaults) = (&state.lessons.matrix, Settings::default());
         let mut keys = Vec::new();
         if settings.apply_transpose != defaults.apply_transpose {
             keys.push(("transpose", u8::from(settings.apply_transpose).to_string()));
@@ -92,12 +99,13 @@ impl Lesson for MatrixLesson {
         value: &str,
     ) -> Option<Result<(), String>> {
         match key {
-            "transpose" => {
-                Some(crate::fragment::flag(value).map(|on| state.matrix.apply_transpose = on))
-            }
+            "transpose" => Some(
+                crate::link::values::flag(value)
+                    .map(|on| state.lessons.matrix.apply_transpose = on),
+            ),
             "elementary" => Some(elementary_key(value).map(|(axis, deg)| {
-                state.matrix.elementary_axis = axis;
-                state.matrix.elementary_deg = deg;
+                state.lessons.matrix.elementary_axis = axis;
+                state.lessons.matrix.elementary_deg = deg;
             })),
             _ => None,
         }
@@ -108,7 +116,7 @@ impl Lesson for MatrixLesson {
         ui.label(egui::RichText::new(t.matrix_columns_heading).strong());
         secondary(ui, state, t.matrix_columns_note);
         // Last frame's hover: its column's cells are outlined in its colour.
-        let outlined = live.hovered_column.take();
+        let outlined = live.lessons.matrix.hovered_column.take();
         let mut m = state.rotation.written_matrix();
         let mut changed = false;
         egui::Grid::new("matrix-entries")
@@ -118,7 +126,7 @@ impl Lesson for MatrixLesson {
                     let header =
                         ui.colored_label(axis_color(c), egui::RichText::new(*name).strong());
                     if header.hovered() {
-                        live.hovered_column = Some(c);
+                        live.lessons.matrix.hovered_column = Some(c);
                     }
                 }
                 ui.end_row();
@@ -132,7 +140,7 @@ impl Lesson for MatrixLesson {
                         let response =
                             number_edit(ui, &mut value, state, 0.005, &name).on_hover_text(&name);
                         if response.hovered() || response.has_focus() {
-                            live.hovered_column = Some(c);
+                            live.lessons.matrix.hovered_column = Some(c);
                         }
                         if outlined == Some(c) {
                             ui.painter().rect_stroke(
@@ -162,8 +170,11 @@ impl Lesson for MatrixLesson {
         ui.add_space(6.0);
         ui.separator();
         ui.label(egui::RichText::new(t.matrix_transpose_heading).strong());
-        ui.checkbox(&mut state.matrix.apply_transpose, t.matrix_apply_transpose);
-        if state.matrix.apply_transpose {
+        ui.checkbox(
+            &mut state.lessons.matrix.apply_transpose,
+            t.matrix_apply_transpose,
+        );
+        if state.lessons.matrix.apply_transpose {
             let product = m.transpose() * m;
             secondary(ui, state, t.matrix_transpose_note);
             ui.label(t.matrix_product_label);
@@ -179,7 +190,7 @@ impl Lesson for MatrixLesson {
         let t = tr();
         let m = state.rotation.written_matrix();
         let at_r = DMat4::from_mat3(m);
-        let (object, ghosts) = if state.matrix.apply_transpose {
+        let (object, ghosts) = if state.lessons.matrix.apply_transpose {
             (
                 DMat4::from_mat3(m.transpose() * m),
                 vec![Ghost {
@@ -192,9 +203,9 @@ impl Lesson for MatrixLesson {
         };
         let mut scene = base_scene(state, object, dark_mode);
         scene.ghosts = ghosts;
-        scene.emphasised_basis = live.hovered_column;
+        scene.emphasised_basis = live.lessons.matrix.hovered_column;
         let mut labels = basis_labels(&object, [t.image_e1, t.image_e2, t.image_e3]);
-        if state.matrix.apply_transpose {
+        if state.lessons.matrix.apply_transpose {
             labels.push(Label {
                 position_world: at_r.transform_point3(DVec3::new(0.0, 0.0, 1.2)),
                 text: t.matrix_ghost_label.to_owned(),
@@ -287,7 +298,7 @@ fn elementary(ui: &mut egui::Ui, state: &mut State) {
     let t = tr();
     ui.label(egui::RichText::new(t.matrix_elementary_heading).strong());
     let (unit, decimals) = (state.unit, state.decimals());
-    let settings = &mut state.matrix;
+    let settings = &mut state.lessons.matrix;
     ui.horizontal(|ui| {
         for (i, name) in ["Rx", "Ry", "Rz"].iter().enumerate() {
             ui.selectable_value(&mut settings.elementary_axis, i, *name);
@@ -301,7 +312,7 @@ fn elementary(ui: &mut egui::Ui, state: &mut State) {
         decimals,
     );
     let deg = settings.elementary_deg;
-    let axis = Axis::ALL[state.matrix.elementary_axis.min(2)];
+    let axis = Axis::ALL[state.lessons.matrix.elementary_axis.min(2)];
     let symbolic = elementary_symbols(axis);
     let numeric = axis.rotation(deg.to_radians());
     egui::Grid::new("elementary")
@@ -383,7 +394,7 @@ mod tests {
             .rotation
             .set("axis:1,2,3,70".parse().expect("spec"))
             .expect("valid");
-        state.matrix.apply_transpose = true;
+        state.lessons.matrix.apply_transpose = true;
         let views = MatrixLesson.views(&state, &Live::default(), true);
         let scene = &views[0].scene;
         assert!(

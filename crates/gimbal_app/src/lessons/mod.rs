@@ -1,10 +1,11 @@
 //! The lessons: one file each, behind the small [`Lesson`] trait, listed in
 //! [`LESSONS`] (the lesson bar and the keys 1–6 follow that order).
 //!
-//! Adding a lesson: a file here with a unit struct implementing [`Lesson`]
-//! (its kittest tests in `tests/LESSON.rs`), its line in
-//! [`LESSONS`], its words in `text.rs`, and, if it keeps settings, a field
-//! in [`State`].
+//! Adding a lesson: a file (or folder) here with a unit struct implementing
+//! [`Lesson`] and its `Settings` (and, if it keeps any, its transient
+//! state), its line in the `lessons!` list below, its words in the
+//! catalogs (`words/en.rs`, `words/de.rs`), and its kittest tests in
+//! `tests/LESSON.rs`. Nothing in the frame changes.
 
 pub mod affine;
 pub mod euler;
@@ -13,29 +14,22 @@ pub mod matrix;
 pub mod quat;
 pub mod rodrigues;
 
-use crate::state::State;
+use crate::link::state::State;
 use gimbal_render::Scene;
 use glam::{DMat4, DVec3};
+use serde::{Deserialize, Serialize};
 
-/// What the app keeps between frames that is not part of the state: hover,
-/// animation clocks, the paste box.
+/// What the app keeps between frames that is not part of the state: the
+/// clock, the slider rails drawn, and each lesson's own transient state
+/// (hover, animation clocks, cached plots) in [`Transients`].
 #[derive(Clone, Debug, Default)]
 pub struct Live {
     /// Seconds since the app started (egui's clock), set every frame.
     pub now: f64,
-    /// The matrix column under the pointer: its basis arrow is emphasised.
-    pub hovered_column: Option<usize>,
-    /// When "play the sequence" started, while it plays.
-    pub playing_since: Option<f64>,
     /// The rails of the angle sliders drawn this frame, for the browser tests.
     pub slider_rails: Vec<egui::Rect>,
-    /// While the interpolation lesson plays t.
-    pub interp_play: Option<interp::Play>,
-    /// The interpolation lesson's plot data as last drawn, for the tests.
-    pub interp_plots: Vec<interp::plots::Series>,
-    /// What those plots were computed for: they are computed again only
-    /// when it changes, not on every frame that plays or scrubs t.
-    pub interp_plots_of: Option<interp::plots::PlotKey>,
+    /// Each lesson's transient state, a field per lesson that keeps any.
+    pub lessons: Transients,
 }
 
 /// A text drawn over the 3D view at a point of the scene.
@@ -111,6 +105,8 @@ pub trait Lesson: Sync {
     }
     /// Called every frame before drawing: ends animations that are over.
     fn advance(&self, _live: &mut Live) {}
+    /// Stops the lesson's animations: the user switched lessons or reset.
+    fn stop(&self, _live: &mut Live) {}
     /// The lesson's own link keys that differ from their defaults, with
     /// their values (`compare=1`), so that a link reproduces its view.
     fn link_keys(&self, _state: &State) -> Vec<(&'static str, String)> {
@@ -133,17 +129,48 @@ pub trait Lesson: Sync {
     }
 }
 
-/// Every lesson, in the lesson bar's order, which is the lecture's: homogeneous 4 × 4 transforms first, then the
-/// rotation matrix, Euler angles, axis and angle, quaternions and
-/// interpolation.
-pub static LESSONS: &[&dyn Lesson] = &[
-    &affine::AffineLesson,
-    &matrix::MatrixLesson,
-    &euler::EulerLesson,
-    &rodrigues::RodriguesLesson,
-    &quat::QuatLesson,
-    &interp::InterpLesson,
-];
+/// Declares the lessons in the lesson bar's order: [`LESSONS`], each
+/// lesson's settings as a field of [`Settings`] (its module's `Settings`,
+/// which the state keeps and a link carries), and, for a lesson that names
+/// one, its transient state as a field of [`Transients`]. Adding a lesson is
+/// one line here; the frame names none of them.
+macro_rules! lessons {
+    ($($id:ident: $lesson:expr $(, transient $transient:ty)?;)*) => {
+        /// Every lesson, in the lesson bar's order, which is the lecture's:
+        /// homogeneous 4 × 4 transforms first, then the rotation matrix,
+        /// Euler angles, axis and angle, quaternions and interpolation.
+        pub static LESSONS: &[&dyn Lesson] = &[$(&$lesson,)*];
+
+        /// Every lesson's own settings, one field each, named as its module.
+        #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+        #[serde(default)]
+        pub struct Settings {
+            $(
+                #[doc = concat!("The `", stringify!($id), "` lesson's settings.")]
+                pub $id: $id::Settings,
+            )*
+        }
+
+        /// The transient state of each lesson that keeps any: what is not
+        /// in a link (hover, animation clocks, cached plots).
+        #[derive(Clone, Debug, Default)]
+        pub struct Transients {
+            $($(
+                #[doc = concat!("The `", stringify!($id), "` lesson's.")]
+                pub $id: $transient,
+            )?)*
+        }
+    };
+}
+
+lessons! {
+    affine: affine::AffineLesson;
+    matrix: matrix::MatrixLesson, transient matrix::Transient;
+    euler: euler::EulerLesson, transient euler::Transient;
+    rodrigues: rodrigues::RodriguesLesson;
+    quat: quat::QuatLesson;
+    interp: interp::InterpLesson, transient interp::Transient;
+}
 
 /// The lesson a first visit opens: the rotation matrix with its three
 /// sliders, the quickest to touch (a link always names its lesson).
@@ -195,40 +222,8 @@ pub fn axis_color(i: usize) -> egui::Color32 {
     color32(gimbal_render::gizmo::AXIS_COLORS[i.min(2)])
 }
 
-/// Three finite numbers `x,y,z`, for the link keys of points and directions.
-///
-/// # Errors
-/// Anything else, named in the message.
-pub fn vector_key(value: &str) -> Result<[f64; 3], String> {
-    let numbers: Option<Vec<f64>> = value
-        .split(',')
-        .map(|p| p.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
-        .collect();
-    match numbers.as_deref() {
-        Some(&[x, y, z]) => Ok([x, y, z]),
-        _ => Err(crate::text::fill(crate::text::tr().link_vector, &[value])),
-    }
-}
-
 /// A scene colour (RGBA 0..1) as a UI colour, opaque.
 #[must_use]
 pub fn color32([r, g, b, _]: [f32; 4]) -> egui::Color32 {
     egui::Color32::from_rgb((r * 255.0) as u8, (g * 255.0) as u8, (b * 255.0) as u8)
-}
-
-/// A rotation spec is stored as its text (`axis:1,0,0,90`).
-pub(crate) mod spec_text {
-    use gimbal_math::spec::RotationSpec;
-    use serde::{Deserialize, Deserializer, Serializer};
-
-    /// The spec's text.
-    pub fn serialize<S: Serializer>(spec: &RotationSpec, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(&spec.to_string())
-    }
-
-    /// A spec from its text.
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<RotationSpec, D::Error> {
-        let text = String::deserialize(d)?;
-        text.parse().map_err(serde::de::Error::custom)
-    }
 }

@@ -7,9 +7,9 @@ mod complex;
 pub mod reflections;
 
 use super::{Label, Lesson, Live, View, Words, base_scene, basis_labels, color32};
-use crate::state::State;
-use crate::text::tr;
+use crate::link::state::State;
 use crate::widgets::{error, named, rotation_spec_edit, secondary, vector_edit};
+use crate::words::tr;
 use gimbal_math::quaternion::{Sandwich, inverse};
 use gimbal_math::spec::RotationSpec;
 use gimbal_render::{Ghost, SceneArrow};
@@ -21,7 +21,7 @@ use serde::{Deserialize, Serialize};
 #[serde(default)]
 pub struct Settings {
     /// q₂, the second rotation of the products.
-    #[serde(with = "super::spec_text")]
+    #[serde(with = "crate::link::values::spec_text")]
     pub second: RotationSpec,
     /// v, the vector the sandwich turns.
     pub vector: [f64; 3],
@@ -97,6 +97,7 @@ pub fn written_axis_angle(state: &State) -> (DVec3, f64) {
 #[must_use]
 pub fn second_quat(state: &State) -> DQuat {
     state
+        .lessons
         .quat
         .second
         .rotation()
@@ -120,7 +121,7 @@ impl Lesson for QuatLesson {
     }
 
     fn link_keys(&self, state: &State) -> Vec<(&'static str, String)> {
-        let (s, d) = (&state.quat, Settings::default());
+        let (s, d) = (&state.lessons.quat, Settings::default());
         let mut keys = Vec::new();
         if s.second != d.second {
             keys.push(("q2", s.second.to_string()));
@@ -147,14 +148,14 @@ impl Lesson for QuatLesson {
         key: &str,
         value: &str,
     ) -> Option<Result<(), String>> {
-        let s = &mut state.quat;
+        let s = &mut state.lessons.quat;
         Some(match key {
             "q2" => RotationSpec::parse_rotation(value)
                 .map(|spec| s.second = spec)
                 .map_err(|e| e.to_string()),
-            "v" => super::vector_key(value).map(|v| s.vector = v),
-            "orders" => crate::fragment::flag(value).map(|on| s.both_orders = on),
-            "mirrors" => crate::fragment::flag(value).map(|on| s.mirrors = on),
+            "v" => crate::link::values::vector_key(value).map(|v| s.vector = v),
+            "orders" => crate::link::values::flag(value).map(|on| s.both_orders = on),
+            "mirrors" => crate::link::values::flag(value).map(|on| s.mirrors = on),
             _ => return None,
         })
     }
@@ -175,7 +176,7 @@ impl Lesson for QuatLesson {
 
     fn views(&self, state: &State, _live: &Live, dark_mode: bool) -> Vec<View> {
         let q1 = written_quat(state);
-        if state.quat.both_orders {
+        if state.lessons.quat.both_orders {
             let q2 = second_quat(state);
             let t = tr();
             vec![
@@ -196,10 +197,10 @@ fn sandwich_view(state: &State, q: DQuat, dark_mode: bool) -> View {
         world_from_object: DMat4::IDENTITY,
         tint: [1.0, 1.0, 1.0, 0.18],
     });
-    let v = DVec3::from_array(state.quat.vector);
+    let v = DVec3::from_array(state.lessons.quat.vector);
     let rotated = Sandwich::new(q, v).map_or(v, |s| s.rotated());
     let mut labels = basis_labels(&m, ["x′", "y′", "z′"]);
-    if state.quat.mirrors {
+    if state.lessons.quat.mirrors {
         reflections::add_to_scene(&mut scene, &mut labels, state);
     }
     for (vector, color, thin, name) in [
@@ -254,7 +255,8 @@ fn half_angle(ui: &mut egui::Ui, state: &mut State) {
         egui::Slider::new(&mut shown, 0.0..=unit.from_deg(720.0))
             .text("ω")
             .suffix(unit.suffix())
-            .custom_formatter(move |v, _| gimbal_math::format::fixed(v, decimals)),
+            .custom_formatter(move |v, _| crate::words::numbers::fixed(v, decimals))
+            .custom_parser(crate::words::numbers::parse),
     );
     if named(slider, t.quat_angle_name).changed() {
         deg = unit.to_deg(shown);
@@ -323,9 +325,9 @@ fn algebra(ui: &mut egui::Ui, state: &State) {
 fn sandwich(ui: &mut egui::Ui, state: &mut State) {
     let t = tr();
     ui.label(egui::RichText::new(t.quat_sandwich_heading).strong());
-    let mut v = state.quat.vector;
+    let mut v = state.lessons.quat.vector;
     vector_edit(ui, "v =", &mut v, state, "vector");
-    state.quat.vector = v;
+    state.lessons.quat.vector = v;
     let q = written_quat(state);
     let Some(s) = Sandwich::new(q, DVec3::from_array(v)) else {
         return;
@@ -358,11 +360,11 @@ fn products(ui: &mut egui::Ui, state: &mut State) {
     let edit = ui
         .horizontal(|ui| {
             ui.label("q₂:");
-            rotation_spec_edit(ui, &state.quat.second, 200.0, t.quat_second_name)
+            rotation_spec_edit(ui, &state.lessons.quat.second, 200.0, t.quat_second_name)
         })
         .inner;
     if let Some(second) = edit.changed_to {
-        state.quat.second = second;
+        state.lessons.quat.second = second;
     }
     if let Some(problem) = &edit.problem {
         error(ui, &problem.to_string());
@@ -384,7 +386,7 @@ fn products(ui: &mut egui::Ui, state: &mut State) {
             }
         });
     secondary(ui, state, t.quat_products_note);
-    ui.checkbox(&mut state.quat.both_orders, t.quat_both_orders);
+    ui.checkbox(&mut state.lessons.quat.both_orders, t.quat_both_orders);
 }
 
 #[cfg(test)]
@@ -416,7 +418,7 @@ mod tests {
             .rotation
             .set("axis:0,0,1,90".parse().expect("spec"))
             .expect("valid");
-        state.quat.both_orders = true;
+        state.lessons.quat.both_orders = true;
         let views = QuatLesson.views(&state, &Live::default(), true);
         let (q1, q2) = (written_quat(&state), second_quat(&state));
         assert!(

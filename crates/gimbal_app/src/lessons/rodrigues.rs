@@ -8,9 +8,9 @@ pub mod scene;
 pub use scene::HANDLE_RADIUS;
 
 use super::{Lesson, Live, View, Words};
-use crate::state::State;
-use crate::text::{fill, tr};
+use crate::link::state::State;
 use crate::widgets::{angle_slider, error, named, number_edit, number_grid, secondary};
+use crate::words::{fill, tr};
 use gimbal_math::rodrigues::Rodrigues;
 use gimbal_math::spec::RotationSpec;
 use glam::DVec3;
@@ -96,12 +96,17 @@ impl Lesson for RodriguesLesson {
     }
 
     fn link_keys(&self, state: &State) -> Vec<(&'static str, String)> {
-        if state.rodrigues == Settings::default() {
+        if state.lessons.rodrigues == Settings::default() {
             Vec::new()
         } else {
             vec![(
                 "point",
-                state.rodrigues.point.map(|x| x.to_string()).join(","),
+                state
+                    .lessons
+                    .rodrigues
+                    .point
+                    .map(|x| x.to_string())
+                    .join(","),
             )]
         }
     }
@@ -116,7 +121,9 @@ impl Lesson for RodriguesLesson {
         key: &str,
         value: &str,
     ) -> Option<Result<(), String>> {
-        (key == "point").then(|| super::vector_key(value).map(|p| state.rodrigues.point = p))
+        (key == "point").then(|| {
+            crate::link::values::vector_key(value).map(|p| state.lessons.rodrigues.point = p)
+        })
     }
 
     fn panel(&self, ui: &mut egui::Ui, state: &mut State, _live: &mut Live) {
@@ -124,9 +131,9 @@ impl Lesson for RodriguesLesson {
         axis_and_angle_controls(ui, state);
         ui.separator();
         ui.label(egui::RichText::new(t.rodrigues_point_heading).strong());
-        let mut point = state.rodrigues.point;
+        let mut point = state.lessons.rodrigues.point;
         crate::widgets::vector_edit(ui, "p =", &mut point, state, "point");
-        state.rodrigues.point = point;
+        state.lessons.rodrigues.point = point;
         split_table(ui, state);
         ui.separator();
         terms(ui, state);
@@ -186,7 +193,7 @@ fn axis_and_angle_controls(ui: &mut egui::Ui, state: &mut State) {
 fn split_table(ui: &mut egui::Ui, state: &State) {
     let t = tr();
     let r = formula(state);
-    let split = r.split(DVec3::from_array(state.rodrigues.point));
+    let split = r.split(DVec3::from_array(state.lessons.rodrigues.point));
     secondary(ui, state, t.rodrigues_split_note);
     let vector = |v: DVec3| state.tuple(&v.to_array());
     egui::Grid::new("rodrigues-split")
@@ -197,7 +204,10 @@ fn split_table(ui: &mut egui::Ui, state: &State) {
                 ("p⊥ = (I − P) p", split.perpendicular),
                 ("n × p = Q p", split.cross),
                 ("p′ = p∥ + cos ω p⊥ + sin ω (n × p)", split.rotated),
-                ("R p", r.rotation * DVec3::from_array(state.rodrigues.point)),
+                (
+                    "R p",
+                    r.rotation * DVec3::from_array(state.lessons.rodrigues.point),
+                ),
             ] {
                 ui.label(name);
                 ui.label(egui::RichText::new(vector(value)).monospace());
@@ -226,10 +236,15 @@ fn terms(ui: &mut egui::Ui, state: &State) {
                 number_grid(ui, name, &rows(&m), state);
                 ui.end_row();
             }
-            ui.label("cos ω, sin ω");
+            ui.label(format!("cos ω{}sin ω", crate::words::numbers::separator()));
             ui.label(
-                egui::RichText::new(format!("{}, {}", state.number(c), state.number(s)))
-                    .monospace(),
+                egui::RichText::new(format!(
+                    "{}{}{}",
+                    state.number(c),
+                    crate::words::numbers::separator(),
+                    state.number(s)
+                ))
+                .monospace(),
             );
             ui.end_row();
             ui.label("R = P + cos ω (I − P) + sin ω Q");

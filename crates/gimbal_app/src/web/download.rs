@@ -3,10 +3,10 @@
 //! handed to the browser as a PNG download through a 2D canvas, which does
 //! the PNG encoding.
 
-use crate::export::Outcome;
-use crate::figure::{Look, draw_figure};
-use crate::state::State;
-use crate::text::{fill, tr};
+use crate::link::state::State;
+use crate::share::export::Outcome;
+use crate::share::figure::{Look, draw_figure};
+use crate::words::{fill, tr};
 use wasm_bindgen::{Clamped, JsCast as _};
 
 /// Draws `state`'s views at `size` and downloads them as `name`; the news

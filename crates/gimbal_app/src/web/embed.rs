@@ -10,10 +10,10 @@
 //! change callback give the link of what is shown.
 
 use super::{init_logger, publish_probe};
-use crate::fragment::{state_from_fragment, to_fragment};
-use crate::frame_probe::FrameProbe;
-use crate::link_port::{Incoming, LinkPort};
-use crate::state::State;
+use crate::frame::probe::FrameProbe;
+use crate::link::fragment::{state_from_fragment, to_fragment};
+use crate::link::port::{Incoming, LinkPort};
+use crate::link::state::State;
 use crate::{AppOptions, Controls, GimbalApp};
 use std::cell::{Cell, RefCell};
 use std::rc::Rc;
@@ -38,7 +38,7 @@ struct Host {
     backend: Cell<&'static str>,
     link_issues: Cell<usize>,
     /// A picture the page asked for, for the next frame.
-    image_request: RefCell<Option<crate::export::ImageRequest>>,
+    image_request: RefCell<Option<crate::share::export::ImageRequest>>,
     /// The embed is the page (`embed.html`): it publishes the probe the
     /// page's tests read, `window.__gimbal`.
     is_page: bool,
@@ -73,7 +73,7 @@ impl LinkPort for HostPort {
         self.0.on_screen.get()
     }
 
-    fn take_image_request(&mut self) -> Option<crate::export::ImageRequest> {
+    fn take_image_request(&mut self) -> Option<crate::share::export::ImageRequest> {
         self.0.image_request.borrow_mut().take()
     }
 
@@ -107,7 +107,7 @@ pub fn check_state(state: &str) -> Result<String, JsError> {
 }
 
 /// The issues of a refused state as one message.
-fn refusal(issues: &[crate::fragment::LinkIssue]) -> JsError {
+fn refusal(issues: &[crate::link::fragment::LinkIssue]) -> JsError {
     let reasons: Vec<String> = issues.iter().map(ToString::to_string).collect();
     JsError::new(&format!(
         "Gimbal refused this state: {}",
@@ -189,6 +189,8 @@ impl Embed {
                             controls,
                             app_folder: Some(app_folder),
                             link: Some(state),
+                            lang: crate::web::languages::browser_lang(),
+                            chosen_lang: crate::web::languages::chosen_lang(),
                             ..AppOptions::default()
                         },
                     );
@@ -231,10 +233,10 @@ impl Embed {
         transparent: bool,
         name: String,
     ) -> Result<(), JsError> {
-        crate::figure::check_size([width, height]).map_err(|why| JsError::new(&why))?;
-        *self.host.image_request.borrow_mut() = Some(crate::export::ImageRequest {
+        crate::share::figure::check_size([width, height]).map_err(|why| JsError::new(&why))?;
+        *self.host.image_request.borrow_mut() = Some(crate::share::export::ImageRequest {
             size: [width, height],
-            look: crate::figure::Look { transparent },
+            look: crate::share::figure::Look { transparent },
             file: name,
         });
         self.host.wake();

@@ -49,15 +49,15 @@ pub fn snapshot_lesson(
     lesson: &str,
     theme: egui::Theme,
     name: &str,
-    prepare: impl FnOnce(&mut gimbal_app::state::State),
+    prepare: impl FnOnce(&mut gimbal_app::link::state::State),
 ) {
     let mut h = harness(theme);
     h.state_mut().state_mut().lesson = lesson.to_owned();
     h.run();
     let state = h.state_mut().state_mut();
     state.theme = match theme {
-        egui::Theme::Light => gimbal_app::state::ThemeChoice::Light,
-        egui::Theme::Dark => gimbal_app::state::ThemeChoice::Dark,
+        egui::Theme::Light => gimbal_app::link::state::ThemeChoice::Light,
+        egui::Theme::Dark => gimbal_app::link::state::ThemeChoice::Dark,
     };
     prepare(state);
     h.run();

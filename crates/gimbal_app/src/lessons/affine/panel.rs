@@ -3,11 +3,11 @@
 //! and a point and a direction carried through every step.
 
 use super::stack::{Entry, carry, parse_stack, product_up_to, steps};
-use crate::state::State;
-use crate::text::{fill, tr};
+use crate::link::state::State;
 use crate::widgets::{
     error, named, number_edit, number_grid, rotation_spec_edit, secondary, vector_edit,
 };
+use crate::words::{fill, tr};
 use gimbal_math::spec::{RotationSpec, TransformFactor};
 use glam::{DMat4, DVec3};
 
@@ -87,17 +87,19 @@ pub fn product_text(stack: &[Entry]) -> String {
 /// The lecture's symbol for a factor: `T(1, 2, 3)`, `S(…)`, `Rz(90°)`, `R`.
 fn factor_symbol(factor: &TransformFactor) -> String {
     let n = |v: f64| {
-        gimbal_math::format::fixed(v, 2)
-            .trim_end_matches('0')
-            .trim_end_matches('.')
-            .to_owned()
+        let text = gimbal_math::format::fixed(v, 2);
+        crate::words::numbers::localized(
+            text.trim_end_matches('0').trim_end_matches('.').to_owned(),
+        )
     };
+    // `T(0,5; 1; 2)` where the decimal mark is a comma.
+    let sep = crate::words::numbers::separator();
     match *factor {
-        TransformFactor::Translate(v) => format!("T({}, {}, {})", n(v.x), n(v.y), n(v.z)),
-        TransformFactor::Scale(v) => format!("S({}, {}, {})", n(v.x), n(v.y), n(v.z)),
-        TransformFactor::ShearX(a, b) => format!("Hx({}, {})", n(a), n(b)),
-        TransformFactor::ShearY(a, b) => format!("Hy({}, {})", n(a), n(b)),
-        TransformFactor::ShearZ(a, b) => format!("Hz({}, {})", n(a), n(b)),
+        TransformFactor::Translate(v) => format!("T({}{sep}{}{sep}{})", n(v.x), n(v.y), n(v.z)),
+        TransformFactor::Scale(v) => format!("S({}{sep}{}{sep}{})", n(v.x), n(v.y), n(v.z)),
+        TransformFactor::ShearX(a, b) => format!("Hx({}{sep}{})", n(a), n(b)),
+        TransformFactor::ShearY(a, b) => format!("Hy({}{sep}{})", n(a), n(b)),
+        TransformFactor::ShearZ(a, b) => format!("Hz({}{sep}{})", n(a), n(b)),
         TransformFactor::RotX(d) => format!("Rx({}°)", n(d)),
         TransformFactor::RotY(d) => format!("Ry({}°)", n(d)),
         TransformFactor::RotZ(d) => format!("Rz({}°)", n(d)),
@@ -114,7 +116,7 @@ pub fn show(ui: &mut egui::Ui, state: &mut State) {
             if ui.button(label).clicked()
                 && let Ok(stack) = parse_stack(text)
             {
-                let s = &mut state.affine;
+                let s = &mut state.lessons.affine;
                 s.stack = stack;
                 s.shown_steps = None;
                 s.compare = compare;
@@ -126,11 +128,14 @@ pub fn show(ui: &mut egui::Ui, state: &mut State) {
     ui.separator();
     ui.label(egui::RichText::new(t.affine_stack_heading).strong());
     secondary(ui, state, t.affine_stack_note);
-    ui.label(egui::RichText::new(format!("M = {}", product_text(&state.affine.stack))).monospace());
+    ui.label(
+        egui::RichText::new(format!("M = {}", product_text(&state.lessons.affine.stack)))
+            .monospace(),
+    );
     add_menu(ui, state);
     stack_rows(ui, state);
     ui.add_space(4.0);
-    ui.checkbox(&mut state.affine.compare, t.affine_compare);
+    ui.checkbox(&mut state.lessons.affine.compare, t.affine_compare);
     ui.separator();
     step_slider(ui, state);
     composed(ui, state);
@@ -140,14 +145,14 @@ pub fn show(ui: &mut egui::Ui, state: &mut State) {
 
 fn add_menu(ui: &mut egui::Ui, state: &mut State) {
     let t = tr();
-    let full = state.affine.stack.len() >= super::stack::MAX_FACTORS;
+    let full = state.lessons.affine.stack.len() >= super::stack::MAX_FACTORS;
     ui.add_enabled_ui(!full, |ui| {
         ui.menu_button(t.affine_add, |ui| {
             for (label, factor) in new_factors(state) {
                 if ui.button(label).clicked() {
                     // Added on the left: applied after everything there is.
-                    state.affine.stack.insert(0, Entry::on(factor));
-                    state.affine.shown_steps = None;
+                    state.lessons.affine.stack.insert(0, Entry::on(factor));
+                    state.lessons.affine.shown_steps = None;
                     ui.close();
                 }
             }
@@ -168,7 +173,7 @@ enum RowAction {
 
 fn stack_rows(ui: &mut egui::Ui, state: &mut State) {
     let t = tr();
-    let count = state.affine.stack.len();
+    let count = state.lessons.affine.stack.len();
     let mut action = None;
     for index in 0..count {
         let step = count - index;
@@ -177,7 +182,7 @@ fn stack_rows(ui: &mut egui::Ui, state: &mut State) {
             ui.dnd_drag_source(handle_id, index, |ui| {
                 ui.label("↕").on_hover_text(t.affine_drag_hint);
             });
-            let mut entry = state.affine.stack[index];
+            let mut entry = state.lessons.affine.stack[index];
             let enabled = named(
                 ui.checkbox(
                     &mut entry.enabled,
@@ -186,10 +191,10 @@ fn stack_rows(ui: &mut egui::Ui, state: &mut State) {
                 &fill(t.affine_factor_on, &[&(index + 1).to_string()]),
             );
             if enabled.changed() {
-                state.affine.stack[index].enabled = entry.enabled;
+                state.lessons.affine.stack[index].enabled = entry.enabled;
             }
             if let Some(edited) = factor_editor(ui, state, index) {
-                state.affine.stack[index].factor = edited;
+                state.lessons.affine.stack[index].factor = edited;
             }
             if index > 0
                 && ui
@@ -248,16 +253,16 @@ fn stack_rows(ui: &mut egui::Ui, state: &mut State) {
             });
         }
     }
-    let stack = &mut state.affine.stack;
+    let stack = &mut state.lessons.affine.stack;
     match action {
         Some(RowAction::Move { from, to }) if from < stack.len() && to < stack.len() => {
             let entry = stack.remove(from);
             stack.insert(to, entry);
-            state.affine.shown_steps = None;
+            state.lessons.affine.shown_steps = None;
         }
         Some(RowAction::Delete(index)) if index < stack.len() => {
             stack.remove(index);
-            state.affine.shown_steps = None;
+            state.lessons.affine.shown_steps = None;
         }
         _ => {}
     }
@@ -265,7 +270,7 @@ fn stack_rows(ui: &mut egui::Ui, state: &mut State) {
 
 /// The factor's numbers as editable fields; `Some` with the factor when one changed.
 fn factor_editor(ui: &mut egui::Ui, state: &State, index: usize) -> Option<TransformFactor> {
-    let factor = state.affine.stack[index].factor;
+    let factor = state.lessons.affine.stack[index].factor;
     let name = |what: &str| format!("factor {} {what}", index + 1);
     let numbers = |ui: &mut egui::Ui, kind: &str, labels: &[&str], values: &mut [f64]| {
         ui.label(egui::RichText::new(kind).monospace());
@@ -332,24 +337,24 @@ fn rotation_field(ui: &mut egui::Ui, spec: &RotationSpec, name: &str) -> Option<
 
 fn step_slider(ui: &mut egui::Ui, state: &mut State) {
     let t = tr();
-    let count = state.affine.stack.len();
-    let mut shown = state.affine.shown_steps.unwrap_or(count).min(count);
+    let count = state.lessons.affine.stack.len();
+    let mut shown = state.lessons.affine.shown_steps.unwrap_or(count).min(count);
     let response = ui.add(
         egui::Slider::new(&mut shown, 0..=count)
             .text(t.affine_show_steps)
             .integer(),
     );
     if response.changed() {
-        state.affine.shown_steps = (shown < count).then_some(shown);
+        state.lessons.affine.shown_steps = (shown < count).then_some(shown);
     }
     secondary(ui, state, t.affine_steps_note);
-    let all = steps(&state.affine.stack);
+    let all = steps(&state.lessons.affine.stack);
     egui::CollapsingHeader::new(t.affine_partial_heading)
         .id_salt("affine-partials")
         .default_open(!state.present)
         .show(ui, |ui| {
             for (k, step) in all.iter().enumerate() {
-                let entry = &state.affine.stack[step.index];
+                let entry = &state.lessons.affine.stack[step.index];
                 let symbol = factor_symbol(&entry.factor);
                 let off = if entry.enabled {
                     ""
@@ -392,8 +397,8 @@ fn step_slider(ui: &mut egui::Ui, state: &mut State) {
 /// The composed matrix, its determinant and its inverse.
 fn composed(ui: &mut egui::Ui, state: &mut State) {
     let t = tr();
-    let shown = state.affine.shown_steps;
-    let m = product_up_to(&state.affine.stack, shown);
+    let shown = state.lessons.affine.shown_steps;
+    let m = product_up_to(&state.lessons.affine.stack, shown);
     ui.label(egui::RichText::new(t.affine_composed).strong());
     number_grid(ui, "affine-m", &rows4(&m), state);
     let det = m.determinant();
@@ -402,11 +407,14 @@ fn composed(ui: &mut egui::Ui, state: &mut State) {
         Ok(inverse) => {
             ui.label(egui::RichText::new(t.affine_inverse).strong());
             number_grid(ui, "affine-inverse", &rows4(&inverse), state);
-            ui.checkbox(&mut state.affine.apply_inverse, t.affine_apply_inverse);
+            ui.checkbox(
+                &mut state.lessons.affine.apply_inverse,
+                t.affine_apply_inverse,
+            );
         }
         Err(singular) => {
             error(ui, &fill(t.affine_singular, &[&state.number(singular.det)]));
-            state.affine.apply_inverse = false;
+            state.lessons.affine.apply_inverse = false;
         }
     }
 }
@@ -416,16 +424,16 @@ fn point_and_direction(ui: &mut egui::Ui, state: &mut State) {
     let t = tr();
     ui.label(egui::RichText::new(t.affine_point_heading).strong());
     secondary(ui, state, t.affine_point_note);
-    let mut point = state.affine.point;
-    let mut direction = state.affine.direction;
+    let mut point = state.lessons.affine.point;
+    let mut direction = state.lessons.affine.direction;
     vector_edit(ui, "p =", &mut point, state, "point");
     vector_edit(ui, "d =", &mut direction, state, "direction");
-    state.affine.point = point;
-    state.affine.direction = direction;
+    state.lessons.affine.point = point;
+    state.lessons.affine.direction = direction;
     let (p, d) = (DVec3::from_array(point), DVec3::from_array(direction));
     let mut products = vec![DMat4::IDENTITY];
     products.extend(
-        steps(&state.affine.stack)
+        steps(&state.lessons.affine.stack)
             .iter()
             .map(|s| s.world_from_object),
     );

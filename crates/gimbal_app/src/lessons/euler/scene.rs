@@ -17,7 +17,7 @@ const LOCKED_COLOR: [f32; 4] = [1.0, 0.78, 0.15, 1.0];
 /// How far the sequence has played: each angle's share, 0..1, or all 1 when
 /// it does not play.
 pub(super) fn play_shares(live: &Live) -> [f64; 3] {
-    match live.playing_since {
+    match live.lessons.euler.playing_since {
         Some(start) => {
             let turns = ((live.now - start) / SECONDS_PER_TURN).max(0.0);
             [0.0, 1.0, 2.0].map(|k| (turns - k).clamp(0.0, 1.0))
@@ -47,7 +47,7 @@ pub(super) fn gimbal_view(
     let object = DMat4::from_mat3(sequence.matrix(angles));
     let mut scene = base_scene(state, object, dark_mode);
     let mut labels = Vec::new();
-    if live.playing_since.is_some() {
+    if live.lessons.euler.playing_since.is_some() {
         // The turn in progress sweeps an arc about its axis.
         if let Some(k) = (0..3).find(|&k| shares[k] > 0.0 && shares[k] < 1.0) {
             scene.arcs.push(turn_arc(sequence, angles, k));
@@ -64,7 +64,7 @@ pub(super) fn gimbal_view(
             }
         }
     }
-    if state.euler.show_rings {
+    if state.lessons.euler.show_rings {
         let gimbal = rings(sequence, angles);
         let locked = locked(sequence, angles_deg[1].to_radians());
         for (ring, radius) in gimbal.iter().zip(RING_RADII) {
@@ -188,7 +188,12 @@ mod tests {
         set_angles(&mut state, [30.0, 20.0, 10.0]);
         let start = Live {
             now: 5.0,
-            playing_since: Some(5.0),
+            lessons: crate::lessons::Transients {
+                euler: super::super::Transient {
+                    playing_since: Some(5.0),
+                },
+                ..Default::default()
+            },
             ..Live::default()
         };
         let at_start = &EulerLesson.views(&state, &start, false)[0].scene;

@@ -4,9 +4,9 @@
 use super::paths::{endpoints, method_color};
 use super::{MAX_GHOSTS, MAX_METHODS, Play, Settings, shown_t};
 use crate::lessons::{Live, color32};
-use crate::state::State;
-use crate::text::{fill, tr};
+use crate::link::state::State;
 use crate::widgets::{error, named, rotation_spec_edit, secondary};
+use crate::words::{fill, tr};
 use gimbal_math::interpolate::{Method, interpolate, turned_angle};
 use gimbal_math::rotation::Rotation;
 use gimbal_math::spec::RotationSpec;
@@ -76,7 +76,7 @@ fn keys(ui: &mut egui::Ui, state: &mut State) {
         } else {
             (t.interp_to, t.interp_to_name)
         };
-        let s = &mut state.interp;
+        let s = &mut state.lessons.interp;
         let key = if from { &mut s.from } else { &mut s.to };
         let edit = ui
             .horizontal(|ui| {
@@ -92,9 +92,9 @@ fn keys(ui: &mut egui::Ui, state: &mut State) {
             })
             .inner;
         let key = if from {
-            &mut state.interp.from
+            &mut state.lessons.interp.from
         } else {
-            &mut state.interp.to
+            &mut state.lessons.interp.to
         };
         if let Some(spec) = edit.changed_to {
             *key = spec;
@@ -103,15 +103,15 @@ fn keys(ui: &mut egui::Ui, state: &mut State) {
             error(ui, &problem.to_string());
         }
     }
-    let (from, to) = endpoints(&state.interp);
+    let (from, to) = endpoints(&state.lessons.interp);
     ui.label(fill(
         t.interp_between,
         &[&state.angle(from.rotation.angle_to(&to.rotation))],
     ));
     ui.horizontal_wrapped(|ui| {
         ui.label(t.interp_handle);
-        ui.radio_value(&mut state.interp.drag_from, true, t.interp_from);
-        ui.radio_value(&mut state.interp.drag_from, false, t.interp_to);
+        ui.radio_value(&mut state.lessons.interp.drag_from, true, t.interp_from);
+        ui.radio_value(&mut state.lessons.interp.drag_from, false, t.interp_to);
     });
     ui.horizontal_wrapped(|ui| {
         ui.label(t.interp_presets);
@@ -123,14 +123,14 @@ fn keys(ui: &mut egui::Ui, state: &mut State) {
             ..preset
         };
         if ui.button(t.interp_preset_detour).clicked() {
-            state.interp = keep(&state.interp, Settings::default());
+            state.lessons.interp = keep(&state.lessons.interp, Settings::default());
         }
         if ui
             .button(t.interp_preset_half_turn)
             .on_hover_text(t.interp_preset_half_turn_hint)
             .clicked()
         {
-            state.interp = keep(&state.interp, Settings::half_turn());
+            state.lessons.interp = keep(&state.lessons.interp, Settings::half_turn());
         }
     });
 }
@@ -141,7 +141,7 @@ fn parameter(ui: &mut egui::Ui, state: &mut State, live: &mut Live) {
     let mut shown = shown_t(state, live);
     let decimals = state.decimals();
     ui.horizontal_wrapped(|ui| {
-        let playing = live.interp_play.is_some();
+        let playing = live.lessons.interp.play.is_some();
         let label = if playing {
             t.interp_pause
         } else {
@@ -149,10 +149,10 @@ fn parameter(ui: &mut egui::Ui, state: &mut State, live: &mut Live) {
         };
         if ui.button(label).on_hover_text(t.interp_play_hint).clicked() {
             if playing {
-                live.interp_play = None;
-                state.interp.t = shown;
+                live.lessons.interp.play = None;
+                state.lessons.interp.t = shown;
             } else {
-                live.interp_play = Some(Play {
+                live.lessons.interp.play = Some(Play {
                     since: live.now,
                     from_t: shown,
                 });
@@ -161,11 +161,12 @@ fn parameter(ui: &mut egui::Ui, state: &mut State, live: &mut Live) {
         let slider = ui.add(
             egui::Slider::new(&mut shown, 0.0..=1.0)
                 .text("t")
-                .custom_formatter(move |v, _| gimbal_math::format::fixed(v, decimals)),
+                .custom_formatter(move |v, _| crate::words::numbers::fixed(v, decimals))
+                .custom_parser(crate::words::numbers::parse),
         );
         if named(slider, t.interp_t_name).changed() {
-            live.interp_play = None;
-            state.interp.t = shown;
+            live.lessons.interp.play = None;
+            state.lessons.interp.t = shown;
         }
     });
 }
@@ -181,7 +182,7 @@ fn methods(ui: &mut egui::Ui, state: &mut State) {
         convention,
     ];
     // Euler lerps in other conventions, from a link, stay listed while chosen.
-    for &m in &state.interp.methods {
+    for &m in &state.lessons.interp.methods {
         if matches!(m, Method::EulerLerp(_)) && !offered.contains(&m) {
             offered.push(m);
         }
@@ -192,7 +193,7 @@ fn methods(ui: &mut egui::Ui, state: &mut State) {
         Method::Slerp,
         Method::SlerpLong,
     ]);
-    let chosen = &mut state.interp.methods;
+    let chosen = &mut state.lessons.interp.methods;
     for method in offered {
         let mut on = chosen.contains(&method);
         let text = egui::RichText::new(method_name(method)).color(color32(method_color(method)));
@@ -207,8 +208,8 @@ fn methods(ui: &mut egui::Ui, state: &mut State) {
             }
         }
     }
-    ui.checkbox(&mut state.interp.overlay, t.interp_overlay);
-    let mut count = state.interp.ghosts;
+    ui.checkbox(&mut state.lessons.interp.overlay, t.interp_overlay);
+    let mut count = state.lessons.interp.ghosts;
     let slider = ui.add(
         egui::Slider::new(&mut count, 0..=MAX_GHOSTS)
             .logarithmic(true)
@@ -216,7 +217,7 @@ fn methods(ui: &mut egui::Ui, state: &mut State) {
     );
     if named(slider, t.interp_ghosts).changed() {
         // One ghost is no path: 1 means 2.
-        state.interp.ghosts = if count == 1 { 2 } else { count };
+        state.lessons.interp.ghosts = if count == 1 { 2 } else { count };
     }
 }
 
@@ -226,8 +227,8 @@ fn numbers(ui: &mut egui::Ui, state: &State, live: &Live) {
     let t = tr();
     let at = shown_t(state, live);
     ui.label(egui::RichText::new(fill(t.interp_numbers_heading, &[&state.number(at)])).strong());
-    let keys = endpoints(&state.interp);
-    let methods = &state.interp.methods;
+    let keys = endpoints(&state.lessons.interp);
+    let methods = &state.lessons.interp.methods;
     let samples: Vec<_> = methods
         .iter()
         .map(|&m| {

@@ -6,8 +6,8 @@
 use super::paths::{endpoints, method_color, plot_points};
 use super::shown_t;
 use crate::lessons::{Live, color32};
-use crate::state::State;
-use crate::text::tr;
+use crate::link::state::State;
+use crate::words::tr;
 use gimbal_math::interpolate::Method;
 
 /// What a plot shows.
@@ -46,9 +46,9 @@ pub struct Series {
 /// Every line of every plot for the state's keys and methods.
 #[must_use]
 pub fn series(state: &State) -> Vec<Series> {
-    let keys = endpoints(&state.interp);
+    let keys = endpoints(&state.lessons.interp);
     let mut all = Vec::new();
-    for &method in &state.interp.methods {
+    for &method in &state.lessons.interp.methods {
         let points = plot_points(method, &keys);
         for quantity in QUANTITIES {
             let mut runs = vec![Vec::new()];
@@ -84,15 +84,15 @@ pub struct PlotKey {
     from: gimbal_math::spec::RotationSpec,
     to: gimbal_math::spec::RotationSpec,
     methods: Vec<Method>,
-    unit: crate::state::AngleUnit,
+    unit: crate::link::state::AngleUnit,
 }
 
 impl PlotKey {
     fn of(state: &State) -> Self {
         Self {
-            from: state.interp.from,
-            to: state.interp.to,
-            methods: state.interp.methods.clone(),
+            from: state.lessons.interp.from,
+            to: state.lessons.interp.to,
+            methods: state.lessons.interp.methods.clone(),
             unit: state.unit,
         }
     }
@@ -102,11 +102,11 @@ impl PlotKey {
 pub fn show(ui: &mut egui::Ui, state: &State, live: &mut Live) {
     let t = tr();
     let key = PlotKey::of(state);
-    if live.interp_plots_of.as_ref() != Some(&key) {
-        live.interp_plots = series(state);
-        live.interp_plots_of = Some(key);
+    if live.lessons.interp.plots_of.as_ref() != Some(&key) {
+        live.lessons.interp.plots = series(state);
+        live.lessons.interp.plots_of = Some(key);
     }
-    let all = std::mem::take(&mut live.interp_plots);
+    let all = std::mem::take(&mut live.lessons.interp.plots);
     let at = shown_t(state, live);
     egui::CollapsingHeader::new(egui::RichText::new(t.interp_plots_heading).strong())
         .id_salt("interp-plots")
@@ -115,7 +115,7 @@ pub fn show(ui: &mut egui::Ui, state: &State, live: &mut Live) {
             for quantity in QUANTITIES {
                 let title = match quantity {
                     Quantity::Speed => {
-                        crate::text::fill(t.interp_plot_speed, &[state.unit.suffix().trim()])
+                        crate::words::fill(t.interp_plot_speed, &[state.unit.suffix().trim()])
                     }
                     Quantity::Orthogonality => t.interp_plot_orthogonality.to_owned(),
                     Quantity::Det => t.interp_plot_det.to_owned(),
@@ -126,7 +126,14 @@ pub fn show(ui: &mut egui::Ui, state: &State, live: &mut Live) {
             }
             crate::widgets::secondary(ui, state, t.interp_speed_note);
         });
-    live.interp_plots = all;
+    live.lessons.interp.plots = all;
+}
+
+/// A tick's number, with as many decimals as its step needs (egui_plot's
+/// rule), in the language's decimal mark.
+fn tick(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
+    let decimals = (-mark.step_size.log10().round()).max(0.0) as usize;
+    crate::words::numbers::fixed(mark.value, decimals)
 }
 
 fn plot(ui: &mut egui::Ui, quantity: Quantity, all: &[Series], at: f64) {
@@ -149,6 +156,8 @@ fn plot(ui: &mut egui::Ui, quantity: Quantity, all: &[Series], at: f64) {
         .allow_scroll(false)
         .allow_boxed_zoom(false)
         .allow_double_click_reset(false)
+        .x_axis_formatter(tick)
+        .y_axis_formatter(tick)
         .show(ui, |plot_ui| {
             for series in all.iter().filter(|s| s.quantity == quantity) {
                 let color = color32(method_color(series.method));

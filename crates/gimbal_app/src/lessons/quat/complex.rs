@@ -3,9 +3,9 @@
 //! small drawing with the numbers, for ω of the slider above.
 
 use super::written_axis_angle;
-use crate::state::State;
-use crate::text::tr;
+use crate::link::state::State;
 use crate::widgets::secondary;
+use crate::words::tr;
 
 /// The number the drawing turns: w = 1 + 0.5 i.
 const W: (f64, f64) = (1.0, 0.5);

@@ -4,9 +4,9 @@
 
 use super::written_axis_angle;
 use crate::lessons::{Label, color32};
-use crate::state::State;
-use crate::text::tr;
+use crate::link::state::State;
 use crate::widgets::secondary;
+use crate::words::tr;
 use gimbal_math::quaternion::{TwoReflections, reflection_matrix};
 use gimbal_render::{Arc, Ghost, Scene, ScenePlane};
 use glam::{DMat3, DMat4, DVec3, DVec4};
@@ -81,8 +81,8 @@ pub fn add_to_scene(scene: &mut Scene, labels: &mut Vec<Label>, state: &State) {
 pub fn panel(ui: &mut egui::Ui, state: &mut State) {
     let t = tr();
     ui.label(egui::RichText::new(t.quat_mirrors_heading).strong());
-    ui.checkbox(&mut state.quat.mirrors, t.quat_mirrors_show);
-    if !state.quat.mirrors {
+    ui.checkbox(&mut state.lessons.quat.mirrors, t.quat_mirrors_show);
+    if !state.lessons.quat.mirrors {
         secondary(ui, state, t.quat_mirrors_note);
         return;
     }

@@ -1,9 +1,9 @@
 //! The inverse problem: the axis and the angle of the current matrix, with
 //! every quantity the answer is made of and the route it took.
 
-use crate::state::State;
-use crate::text::{fill, tr};
+use crate::link::state::State;
 use crate::widgets::{number_grid, secondary, warning};
+use crate::words::{fill, tr};
 use gimbal_math::rodrigues::{AxisMethod, axis_angle_of_matrix};
 use gimbal_math::spec::RotationSpec;
 use glam::{DMat3, DVec3};
@@ -22,7 +22,7 @@ fn presets(ui: &mut egui::Ui, state: &mut State) {
             let label = if deg == 1e-7 {
                 "1e-7°".to_owned()
             } else {
-                format!("{deg}°")
+                crate::words::numbers::localized(format!("{deg}°"))
             };
             if ui.button(label).clicked() {
                 // The matrix of the rotation, as a matrix spec: the inverse

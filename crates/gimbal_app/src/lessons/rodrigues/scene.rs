@@ -4,7 +4,7 @@
 
 use super::formula;
 use crate::lessons::{Label, View, base_scene, color32};
-use crate::state::State;
+use crate::link::state::State;
 use gimbal_render::{Arc, Ghost, Ring, SceneArrow, ScenePoint};
 use glam::{DMat4, DVec3};
 
@@ -73,7 +73,7 @@ pub fn view(state: &State, dark_mode: bool) -> View {
     labels.push(label(n * 1.45 + e1 * 0.5, "ω", AXIS_COLOR));
 
     // p = p∥ + p⊥, n × p, and where p goes.
-    let p = DVec3::from_array(state.rodrigues.point);
+    let p = DVec3::from_array(state.lessons.rodrigues.point);
     let split = r.split(p);
     let arrows = [
         (DVec3::ZERO, split.parallel, AXIS_COLOR, "p∥"),

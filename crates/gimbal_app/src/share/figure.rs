@@ -6,10 +6,10 @@
 //! [`draw_figure`] works on any device (the web app's own); [`render`] is
 //! the desktop's, on a headless one, read back at once.
 
+use crate::frame::viewport::{split, viewport};
+use crate::frame::viewport_callback::ViewportResources;
 use crate::lessons::{Live, by_id};
-use crate::state::{State, ThemeChoice};
-use crate::viewport::{split, viewport};
-use crate::viewport_callback::ViewportResources;
+use crate::link::state::{State, ThemeChoice};
 
 /// The smallest and largest side of a figure, in pixels: the largest is the
 /// WebGL2 texture limit the renderer keeps to everywhere.
@@ -67,7 +67,7 @@ pub fn render(state: &State, size_px: [u32; 2], look: Look) -> Result<image::Rgb
 }
 
 /// Draws `state`'s views at `size_px` (within [`SIDES`]) into a new RGBA
-/// texture on `device`, which can be copied from. The commands are
+/// texture on `device`, which can be copied from, in the language in use. The commands are
 /// submitted to `queue`.
 #[must_use]
 pub fn draw_figure(
@@ -82,7 +82,7 @@ pub fn draw_figure(
     ViewportResources::insert(&mut renderer, device, FORMAT);
 
     let ctx = egui::Context::default();
-    crate::fonts::install(&ctx);
+    crate::words::fonts::install(&ctx);
     let dark = state.theme == ThemeChoice::Dark;
     ctx.set_theme(if dark {
         egui::Theme::Dark

@@ -2,9 +2,9 @@
 //! page's address bar, the page an embed sits in, or nowhere (the desktop
 //! app and the tests, which read [`crate::GimbalApp::link`]).
 
-use crate::fragment::{LinkIssue, state_from_fragment};
-use crate::frame_probe::FrameProbe;
-use crate::state::State;
+use crate::frame::probe::FrameProbe;
+use crate::link::fragment::{LinkIssue, state_from_fragment};
+use crate::link::state::State;
 
 /// A link handed to a running app from outside it.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -61,7 +61,7 @@ pub trait LinkPort {
     }
 
     /// A picture the page asked for (an embed's `saveImage`), once.
-    fn take_image_request(&mut self) -> Option<crate::export::ImageRequest> {
+    fn take_image_request(&mut self) -> Option<crate::share::export::ImageRequest> {
         None
     }
 

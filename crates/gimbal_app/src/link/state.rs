@@ -1,8 +1,7 @@
 //! The app's whole state: what a link carries and what the desktop app keeps
 //! between runs. Transient things (hover, animation clocks) are not here.
 
-use crate::current_rotation::CurrentRotation;
-use crate::lessons::{affine, euler, interp, matrix, quat, rodrigues};
+use crate::link::current_rotation::CurrentRotation;
 use gimbal_math::euler::EulerSequence;
 use gimbal_render::OrbitCamera;
 use glam::DVec3;
@@ -177,18 +176,11 @@ pub struct State {
     /// The size of everything but the 3D view, 1 = normal (not in links: it
     /// belongs to the screen, not to the view being shared).
     pub ui_scale: f32,
-    /// The matrix lesson's own settings.
-    pub matrix: matrix::Settings,
-    /// The Euler lesson's own settings.
-    pub euler: euler::Settings,
-    /// The affine lesson's own settings.
-    pub affine: affine::Settings,
-    /// The Rodrigues lesson's own settings.
-    pub rodrigues: rodrigues::Settings,
-    /// The quaternion lesson's own settings.
-    pub quat: quat::Settings,
-    /// The interpolation lesson's.
-    pub interp: interp::Settings,
+    /// The language chosen by a link or in Settings; `None`: the browser's
+    /// or the desktop's, whichever Gimbal speaks (see `AppOptions::lang`).
+    pub lang: Option<crate::words::Lang>,
+    /// Each lesson's own settings, kept for it (see `lessons!`).
+    pub lessons: crate::lessons::Settings,
 }
 
 impl Default for State {
@@ -203,12 +195,8 @@ impl Default for State {
             present: false,
             theme: ThemeChoice::System,
             ui_scale: 1.0,
-            matrix: matrix::Settings::default(),
-            euler: euler::Settings::default(),
-            affine: affine::Settings::default(),
-            rodrigues: rodrigues::Settings::default(),
-            quat: quat::Settings::default(),
-            interp: interp::Settings::default(),
+            lang: None,
+            lessons: crate::lessons::Settings::default(),
         }
     }
 }
@@ -223,15 +211,16 @@ impl State {
     /// `value` with the decimals shown.
     #[must_use]
     pub fn number(&self, value: f64) -> String {
-        gimbal_math::format::fixed(value, self.decimals())
+        crate::words::numbers::fixed(value, self.decimals())
     }
 
     /// `values` as `(a, b, c)` with the decimals shown: a vector, a point in
-    /// homogeneous coordinates, a quaternion `(w, x, y, z)`.
+    /// homogeneous coordinates, a quaternion `(w, x, y, z)`; `(a; b; c)`
+    /// where the decimal mark is a comma.
     #[must_use]
     pub fn tuple(&self, values: &[f64]) -> String {
         let numbers: Vec<String> = values.iter().map(|&v| self.number(v)).collect();
-        format!("({})", numbers.join(", "))
+        format!("({})", numbers.join(crate::words::numbers::separator()))
     }
 
     /// An angle (radians) in the unit shown, with its unit.
@@ -297,10 +286,10 @@ mod tests {
             .rotation
             .set("euler:ZYX:30,20,10".parse().expect("spec"))
             .expect("valid");
-        state.matrix.apply_transpose = true;
-        state.euler.compare_frames = true;
-        state.affine.stack[1].enabled = false;
-        state.affine.point = [0.5, -1.0, 2.0];
+        state.lessons.matrix.apply_transpose = true;
+        state.lessons.euler.compare_frames = true;
+        state.lessons.affine.stack[1].enabled = false;
+        state.lessons.affine.point = [0.5, -1.0, 2.0];
         let text = serde_json::to_string(&state).expect("serialises");
         let back: State = serde_json::from_str(&text).expect("deserialises");
         assert_eq!(back, state);
@@ -315,6 +304,8 @@ mod tests {
         let state = State::default();
         assert_eq!(state.tuple(&[1.0, -0.0, 0.5]), "(1.0000, 0.0000, 0.5000)");
         assert_eq!(state.tuple(&[]), "()");
+        let german = crate::words::speaking(crate::words::Lang::De, || state.tuple(&[1.0, -0.5]));
+        assert_eq!(german, "(1,0000; -0,5000)");
     }
 
     #[test]

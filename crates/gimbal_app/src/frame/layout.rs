@@ -22,13 +22,18 @@ pub enum Layout {
     Wide,
 }
 
+/// The narrowest screen (points) with two side panels: each may take a
+/// quarter of it, and a quarter of this is the narrowest a panel is useful.
+/// Narrower landscape screens fold the representations into the one panel.
+pub const WIDE_FROM: f32 = 1200.0;
+
 impl Layout {
     /// The layout for a screen of `size` points.
     #[must_use]
     pub fn of(size: egui::Vec2, presenting: bool) -> Self {
         if size.x < 560.0 || (size.y > size.x && size.x < 900.0) {
             Self::Stacked
-        } else if size.x < 1100.0 || presenting {
+        } else if size.x < WIDE_FROM || presenting {
             Self::Narrow
         } else {
             Self::Wide
@@ -69,12 +74,26 @@ impl Layout {
         }
     }
 
-    /// A side panel's starting width for a screen `width` points wide.
+    /// A side panel's starting width for a screen `width` points wide:
+    /// never more than [`Self::side_panel_max`].
     #[must_use]
     pub fn side_panel_width(self, width: f32) -> f32 {
-        match self {
+        let start = match self {
             Self::Wide => (width * 0.25).clamp(300.0, 380.0),
             _ => (width * 0.40).clamp(240.0, 400.0),
+        };
+        start.min(self.side_panel_max(width))
+    }
+
+    /// The most a side panel may take of a screen `width` points wide, so
+    /// that the views keep at least half of it whatever the panels hold
+    /// (German's longer words, touch-sized rows, a wide formula, which then
+    /// scrolls): a quarter each beside two panels, 45 % for the one.
+    #[must_use]
+    pub fn side_panel_max(self, width: f32) -> f32 {
+        match self {
+            Self::Wide => width * 0.25,
+            _ => width * 0.45,
         }
     }
 
@@ -99,6 +118,7 @@ mod tests {
         assert_eq!(of(768.0, 1024.0), Layout::Stacked, "tablet, portrait");
         assert_eq!(of(1024.0, 768.0), Layout::Narrow, "tablet, landscape");
         assert_eq!(of(1280.0, 800.0), Layout::Wide, "laptop");
+        assert_eq!(of(1180.0, 820.0), Layout::Narrow, "tablet, landscape");
         assert_eq!(
             Layout::of(egui::vec2(960.0, 540.0), true),
             Layout::Narrow,

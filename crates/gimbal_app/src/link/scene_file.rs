@@ -6,11 +6,11 @@
 //!
 //! `state` holds the link's keys and values, one member each, so that a
 //! file reads like the link it is and opens through the link's own checks
-//! ([`crate::fragment`]): a number out of range in a file is refused as it
+//! ([`crate::link::fragment`]): a number out of range in a file is refused as it
 //! is in a link, and a later version that adds keys still opens old files.
 
-use crate::fragment::{LinkIssue, state_from_fragment, to_fragment};
-use crate::state::State;
+use crate::link::fragment::{LinkIssue, state_from_fragment, to_fragment};
+use crate::link::state::State;
 use percent_encoding::{AsciiSet, CONTROLS, percent_decode_str, utf8_percent_encode};
 use serde::{Deserialize, Serialize};
 

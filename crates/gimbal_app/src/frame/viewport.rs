@@ -1,8 +1,8 @@
 //! The 3D viewport widget: orbit-camera input, the paint callback, and the
 //! labels placed at 3D points.
 
+use crate::frame::viewport_callback::ViewportCallback;
 use crate::lessons::View;
-use crate::viewport_callback::ViewportCallback;
 use gimbal_render::OrbitCamera;
 use glam::{DVec2, DVec3};
 
@@ -83,7 +83,7 @@ pub fn viewport(
         painter.text(
             rect.center(),
             egui::Align2::CENTER_CENTER,
-            crate::text::tr().no_gpu,
+            crate::words::tr().no_gpu,
             egui::FontId::proportional(15.0),
             ui.visuals().warn_fg_color,
         );

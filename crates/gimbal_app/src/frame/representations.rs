@@ -2,9 +2,9 @@
 //! quaternion, axis–angle, rotation vector and Euler angles. Each one is
 //! editable; an edit becomes the new spec, and everything else follows.
 
-use crate::state::State;
-use crate::text::{fill, tr};
+use crate::link::state::State;
 use crate::widgets::{angle_edit, copy_menu, error, number_edit, number_grid, secondary, warning};
+use crate::words::{fill, tr};
 use gimbal_math::euler::EulerSequence;
 use gimbal_math::export::Representation;
 use gimbal_math::spec::RotationSpec;

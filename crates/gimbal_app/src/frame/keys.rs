@@ -2,7 +2,7 @@
 //! help (the arrow keys nudge a focused number, as egui's widgets do). No
 //! shortcut fires while a text field has focus, so typing a spec is safe.
 
-use crate::text::tr;
+use crate::words::tr;
 
 /// What a key asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -73,7 +73,7 @@ pub fn help_window(ctx: &egui::Context, open: &mut bool) {
     let modal = egui::Modal::new(egui::Id::unique("help")).show(ctx, |ui| {
         ui.heading(t.help_title);
         egui::Grid::new("keys").spacing([16.0, 4.0]).show(ui, |ui| {
-            for (key, what) in crate::text::key_help() {
+            for (key, what) in crate::words::key_help() {
                 ui.label(egui::RichText::new(key).monospace().strong());
                 ui.label(what);
                 ui.end_row();

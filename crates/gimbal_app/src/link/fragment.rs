@@ -15,15 +15,16 @@
 //! | `decimals` | 0 to 10 |
 //! | `present` | `0` or `1` |
 //! | `theme` | `light`, `dark` or `system` |
+//! | `lang` | `en` or `de`, written only when chosen: without it the page follows the browser's languages |
 //!
 //! Each lesson adds keys of its own settings, written only where they
 //! differ from the defaults: `transpose=1` and `elementary=z,30` (matrix),
 //! `rings=0` and `compare=1` (Euler). A bad or unknown key is reported and
 //! skipped; the others still apply.
 
-use crate::current_rotation::CurrentRotation;
-use crate::state::{AngleUnit, CameraState, MAX_DECIMALS, State, ThemeChoice};
-use crate::text::{fill, tr};
+use crate::link::current_rotation::CurrentRotation;
+use crate::link::state::{AngleUnit, CameraState, MAX_DECIMALS, State, ThemeChoice};
+use crate::words::{Lang, fill, tr};
 use gimbal_math::euler::EulerSequence;
 use gimbal_math::spec::RotationSpec;
 use gimbal_render::OrbitCamera;
@@ -43,6 +44,10 @@ pub const KEYS: [&str; 8] = [
     "present",
     "theme",
 ];
+
+/// The frame's keys written only when set: a link without `lang` speaks
+/// its reader's language.
+pub const OPTIONAL_KEYS: [&str; 1] = ["lang"];
 
 /// What is wrong with one part of a link.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -103,6 +108,7 @@ pub fn to_fragment(state: &State) -> String {
             ThemeChoice::Dark => "dark".into(),
         },
     ];
+    let optional = state.lang.map(|lang| ("lang", lang.code().to_owned()));
     // Then the lessons' own settings, where they differ from the defaults.
     let lesson_keys = crate::lessons::LESSONS
         .iter()
@@ -110,22 +116,11 @@ pub fn to_fragment(state: &State) -> String {
     KEYS.iter()
         .copied()
         .zip(values)
+        .chain(optional)
         .chain(lesson_keys)
         .map(|(key, value)| format!("{key}={}", utf8_percent_encode(&value, VALUE_SET)))
         .collect::<Vec<_>>()
         .join("&")
-}
-
-/// `0` or `1`.
-///
-/// # Errors
-/// Anything else, named in the message.
-pub fn flag(value: &str) -> Result<bool, String> {
-    match value {
-        "0" => Ok(false),
-        "1" => Ok(true),
-        _ => Err(fill(tr().link_one_of, &[value, "0, 1"])),
-    }
 }
 
 /// Every key a link may hold: the frame's, then each lesson's own.
@@ -134,16 +129,22 @@ pub fn all_key_names() -> Vec<&'static str> {
     let lessons = crate::lessons::LESSONS
         .iter()
         .flat_map(|lesson| lesson.link_key_names().iter().copied());
-    KEYS.iter().copied().chain(lessons).collect()
+    KEYS.iter()
+        .copied()
+        .chain(OPTIONAL_KEYS)
+        .chain(lessons)
+        .collect()
 }
 
 /// The state a link describes: the defaults, with each good key applied (and
-/// `ui_scale`, which belongs to the screen, kept from `current`), and what was
-/// wrong with the others.
+/// `ui_scale`, which belongs to the screen, kept from `current`, as is the
+/// language chosen unless the link names one), and what was wrong with the
+/// others, in the language in use.
 #[must_use]
 pub fn state_from_fragment(current: &State, fragment: &str) -> (State, Vec<LinkIssue>) {
     let mut state = State {
         ui_scale: current.ui_scale,
+        lang: current.lang,
         ..State::default()
     };
     let issues = apply(&mut state, fragment);
@@ -269,7 +270,7 @@ fn apply_key(state: &mut State, key: &str, value: &str) -> Result<(), String> {
                 .filter(|d| *d <= MAX_DECIMALS)
                 .ok_or_else(|| fill(t.link_decimals, &[value, &MAX_DECIMALS.to_string()]))?;
         }
-        "present" => state.present = flag(value)?,
+        "present" => state.present = crate::link::values::flag(value)?,
         "theme" => {
             state.theme = match value {
                 "system" => ThemeChoice::System,
@@ -277,6 +278,12 @@ fn apply_key(state: &mut State, key: &str, value: &str) -> Result<(), String> {
                 "dark" => ThemeChoice::Dark,
                 _ => return Err(one_of(&["light", "dark", "system"])),
             }
+        }
+        "lang" => {
+            let codes: Vec<&str> = Lang::ALL.iter().map(|lang| lang.code()).collect();
+            let lang = Lang::from_code(value)
+                .ok_or_else(|| fill(t.link_lang, &[value, &codes.join(", ")]))?;
+            state.lang = Some(lang);
         }
         _ => {
             for lesson in crate::lessons::LESSONS {

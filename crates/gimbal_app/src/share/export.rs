@@ -1,13 +1,13 @@
 //! "Share" → save: the views as a PNG at a chosen size, on their
-//! background or transparent ([`crate::figure`]); and on the desktop the
-//! scene, as a file to open again ([`crate::scene_file`]). The web saves
+//! background or transparent ([`crate::share::figure`]); and on the desktop the
+//! scene, as a file to open again ([`crate::link::scene_file`]). The web saves
 //! the PNG as a download; the desktop writes files where the dialog says.
 
-use crate::figure::{Look, SIDES};
-use crate::state::State;
+use crate::link::state::State;
+use crate::share::figure::{Look, SIDES};
 #[cfg(not(target_arch = "wasm32"))]
-use crate::text::fill;
-use crate::text::tr;
+use crate::words::fill;
+use crate::words::tr;
 
 /// What the Save window holds between frames.
 pub struct SaveDialog {
@@ -233,7 +233,7 @@ pub fn save_image(
     request: ImageRequest,
     outcome: &Outcome,
 ) {
-    if let Err(why) = crate::figure::check_size(request.size) {
+    if let Err(why) = crate::share::figure::check_size(request.size) {
         outcome.set(Some(Err(why)));
         return;
     }
@@ -284,7 +284,7 @@ fn save_png(
     path: &std::path::Path,
 ) -> Result<String, String> {
     crate::cli::png_path(&path.to_string_lossy())?;
-    let image = crate::figure::render(state, size, look)?;
+    let image = crate::share::figure::render(state, size, look)?;
     crate::cli::render::write_png(&image, path)?;
     Ok(fill(tr().save_done, &[&shown_path(path)]))
 }
@@ -298,7 +298,7 @@ fn scene_form(ui: &mut egui::Ui, dialog: &mut SaveDialog, state: &State) -> Opti
     let mut link = None;
     ui.horizontal(|ui| {
         if ui.button(t.save_scene_button).clicked() {
-            let result = std::fs::write(&path, crate::scene_file::to_json(state))
+            let result = std::fs::write(&path, crate::link::scene_file::to_json(state))
                 .map(|()| fill(t.save_done, &[&shown_path(&path)]))
                 .map_err(|err| format!("{}: {err}", path.display()));
             dialog.outcome.set(Some(result));
@@ -323,11 +323,13 @@ fn scene_form(ui: &mut egui::Ui, dialog: &mut SaveDialog, state: &State) -> Opti
 #[cfg(not(target_arch = "wasm32"))]
 pub fn read_scene(path: &std::path::Path) -> Result<String, String> {
     let metadata = std::fs::metadata(path).map_err(|err| format!("{}: {err}", path.display()))?;
-    if metadata.len() > crate::scene_file::MAX_BYTES as u64 {
-        return Err(crate::scene_file::SceneError::TooLarge(metadata.len() as usize).to_string());
+    if metadata.len() > crate::link::scene_file::MAX_BYTES as u64 {
+        return Err(
+            crate::link::scene_file::SceneError::TooLarge(metadata.len() as usize).to_string(),
+        );
     }
     let json = std::fs::read_to_string(path).map_err(|err| format!("{}: {err}", path.display()))?;
-    crate::scene_file::to_link(&json).map_err(|err| format!("{}: {err}", path.display()))
+    crate::link::scene_file::to_link(&json).map_err(|err| format!("{}: {err}", path.display()))
 }
 
 /// `path` made absolute, as a student would look for it.

@@ -7,8 +7,8 @@
 
 use std::sync::Arc;
 
-const SANS: &[u8] = include_bytes!("../fonts/DejaVuSans-gimbal.ttf");
-const MONO: &[u8] = include_bytes!("../fonts/DejaVuSansMono-gimbal.ttf");
+const SANS: &[u8] = include_bytes!("../../fonts/DejaVuSans-gimbal.ttf");
+const MONO: &[u8] = include_bytes!("../../fonts/DejaVuSansMono-gimbal.ttf");
 
 /// The two faces: proportional, and monospace falling back to proportional.
 #[must_use]
@@ -43,7 +43,8 @@ mod tests {
         let ctx = egui::Context::default();
         super::install(&ctx);
         let mut output = ctx.run_ui(Default::default(), |ui| {
-            for (_, text) in crate::text::EN.entries() {
+            let catalogs = crate::words::Lang::ALL.map(|lang| lang.catalog().entries());
+            for (_, text) in catalogs.into_iter().flatten() {
                 ui.label(text);
                 ui.label(egui::RichText::new(text).monospace());
             }

@@ -1,17 +1,17 @@
 //! The bar across the top: the lessons, and the settings every lesson shares.
 
-use crate::layout::Layout;
+use crate::frame::layout::Layout;
 use crate::lessons::LESSONS;
-use crate::state::{AngleUnit, MAX_DECIMALS, State, ThemeChoice};
-use crate::text::tr;
+use crate::link::state::{AngleUnit, MAX_DECIMALS, State, ThemeChoice};
+use crate::words::{Lang, fill, tr};
 
 /// The lesson bar and the settings; `fragment` is the current link, and
 /// `app_folder` the app's folder when it runs inside another page.
 pub fn top_bar(
     ui: &mut egui::Ui,
-    state: &mut State,
+    (state, system_lang): (&mut State, Lang),
     (help_open, panel_open): (&mut bool, &mut bool),
-    save: &mut crate::export::SaveDialog,
+    save: &mut crate::share::export::SaveDialog,
     layout: Layout,
     (fragment, app_folder): (&str, Option<&str>),
 ) {
@@ -46,27 +46,28 @@ pub fn top_bar(
             }
             ui.toggle_value(&mut state.present, t.present)
                 .on_hover_text(t.present_hint);
-            ui.menu_button(t.settings, |ui| settings_menu(ui, state));
+            ui.menu_button(t.settings, |ui| settings_menu(ui, state, system_lang));
             ui.menu_button(t.share, |ui| {
                 if ui
                     .button(t.copy_link)
                     .on_hover_text(t.copy_link_hint)
                     .clicked()
                 {
-                    ui.ctx().copy_text(crate::link_text(app_folder, fragment));
+                    ui.ctx()
+                        .copy_text(crate::share::snippet::link_text(app_folder, fragment));
                 }
                 if ui
                     .button(t.copy_embed)
                     .on_hover_text(t.copy_embed_hint)
                     .clicked()
                 {
-                    ui.ctx().copy_text(crate::embed_snippet(
-                        &app_folder.map_or_else(crate::page_folder, str::to_owned),
+                    ui.ctx().copy_text(crate::share::snippet::embed_snippet(
+                        &app_folder.map_or_else(crate::share::snippet::page_folder, str::to_owned),
                         fragment,
                     ));
                 }
                 ui.separator();
-                crate::export::save_menu(ui, save);
+                crate::share::export::save_menu(ui, save);
             })
             .response
             .on_hover_text(t.share_hint);
@@ -118,8 +119,20 @@ fn lesson_buttons(ui: &mut egui::Ui, state: &mut State) {
     }
 }
 
-fn settings_menu(ui: &mut egui::Ui, state: &mut State) {
+fn settings_menu(ui: &mut egui::Ui, state: &mut State, system_lang: Lang) {
     let t = tr();
+    ui.horizontal_wrapped(|ui| {
+        ui.label(t.language);
+        let before = state.lang;
+        let automatic = fill(t.language_auto, &[system_lang.native_name()]);
+        ui.selectable_value(&mut state.lang, None, automatic);
+        for lang in Lang::ALL {
+            ui.selectable_value(&mut state.lang, Some(lang), lang.native_name());
+        }
+        if state.lang != before {
+            crate::words::remember_choice(state.lang);
+        }
+    });
     ui.horizontal(|ui| {
         ui.label(t.unit);
         ui.selectable_value(&mut state.unit, AngleUnit::Degrees, t.degrees);

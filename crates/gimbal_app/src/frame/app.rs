@@ -2,16 +2,16 @@
 //! lays out the bars, panels and viewports for the screen it is on, handles
 //! the keyboard, and keeps the link (the URL fragment) in step.
 
-use crate::fragment::{LinkIssue, state_from_fragment, to_fragment};
-use crate::frame_probe::FrameProbe;
-use crate::layout::Layout;
+use crate::frame::layout::Layout;
+use crate::frame::probe::FrameProbe;
+use crate::frame::representations::{PasteBox, representations_panel};
+use crate::frame::viewport::{split, viewport};
+use crate::frame::viewport_callback::ViewportResources;
 use crate::lessons::{LESSONS, Live, by_id};
-use crate::link_port::{Incoming, LinkPort};
-use crate::representations::{PasteBox, representations_panel};
-use crate::state::{CameraState, State};
-use crate::text::tr;
-use crate::viewport::{split, viewport};
-use crate::viewport_callback::ViewportResources;
+use crate::link::fragment::{LinkIssue, state_from_fragment, to_fragment};
+use crate::link::port::{Incoming, LinkPort};
+use crate::link::state::{CameraState, State};
+use crate::words::{Lang, lang, set_lang, tr};
 
 /// How much of the app's chrome is around the views.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -56,6 +56,12 @@ pub struct AppOptions {
     /// A link to open (`lesson=euler&rotation=…`): the URL fragment on the
     /// web, `gimbal open`'s argument natively.
     pub link: Option<String>,
+    /// The language spoken while neither a link nor Settings chose one: the
+    /// first of the browser's or the desktop's languages that Gimbal speaks.
+    pub lang: Lang,
+    /// The language chosen in Settings on an earlier visit (the web keeps
+    /// it in the browser; the desktop in its saved state).
+    pub chosen_lang: Option<Lang>,
 }
 
 /// The key under which the desktop app keeps its state.
@@ -74,7 +80,7 @@ pub struct GimbalApp {
     /// The side panel, where the layout lets it fold away.
     panel_open: bool,
     /// The Save window: a picture, or (desktop) the scene.
-    save: crate::export::SaveDialog,
+    save: crate::share::export::SaveDialog,
     gpu_available: bool,
     probe: FrameProbe,
     /// Whether the issues shown are of a state refused whole (else of a
@@ -85,7 +91,7 @@ pub struct GimbalApp {
     /// Where the link goes and new links come from, if anywhere.
     port: Option<Box<dyn LinkPort>>,
     #[cfg(not(target_arch = "wasm32"))]
-    screenshot: Option<crate::screenshot::Screenshot>,
+    screenshot: Option<crate::share::screenshot::Screenshot>,
 }
 
 impl GimbalApp {
@@ -94,7 +100,7 @@ impl GimbalApp {
     /// left, else the defaults.
     #[must_use]
     pub fn new(cc: &eframe::CreationContext<'_>, options: AppOptions) -> Self {
-        crate::fonts::install(&cc.egui_ctx);
+        crate::words::fonts::install(&cc.egui_ctx);
         let backend = match &cc.wgpu_render_state {
             Some(render_state) => {
                 ViewportResources::install(render_state);
@@ -102,7 +108,10 @@ impl GimbalApp {
             }
             None => None,
         };
-        let mut state = State::default();
+        let mut state = State {
+            lang: options.chosen_lang,
+            ..State::default()
+        };
         #[cfg(not(target_arch = "wasm32"))]
         if options.screenshot_to.is_none()
             && let Some(saved) = cc
@@ -117,15 +126,16 @@ impl GimbalApp {
             .as_deref()
             .filter(|l| !l.trim_start_matches('#').is_empty())
         {
-            (state, link_issues) = state_from_fragment(&state, link);
+            (state, link_issues) = opened(&state, link, options.lang);
         }
+        set_lang(state.lang.unwrap_or(options.lang));
         let written_fragment = to_fragment(&state);
         Self {
             #[cfg(not(target_arch = "wasm32"))]
             screenshot: options
                 .screenshot_to
                 .clone()
-                .map(crate::screenshot::Screenshot::new),
+                .map(crate::share::screenshot::Screenshot::new),
             options,
             state,
             live: Live::default(),
@@ -134,7 +144,7 @@ impl GimbalApp {
             issues_refused: false,
             help_open: false,
             panel_open: true,
-            save: crate::export::SaveDialog::default(),
+            save: crate::share::export::SaveDialog::default(),
             gpu_available: backend.is_some(),
             probe: FrameProbe::new(backend),
             written_fragment,
@@ -211,7 +221,7 @@ impl GimbalApp {
 
     /// Opens `link` as a fresh page would, reporting what was wrong with it.
     pub fn open_link(&mut self, link: &str) {
-        let (state, issues) = state_from_fragment(&self.state, link);
+        let (state, issues) = opened(&self.state, link, self.options.lang);
         self.state = state;
         self.link_issues = issues;
         self.issues_refused = false;
@@ -238,10 +248,10 @@ impl GimbalApp {
     fn open_dropped_scenes(&mut self, ctx: &egui::Context) {
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
         for file in dropped {
-            match crate::export::read_scene(file.path()) {
+            match crate::share::export::read_scene(file.path()) {
                 Ok(link) => self.open_link(&link),
                 Err(why) => {
-                    self.save.showing = Some(crate::export::Showing::Scene);
+                    self.save.showing = Some(crate::share::export::Showing::Scene);
                     self.save.outcome.set(Some(Err(why)));
                 }
             }
@@ -259,18 +269,18 @@ impl GimbalApp {
         self.options
             .app_folder
             .clone()
-            .unwrap_or_else(crate::page_folder)
+            .unwrap_or_else(crate::share::snippet::page_folder)
     }
 
-    /// The keyboard shortcuts ([`crate::keys`]).
+    /// The keyboard shortcuts ([`crate::frame::keys`]).
     fn handle_keys(&mut self, ctx: &egui::Context) {
-        use crate::keys::KeyAction;
-        for action in crate::keys::actions(ctx) {
+        use crate::frame::keys::KeyAction;
+        for action in crate::frame::keys::actions(ctx) {
             match action {
                 KeyAction::Lesson(index) => {
                     if let Some(lesson) = LESSONS.get(index) {
+                        by_id(&self.state.lesson).stop(&mut self.live);
                         self.state.lesson = lesson.id().to_owned();
-                        self.live.playing_since = None;
                     }
                 }
                 KeyAction::Reset => self.reset(),
@@ -283,9 +293,9 @@ impl GimbalApp {
 
     /// `R`: the identity rotation, the home view, the lesson's animations stopped.
     fn reset(&mut self) {
-        self.state.rotation = crate::current_rotation::CurrentRotation::default();
+        self.state.rotation = crate::link::current_rotation::CurrentRotation::default();
         self.state.camera = CameraState::HOME;
-        self.live.playing_since = None;
+        by_id(&self.state.lesson).stop(&mut self.live);
     }
 
     /// Theme, size and contrast follow the state.
@@ -304,7 +314,7 @@ impl GimbalApp {
         }
         let zoom = self.state.ui_scale.clamp(0.5, 3.0)
             * if self.state.present {
-                crate::layout::PRESENT_ZOOM
+                crate::frame::layout::PRESENT_ZOOM
             } else {
                 1.0
             };
@@ -467,7 +477,10 @@ impl GimbalApp {
                 };
                 let button = ui.button(label).on_hover_text(t.open_in_gimbal_hint);
                 if button.clicked() {
-                    let url = crate::full_app_url(&self.app_folder(), &to_fragment(&self.state));
+                    let url = crate::share::snippet::full_app_url(
+                        &self.app_folder(),
+                        &to_fragment(&self.state),
+                    );
                     ui.ctx().open_url(egui::OpenUrl::new_tab(url));
                 }
             });
@@ -478,9 +491,9 @@ impl GimbalApp {
         let layout = Layout::of(size, self.state.present);
         let touched = ui.input(egui::InputState::has_touch_screen);
         Layout::apply_style(ui.ctx(), layout.is_touch(size, self.state.present, touched));
-        crate::top_bar::top_bar(
+        crate::frame::top_bar::top_bar(
             ui,
-            &mut self.state,
+            (&mut self.state, self.options.lang),
             (&mut self.help_open, &mut self.panel_open),
             &mut self.save,
             layout,
@@ -498,13 +511,16 @@ impl GimbalApp {
                         egui::ScrollArea::vertical().show(ui, |ui| self.combined_panel(ui));
                     });
             }
+            // Side panels are capped (Layout::side_panel_max) and scroll both
+            // ways: content wider than its share scrolls instead of pushing
+            // the views aside or being cut off.
             Layout::Narrow if self.panel_open => {
                 egui::Panel::left("controls")
                     .resizable(true)
                     .default_size(layout.side_panel_width(size.x))
-                    .max_size(size.x * 0.45)
+                    .max_size(layout.side_panel_max(size.x))
                     .show(ui, |ui| {
-                        egui::ScrollArea::vertical().show(ui, |ui| self.combined_panel(ui));
+                        egui::ScrollArea::both().show(ui, |ui| self.combined_panel(ui));
                     });
             }
             Layout::Narrow => {}
@@ -512,15 +528,17 @@ impl GimbalApp {
                 egui::Panel::left("controls")
                     .resizable(true)
                     .default_size(layout.side_panel_width(size.x))
+                    .max_size(layout.side_panel_max(size.x))
                     .show(ui, |ui| {
-                        egui::ScrollArea::vertical().show(ui, |ui| self.lesson_panel(ui));
+                        egui::ScrollArea::both().show(ui, |ui| self.lesson_panel(ui));
                     });
                 if self.panel_open {
                     egui::Panel::right("representations")
                         .resizable(true)
                         .default_size(layout.side_panel_width(size.x))
+                        .max_size(layout.side_panel_max(size.x))
                         .show(ui, |ui| {
-                            egui::ScrollArea::vertical().id_salt("reps").show(ui, |ui| {
+                            egui::ScrollArea::both().id_salt("reps").show(ui, |ui| {
                                 ui.heading(tr().representations);
                                 self.representations(ui);
                             });
@@ -536,9 +554,23 @@ impl GimbalApp {
     }
 }
 
+/// The state `link` opens from `current`, and what was wrong with it, in
+/// the language the new state speaks (`system` unless it names one).
+fn opened(current: &State, link: &str, system: Lang) -> (State, Vec<LinkIssue>) {
+    set_lang(current.lang.unwrap_or(system));
+    let (state, issues) = state_from_fragment(current, link);
+    let speaks = state.lang.unwrap_or(system);
+    if speaks == lang() {
+        return (state, issues);
+    }
+    set_lang(speaks);
+    state_from_fragment(current, link)
+}
+
 impl eframe::App for GimbalApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         self.probe.begin_frame();
+        set_lang(self.state.lang.unwrap_or(self.options.lang));
         let ctx = ui.ctx().clone();
         // Panels drawn before an edit show last frame's numbers: a change
         // earns one more frame, so that everything agrees when drawing stops.
@@ -556,9 +588,11 @@ impl eframe::App for GimbalApp {
         } else {
             self.embed_ui(ui);
         }
-        crate::keys::help_window(&ctx, &mut self.help_open);
+        crate::frame::keys::help_window(&ctx, &mut self.help_open);
         let gpu = frame.wgpu_render_state();
-        if let Some(link) = crate::export::save_window(&ctx, &mut self.save, &self.state, gpu) {
+        if let Some(link) =
+            crate::share::export::save_window(&ctx, &mut self.save, &self.state, gpu)
+        {
             self.open_link(&link);
         }
         if let Some(request) = self
@@ -566,7 +600,7 @@ impl eframe::App for GimbalApp {
             .as_mut()
             .and_then(|port| port.take_image_request())
         {
-            crate::export::save_image(gpu, &self.state, request, &self.save.outcome);
+            crate::share::export::save_image(gpu, &self.state, request, &self.save.outcome);
         }
         if let Some(gpu) = gpu
             && self.save.outcome.waiting()

@@ -1,4 +1,5 @@
-//! Every string the UI shows, in one catalog.
+//! The English catalog, which also defines [`Catalog`]: one field per
+//! string the UI shows, its English text as the field's doc.
 //!
 //! A plain table rather than an i18n crate: a struct with one field per
 //! string costs nothing in the wasm bundle (fluent and its parser add
@@ -74,6 +75,8 @@ catalog! {
     theme_light: "Light",
     theme_dark: "Dark",
     ui_scale: "size of the controls",
+    language: "Language",
+    language_auto: "Automatic ({})",
     no_gpu: "The 3D view needs WebGPU or WebGL2, and this device offers neither.",
     intrinsic: "intrinsic",
     extrinsic: "extrinsic",
@@ -106,6 +109,7 @@ catalog! {
     link_cam_elevation: "elevation",
     link_cam_distance: "distance",
     link_cam_target: "target coordinate",
+    link_lang: "`{}` is no language Gimbal speaks: {}",
     link_banner: "Parts of this link could not be used; the rest was applied:",
     state_refused: "This state was not applied, and the view is unchanged:",
     rep_matrix: "Matrix R (3 × 3)",
@@ -320,68 +324,4 @@ catalog! {
     key_escape: "close this help",
     key_mouse_name: "drag · scroll · pinch",
     key_mouse: "orbit (drag), zoom (scroll or pinch), reset the view (double-click)",
-}
-
-/// The catalog in use.
-#[must_use]
-pub fn tr() -> &'static Catalog {
-    &EN
-}
-
-/// `template` with each `{}` replaced by the next of `args`.
-///
-/// ```
-/// # use gimbal_app::text::fill;
-/// assert_eq!(fill("{} of {}", &["1", "3"]), "1 of 3");
-/// ```
-#[must_use]
-pub fn fill(template: &str, args: &[&str]) -> String {
-    let mut out = String::with_capacity(template.len());
-    let mut args = args.iter();
-    let mut rest = template;
-    while let Some(at) = rest.find("{}") {
-        out.push_str(&rest[..at]);
-        out.push_str(args.next().copied().unwrap_or("{}"));
-        rest = &rest[at + 2..];
-    }
-    out.push_str(rest);
-    out
-}
-
-/// The keyboard help: each key and what it does.
-#[must_use]
-pub fn key_help() -> [(&'static str, &'static str); 7] {
-    let t = tr();
-    [
-        ("1 – 6", t.key_lessons),
-        ("R", t.key_reset),
-        ("P", t.key_present),
-        ("?", t.key_help),
-        ("↑ ↓", t.key_arrows),
-        ("Esc", t.key_escape),
-        (t.key_mouse_name, t.key_mouse),
-    ]
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn every_string_is_non_empty_and_templates_are_balanced() {
-        for (key, text) in EN.entries() {
-            assert!(!text.trim().is_empty(), "{key} is empty");
-            assert!(!text.contains("{{") && !text.contains("}}"), "{key}");
-            assert_eq!(
-                text.matches('{').count(),
-                text.matches('}').count(),
-                "{key}"
-            );
-        }
-    }
-
-    #[test]
-    fn fill_leaves_missing_arguments_visible() {
-        assert_eq!(fill("a {} b {}", &["1"]), "a 1 b {}");
-    }
 }

@@ -56,7 +56,7 @@ impl CurrentRotation {
                 if let RotationSpec::Quat([w, x, y, z]) = spec
                     && rotation.quat().dot(DQuat::from_xyzw(x, y, z, w)) < 0.0
                 {
-                    warnings.push(crate::text::tr().warn_antipodal.to_owned());
+                    warnings.push(crate::words::tr().warn_antipodal.to_owned());
                 }
                 *self = Self {
                     spec,
