@@ -23,7 +23,9 @@ fn starts_on_the_rotation_matrix_with_the_identity() {
         "the viewport has a GPU device"
     );
     assert_eq!(h.state().state().lesson, "matrix");
-    assert_eq!(h.state().viewport_rects().1, "wide");
+    // A 1280-point laptop has one panel: two would leave the view less
+    // than half the screen.
+    assert_eq!(h.state().viewport_rects().1, "narrow");
     assert!(
         h.query_all_by_label_contains("Rotation matrices").count() >= 2,
         "lesson bar and heading"
@@ -88,7 +90,7 @@ fn number_keys_switch_lessons_p_presents_question_mark_helps_r_resets() {
 
 #[test]
 fn shortcuts_do_not_fire_while_typing() {
-    let mut h = harness(egui::Theme::Light);
+    let mut h = common::desktop(egui::Theme::Light);
     h.run();
     h.get_by_role_and_label(egui::accesskit::Role::TextInput, "Paste a rotation")
         .click();

@@ -5,12 +5,12 @@
 
 mod common;
 
-use common::{harness, snapshot_options, value_of};
+use common::{snapshot_options, value_of};
 use egui_kittest::kittest::Queryable as _;
 use gimbal_app::lessons::euler::rings_coplanar;
 
 fn open(lesson: &str, theme: egui::Theme) -> egui_kittest::Harness<'static, gimbal_app::GimbalApp> {
-    let mut h = harness(theme);
+    let mut h = common::desktop(theme);
     h.state_mut().state_mut().lesson = lesson.to_owned();
     h.run();
     h

@@ -312,9 +312,12 @@ impl GimbalApp {
         if ctx.options(|o| o.theme_preference) != preference {
             ctx.set_theme(preference);
         }
-        let zoom = self.state.ui_scale.clamp(0.5, 3.0)
+        let scale = self.state.ui_scale.clamp(0.5, 3.0);
+        let zoom = scale
             * if self.state.present {
-                crate::frame::layout::PRESENT_ZOOM
+                // The screen's size at zoom 1, whatever the zoom now.
+                let screen = ctx.content_rect().size() * ctx.zoom_factor();
+                crate::frame::layout::present_zoom(screen)
             } else {
                 1.0
             };
@@ -511,16 +514,15 @@ impl GimbalApp {
                         egui::ScrollArea::vertical().show(ui, |ui| self.combined_panel(ui));
                     });
             }
-            // Side panels are capped (Layout::side_panel_max) and scroll both
-            // ways: content wider than its share scrolls instead of pushing
-            // the views aside or being cut off.
+            // Side panels are capped (Layout::lesson_panel_max and
+            // representations_panel_max), so the views keep half the screen.
             Layout::Narrow if self.panel_open => {
                 egui::Panel::left("controls")
                     .resizable(true)
                     .default_size(layout.side_panel_width(size.x))
-                    .max_size(layout.side_panel_max(size.x))
+                    .max_size(layout.lesson_panel_max(size.x))
                     .show(ui, |ui| {
-                        egui::ScrollArea::both().show(ui, |ui| self.combined_panel(ui));
+                        side_scroll(ui, "controls", |ui| self.combined_panel(ui));
                     });
             }
             Layout::Narrow => {}
@@ -528,17 +530,17 @@ impl GimbalApp {
                 egui::Panel::left("controls")
                     .resizable(true)
                     .default_size(layout.side_panel_width(size.x))
-                    .max_size(layout.side_panel_max(size.x))
+                    .max_size(layout.lesson_panel_max(size.x))
                     .show(ui, |ui| {
-                        egui::ScrollArea::both().show(ui, |ui| self.lesson_panel(ui));
+                        side_scroll(ui, "controls", |ui| self.lesson_panel(ui));
                     });
                 if self.panel_open {
                     egui::Panel::right("representations")
                         .resizable(true)
                         .default_size(layout.side_panel_width(size.x))
-                        .max_size(layout.side_panel_max(size.x))
+                        .max_size(Layout::representations_panel_max(size.x))
                         .show(ui, |ui| {
-                            egui::ScrollArea::both().id_salt("reps").show(ui, |ui| {
+                            side_scroll(ui, "reps", |ui| {
                                 ui.heading(tr().representations);
                                 self.representations(ui);
                             });
@@ -552,6 +554,15 @@ impl GimbalApp {
         });
         self.probe.layout = layout.name();
     }
+}
+
+/// A side panel's contents, scrolling down. The panel grows with its
+/// widest row up to its cap (`Layout::lesson_panel_max`): a row that scrolled
+/// sideways instead would widen the wrap width of every text in the panel.
+fn side_scroll(ui: &mut egui::Ui, id: &str, add_contents: impl FnOnce(&mut egui::Ui)) {
+    egui::ScrollArea::vertical()
+        .id_salt(id)
+        .show(ui, add_contents);
 }
 
 /// The state `link` opens from `current`, and what was wrong with it, in

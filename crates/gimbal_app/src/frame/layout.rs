@@ -5,16 +5,28 @@
 /// 12.5-point body text becomes 25 pixels on a 1920 × 1080 projector.
 pub const PRESENT_ZOOM: f32 = 2.0;
 
+/// Presentation mode's zoom on a screen of `size` points at zoom 1:
+/// [`PRESENT_ZOOM`] on a full-HD projector and larger, less on a smaller
+/// one (a laptop, a tablet), so that it keeps at least 960 × 540 points
+/// and the frame's layouts still fit; never below 1.
+#[must_use]
+pub fn present_zoom(size: egui::Vec2) -> f32 {
+    (size.x / 960.0)
+        .min(size.y / 540.0)
+        .clamp(1.0, PRESENT_ZOOM)
+}
+
 /// The smallest touch target, in points (Apple's and Google's guidance).
 pub const TOUCH_TARGET: f32 = 44.0;
 
 /// An arrangement of the frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Layout {
-    /// Portrait or very narrow (phones, tablets upright): the viewport on
-    /// top, at least half the screen, the controls scrolling below it.
+    /// Portrait (phones, tablets upright): the viewport on top, half the
+    /// screen, the controls scrolling below it.
     Stacked,
-    /// Landscape but not wide (phones on their side, tablets, presenting):
+    /// Landscape but not wide (phones on their side, tablets, small
+    /// windows, presenting):
     /// one side panel that folds away, the viewport beside it.
     Narrow,
     /// Laptops and up: the lesson on the left, the representations on the
@@ -22,16 +34,18 @@ pub enum Layout {
     Wide,
 }
 
-/// The narrowest screen (points) with two side panels: each may take a
-/// quarter of it, and a quarter of this is the narrowest a panel is useful.
-/// Narrower landscape screens fold the representations into the one panel.
-pub const WIDE_FROM: f32 = 1200.0;
+/// The narrowest screen (points) with two side panels: the lessons' panels
+/// (about 420 points: a stack row, the symbolic matrix) and the
+/// representations (about 350) then fit in half of it. Narrower landscape
+/// screens, a 1280-point laptop among them, fold the representations into
+/// the one panel, under the lesson.
+pub const WIDE_FROM: f32 = 1600.0;
 
 impl Layout {
     /// The layout for a screen of `size` points.
     #[must_use]
     pub fn of(size: egui::Vec2, presenting: bool) -> Self {
-        if size.x < 560.0 || (size.y > size.x && size.x < 900.0) {
+        if size.y > size.x && size.x < 900.0 {
             Self::Stacked
         } else if size.x < WIDE_FROM || presenting {
             Self::Narrow
@@ -75,34 +89,43 @@ impl Layout {
     }
 
     /// A side panel's starting width for a screen `width` points wide:
-    /// never more than [`Self::side_panel_max`].
+    /// never more than [`Self::lesson_panel_max`].
     #[must_use]
     pub fn side_panel_width(self, width: f32) -> f32 {
         let start = match self {
             Self::Wide => (width * 0.25).clamp(300.0, 380.0),
-            _ => (width * 0.40).clamp(240.0, 400.0),
+            // The widest lesson's rows (a stack factor, the symbolic matrix,
+            // an elementary rotation beside its numbers) need about 430.
+            _ => (width * 0.40).clamp(240.0, 440.0),
         };
-        start.min(self.side_panel_max(width))
+        start.min(self.lesson_panel_max(width))
     }
 
-    /// The most a side panel may take of a screen `width` points wide, so
-    /// that the views keep at least half of it whatever the panels hold
-    /// (German's longer words, touch-sized rows, a wide formula, which then
-    /// scrolls): a quarter each beside two panels, 45 % for the one.
+    /// The most the lesson's panel may take of a screen `width` points
+    /// wide, so that the views keep at least half of it whatever the panel
+    /// holds (German's longer words, touch-sized rows, ten decimals, which
+    /// then scroll): 28 % beside the representations, 45 % alone.
     #[must_use]
-    pub fn side_panel_max(self, width: f32) -> f32 {
+    pub fn lesson_panel_max(self, width: f32) -> f32 {
         match self {
-            Self::Wide => width * 0.25,
+            Self::Wide => width * 0.28,
             _ => width * 0.45,
         }
     }
 
+    /// The most the representations' panel may take beside the lesson's
+    /// (wide layout): the rest of half the screen.
+    #[must_use]
+    pub fn representations_panel_max(width: f32) -> f32 {
+        width * 0.22
+    }
+
     /// The controls' height below the viewport in the stacked layout, so
-    /// that the viewport keeps at least half of a screen `height` tall whose
-    /// bars end at `top`.
+    /// that the viewport keeps half of a screen `height` tall whose bars
+    /// end at `top`.
     #[must_use]
     pub fn stacked_controls_height(self, height: f32, top: f32) -> f32 {
-        (height * 0.5 - top).max(120.0)
+        (height * 0.5 - top).max(0.0)
     }
 }
 
@@ -117,8 +140,9 @@ mod tests {
         assert_eq!(of(844.0, 390.0), Layout::Narrow, "phone, landscape");
         assert_eq!(of(768.0, 1024.0), Layout::Stacked, "tablet, portrait");
         assert_eq!(of(1024.0, 768.0), Layout::Narrow, "tablet, landscape");
-        assert_eq!(of(1280.0, 800.0), Layout::Wide, "laptop");
+        assert_eq!(of(1280.0, 800.0), Layout::Narrow, "laptop");
         assert_eq!(of(1180.0, 820.0), Layout::Narrow, "tablet, landscape");
+        assert_eq!(of(1920.0, 1080.0), Layout::Wide, "desktop");
         assert_eq!(
             Layout::of(egui::vec2(960.0, 540.0), true),
             Layout::Narrow,
@@ -135,6 +159,14 @@ mod tests {
         assert!(touch(390.0, 844.0, false) && touch(844.0, 390.0, false));
         assert!(touch(768.0, 1024.0, false) && touch(1024.0, 768.0, false));
         assert!(!touch(1280.0, 800.0, false) && !touch(960.0, 540.0, true));
+    }
+
+    #[test]
+    fn presenting_zooms_to_two_on_a_projector_and_less_on_smaller_screens() {
+        assert_eq!(present_zoom(egui::vec2(1920.0, 1080.0)), 2.0);
+        assert_eq!(present_zoom(egui::vec2(3840.0, 2160.0)), 2.0);
+        assert!((present_zoom(egui::vec2(1280.0, 800.0)) - 1280.0 / 960.0).abs() < 1e-6);
+        assert_eq!(present_zoom(egui::vec2(800.0, 600.0)), 1.0);
     }
 
     #[test]

@@ -246,11 +246,24 @@ fn paste_box(ui: &mut egui::Ui, state: &mut State, paste: &mut PasteBox) {
     ui.label(egui::RichText::new(t.paste_heading).strong());
     let mut apply = false;
     ui.horizontal(|ui| {
+        // The field takes what the button leaves, in any language: a field
+        // that overflowed would widen the panel, and so itself, every frame.
+        let button = ui
+            .painter()
+            .layout_no_wrap(
+                t.paste_apply.to_owned(),
+                egui::TextStyle::Button.resolve(ui.style()),
+                egui::Color32::WHITE,
+            )
+            .size()
+            .x
+            + 2.0 * ui.spacing().button_padding.x
+            + 2.0 * ui.spacing().item_spacing.x;
         let response = crate::widgets::named(
             ui.add(
                 egui::TextEdit::singleline(&mut paste.text)
                     .hint_text(t.paste_hint)
-                    .desired_width((ui.available_width() - 70.0).max(120.0)),
+                    .desired_width((ui.available_width() - button).max(120.0)),
             ),
             t.paste_heading,
         );

@@ -19,6 +19,13 @@ pub fn harness_sized(size: egui::Vec2, theme: egui::Theme) -> Harness<'static, G
         .build_eframe(|cc| GimbalApp::new(cc, AppOptions::default()))
 }
 
+/// The app on a 1920 × 1080 desktop screen: the lesson and the
+/// representations side by side (a 1280-point laptop folds the
+/// representations under the lesson, where they scroll out of sight).
+pub fn desktop(theme: egui::Theme) -> Harness<'static, GimbalApp> {
+    harness_sized(egui::vec2(1920.0, 1080.0), theme)
+}
+
 /// 60 frames a second, so that two clicks fall in egui's double-click window.
 pub fn harness_60fps() -> Harness<'static, GimbalApp> {
     Harness::builder()

@@ -1,0 +1,164 @@
+//! Gimbal in German: the link's `lang` key and the reader's languages, the
+//! decimal comma in what is shown and typed, and snapshots of every lesson
+//! in German (a laptop in light, a phone, a projector).
+//! Regenerate with `UPDATE_SNAPSHOTS=1 cargo test -p gimbal_app`.
+
+#![cfg(not(target_arch = "wasm32"))]
+
+mod common;
+
+use common::{snapshot_options, value_of};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use gimbal_app::link::state::ThemeChoice;
+use gimbal_app::words::Lang;
+use gimbal_app::{AppOptions, GimbalApp};
+
+/// The app on a screen of `size` points, on a reader whose browser or
+/// desktop speaks `lang`, opened with `link` (if not empty).
+fn app(size: egui::Vec2, lang: Lang, link: &str) -> Harness<'static, GimbalApp> {
+    let options = AppOptions {
+        lang,
+        link: (!link.is_empty()).then(|| link.to_owned()),
+        ..AppOptions::default()
+    };
+    let mut h = Harness::builder()
+        .with_size(size)
+        .with_theme(egui::Theme::Light)
+        .wgpu()
+        .build_eframe(move |cc| GimbalApp::new(cc, options));
+    h.run();
+    h
+}
+
+fn laptop(lang: Lang, link: &str) -> Harness<'static, GimbalApp> {
+    app(egui::vec2(1280.0, 800.0), lang, link)
+}
+
+#[test]
+fn a_german_reader_gets_german_and_lang_en_wins_over_it() {
+    let h = laptop(Lang::De, "");
+    assert!(h.query_by_label("Drehmatrizen").is_some(), "German heading");
+    assert!(h.query_by_label("Rotation matrices").is_none());
+    // No `lang` key: the link does not force the reader's language on others.
+    assert!(!h.state().link().contains("lang="), "{}", h.state().link());
+
+    let h = laptop(Lang::De, "lesson=matrix&lang=en");
+    assert!(h.query_by_label("Rotation matrices").is_some());
+    assert!(h.state().link().contains("lang=en"));
+
+    let h = laptop(Lang::En, "lesson=euler&lang=de");
+    assert!(h.query_by_label("Euler-Winkel").is_some());
+}
+
+#[test]
+fn a_bad_lang_is_reported_in_the_reader_language_and_the_rest_applies() {
+    let h = laptop(Lang::De, "lesson=quat&lang=fr");
+    assert_eq!(h.state().state().lesson, "quat");
+    let issue = &h.state().link_issues()[0];
+    assert_eq!(issue.key, "lang");
+    assert_eq!(
+        issue.message, "`fr` ist keine Sprache von Gimbal: en, de",
+        "{issue}"
+    );
+    // A link in German is reported in German, whatever the reader's language.
+    let h = laptop(Lang::En, "lang=de&decimals=12");
+    assert!(
+        h.state().link_issues()[0]
+            .message
+            .contains("keine ganze Zahl"),
+        "{:?}",
+        h.state().link_issues()
+    );
+}
+
+#[test]
+fn numbers_show_a_decimal_comma_and_fields_take_either_mark() {
+    let mut h = laptop(
+        Lang::De,
+        "lesson=matrix&rotation=euler:ZYX:30,20,10&decimals=4",
+    );
+    // cos 30° in the elementary rotation Rz(30°), with a comma.
+    assert!(h.query_all_by_label("0,8660").count() >= 1);
+    assert!(h.query_by_label("0.8660").is_none());
+    // The link keeps the dot: the text format separates numbers with commas.
+    assert!(h.state().link().contains("rotation=euler:ZYX:30,20,10"));
+
+    for typed in ["0,5", "0.25"] {
+        h.get_by_label("Eintrag r11").click();
+        h.run();
+        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+        h.get_by_label("Eintrag r11").type_text(typed);
+        h.key_press(egui::Key::Enter);
+        h.run();
+        let expected = typed.replace(',', ".").parse::<f64>().expect("a number");
+        assert_eq!(value_of(&h, "Eintrag r11"), expected, "typed {typed}");
+    }
+}
+
+#[test]
+fn the_settings_choice_is_kept_in_the_state_and_automatic_follows_the_reader() {
+    let mut h = laptop(Lang::En, "");
+    h.get_by_label("Settings").click();
+    h.run();
+    h.get_by_label("Deutsch").click();
+    h.run();
+    h.run();
+    assert_eq!(h.state().state().lang, Some(Lang::De));
+    assert!(h.query_by_label("Drehmatrizen").is_some());
+    assert!(h.state().link().contains("lang=de"));
+    // "Automatic (English)": the reader's own language again.
+    h.get_by_label("Einstellungen").click();
+    h.run();
+    h.get_by_label("Automatisch (English)").click();
+    h.run();
+    h.run();
+    assert_eq!(h.state().state().lang, None);
+    assert!(h.query_by_label("Rotation matrices").is_some());
+}
+
+/// Snapshots `lesson` in German on `size`, presenting or not, as
+/// `de_{name}`.
+fn snapshot(lesson: &str, size: egui::Vec2, present: bool, name: &str) {
+    let link = format!("lesson={lesson}&rotation=euler:ZYX:30,-20,60&theme=light&lang=de");
+    let mut h = app(size, Lang::En, &link);
+    assert_eq!(h.state().state().theme, ThemeChoice::Light);
+    // Presentation mode as a teacher turns it on, after the page has opened.
+    h.state_mut().state_mut().present = present;
+    h.run();
+    h.run();
+    h.snapshot_options(format!("de_{name}"), &snapshot_options());
+}
+
+/// One test per snapshot: kittest keeps one snapshot record per test.
+macro_rules! german_snapshots {
+    ($($test:ident: $lesson:literal, $width:literal x $height:literal, $present:literal, $name:literal;)*) => {
+        $(
+            #[test]
+            fn $test() {
+                snapshot($lesson, egui::vec2($width, $height), $present, $name);
+            }
+        )*
+    };
+}
+
+german_snapshots! {
+    snapshot_affine_in_german: "affine", 1280.0 x 800.0, false, "affine_light";
+    snapshot_matrix_in_german: "matrix", 1280.0 x 800.0, false, "matrix_light";
+    snapshot_euler_in_german: "euler", 1280.0 x 800.0, false, "euler_light";
+    snapshot_rodrigues_in_german: "rodrigues", 1280.0 x 800.0, false, "rodrigues_light";
+    snapshot_quat_in_german: "quat", 1280.0 x 800.0, false, "quat_light";
+    snapshot_interp_in_german: "interp", 1280.0 x 800.0, false, "interp_light";
+    snapshot_german_on_a_phone: "euler", 390.0 x 844.0, false, "euler_phone_390x844";
+    snapshot_german_on_a_projector: "euler", 1920.0 x 1080.0, true, "euler_present_1920x1080";
+    snapshot_german_on_a_wide_desktop: "affine", 1920.0 x 1080.0, false, "affine_1920x1080";
+}
+
+#[test]
+fn every_lesson_has_its_german_snapshot() {
+    let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots");
+    for lesson in gimbal_app::lessons::LESSONS {
+        let file = folder.join(format!("de_{}_light.png", lesson.id()));
+        assert!(file.exists(), "{} has no German snapshot", lesson.id());
+    }
+}
