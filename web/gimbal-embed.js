@@ -20,6 +20,7 @@
 // send `Access-Control-Allow-Origin` (the hosting README says how).
 
 import { describe, hasWebGl2, instantiate, mayRunWebGpu, preload, webGpuAdapter } from './bundle.js';
+import { languageOf, wordsIn } from './words.js';
 
 /// `controls` values: the whole lab, the view with the lesson's controls
 /// folded into a corner, or the view alone.
@@ -38,7 +39,7 @@ function gimbalWasm() {
   glue ??= (async () => {
     const webGpu = mayRunWebGpu() && await webGpuAdapter();
     if (!webGpu && !hasWebGl2()) {
-      throw new Error('Gimbal draws in 3D with WebGPU or WebGL2, and this browser offers neither. Turn on hardware acceleration, or try a current Chrome, Edge, Firefox or Safari.');
+      throw new Error(wordsIn(languageOf()).noGpu);
     }
     return instantiate(preload(webGpu ? 'webgpu' : 'webgl2'));
   })();
@@ -96,7 +97,7 @@ class View {
     this.listeners = new Set();
     this.visible = false;
     this.destroyed = false;
-    prepareBox(element, !page);
+    prepareBox(element, !page, state);
     this.handle = Object.freeze({
       set: (next) => this.set(next),
       get: () => this.get(),
@@ -148,7 +149,7 @@ class View {
       this.embed = embed;
       this.embed.set_visible(this.visible);
     } catch (error) {
-      const message = `Gimbal could not start here: ${describe(error)}`;
+      const message = wordsIn(languageOf(this.state)).embedFailed(describe(error));
       showProblem(this.element, message);
       if (this.page) {
         document.getElementById('gimbal-loading')?.remove();
@@ -214,14 +215,14 @@ class View {
 }
 
 /// The box the view fills, with a height if the page gave it none, and
-/// (`waits`) a word on why it is empty.
-function prepareBox(element, waits) {
+/// (`waits`) a word on why it is empty, in the language of its `state`.
+function prepareBox(element, waits, state) {
   if (getComputedStyle(element).position === 'static') element.style.position = 'relative';
   if (element.clientHeight === 0) element.style.height = '400px';
   element.style.overflow = 'hidden';
   if (!waits) return;
   const waiting = document.createElement('p');
-  waiting.textContent = 'Gimbal starts when you scroll here.';
+  waiting.textContent = wordsIn(languageOf(state)).waiting;
   Object.assign(waiting.style, { margin: '0', padding: '1em', font: '14px system-ui, sans-serif', opacity: '0.7' });
   element.replaceChildren(waiting);
 }

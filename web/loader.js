@@ -7,8 +7,17 @@
 // WebGPU adapter or the WebGL2 context) → glue-loaded → wasm-ready here; device-ready → app-ready → first-frame from
 // the app).
 import { describe, hasWebGl2, instantiate, mark, mayRunWebGpu, preload, webGpuAdapter } from './bundle.js';
+import { languageOf, wordsIn } from './words.js';
 
 mark('loader');
+
+// The page speaks the app's language from the start; the app keeps `lang`
+// in step when Settings change it.
+const lang = languageOf(window.location.hash);
+const words = wordsIn(lang);
+document.documentElement.lang = lang;
+const loadingText = document.querySelector('#gimbal-loading p');
+if (loadingText) loadingText.textContent = words.loading;
 
 let canvas = document.getElementById('gimbal-canvas');
 const controls = new URLSearchParams(window.location.search).has('embed') ? 'compact' : 'full';
@@ -16,6 +25,7 @@ const controls = new URLSearchParams(window.location.search).has('embed') ? 'com
 function fail(message) {
   document.getElementById('gimbal-loading')?.remove();
   const box = document.getElementById('gimbal-error');
+  box.querySelector('h1').textContent = words.cannotStart;
   document.getElementById('gimbal-error-text').textContent = message;
   box.hidden = false;
   canvas.hidden = true;
@@ -24,7 +34,7 @@ function fail(message) {
 
 // A panic in the app (an abort, with panic = "abort") surfaces as an error event.
 window.addEventListener('error', (event) => {
-  fail(`Gimbal stopped because of an internal error: ${describe(event.error ?? event.message)}. Reload the page to start again.`);
+  fail(words.internal(describe(event.error ?? event.message)));
 });
 
 /// Runs a preloaded bundle on `target`: `{ ok: true }`, or which part failed.
@@ -55,7 +65,7 @@ function freshCanvas() {
 
 async function main() {
   if (typeof WebAssembly !== 'object') {
-    fail('This browser cannot run WebAssembly, which Gimbal is written in. Try a current Chrome, Edge, Firefox or Safari.');
+    fail(words.noWasm);
     return;
   }
   if (mayRunWebGpu()) {
@@ -85,7 +95,7 @@ async function main() {
   mark('gpu-checked');
   if (!webGl2) {
     loading.abort();
-    fail('Gimbal draws in 3D with WebGPU or WebGL2, and this browser offers neither. Turn on hardware acceleration, or try a current Chrome, Edge, Firefox or Safari.');
+    fail(words.noGpu);
     return;
   }
   report(await attempt(loading, canvas));
@@ -128,9 +138,9 @@ function report(outcome) {
   if (outcome.ok) {
     afterFirstFrame(keepForOffline);
   } else if (outcome.loadError) {
-    fail(`The Gimbal program could not be loaded (${describe(outcome.loadError)}). Check the connection and reload the page.`);
+    fail(words.notLoaded(describe(outcome.loadError)));
   } else if (outcome.startError) {
-    fail(`Gimbal could not start its 3D view: ${describe(outcome.startError)}. If hardware acceleration is off, turn it on and reload.`);
+    fail(words.noView(describe(outcome.startError)));
   }
 }
 

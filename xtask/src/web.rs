@@ -65,6 +65,7 @@ pub fn build() -> Result<PathBuf, String> {
         ("web/embed.html", "embed.html"),
         ("web/loader.js", "loader.js"),
         ("web/bundle.js", "bundle.js"),
+        ("web/words.js", "words.js"),
         ("web/gimbal-embed.js", "gimbal-embed.js"),
         ("web/embed-page.js", "embed-page.js"),
         ("web/examples/notes.html", "examples/notes.html"),

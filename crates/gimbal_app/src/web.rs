@@ -172,6 +172,14 @@ pub(crate) fn publish_probe(probe: &mut FrameProbe) {
     set("layout", probe.layout.into());
     set("lesson", probe.lesson.as_str().into());
     set("linkIssues", JsValue::from_f64(probe.link_issues as f64));
+    set("lang", probe.lang.into());
+    // The page's language follows the app's, for screen readers and
+    // hyphenation; an embed leaves its host page's alone.
+    if let Some(root) = window.document().and_then(|d| d.document_element())
+        && root.get_attribute("lang").as_deref() != Some(probe.lang)
+    {
+        let _ = root.set_attribute("lang", probe.lang);
+    }
     if probe.first_frame_ms.is_none() {
         if let Some(loading) = window
             .document()

@@ -5,6 +5,7 @@
 use egui::FontId;
 use gimbal_app::link::fragment::state_from_fragment;
 use gimbal_app::link::state::State;
+use gimbal_app::words::{Lang, math, speaking};
 use gimbal_math::euler::EulerSequence;
 use gimbal_math::euler_formulas::RecoveryFormulas;
 use gimbal_math::export::{Representation, glam_code, latex, scipy_code};
@@ -66,25 +67,33 @@ fn every_ui_string() -> Vec<String> {
         "quat:-1,0,0,0",
         "axis:0,0,0,1",
     ] {
-        match text.parse::<RotationSpec>() {
-            Err(e) => all.push(e.to_string()),
-            Ok(spec) => match spec.rotation() {
-                Err(e) => all.push(e.to_string()),
-                Ok((_, warnings)) => all.extend(warnings),
-            },
+        for lang in Lang::ALL {
+            speaking(lang, || match text.parse::<RotationSpec>() {
+                Err(e) => all.push(math::spec_error(&e)),
+                Ok(spec) => match spec.rotation() {
+                    Err(e) => all.push(math::spec_error(&e)),
+                    Ok((_, warnings)) => all.extend(warnings.iter().map(math::spec_warning)),
+                },
+            });
         }
     }
     for text in ["spin:1", "rotx:1 * ", "scale:1,2,3 * shearz:1"] {
         if let Err(e) = text.parse::<TransformSpec>() {
-            all.push(e.to_string());
+            for lang in Lang::ALL {
+                all.push(speaking(lang, || math::spec_error(&e)));
+            }
         }
     }
-    // The link banner.
-    let (_, issues) = state_from_fragment(
-        &State::default(),
-        "lesson=x&rotation=%zz&cam=0,95,5&decimals=99&zoom=1&elementary=w&compare=2&present",
-    );
-    all.extend(issues.iter().map(ToString::to_string));
+    // The link banner, in both languages.
+    for lang in Lang::ALL {
+        let (_, issues) = speaking(lang, || {
+            state_from_fragment(
+                &State::default(),
+                "lesson=x&rotation=%zz&cam=0,95,5&decimals=99&zoom=1&elementary=w&compare=2&present&lang=fr&convention=ZxZ",
+            )
+        });
+        all.extend(issues.iter().map(ToString::to_string));
+    }
     all
 }
 

@@ -177,8 +177,11 @@ fn euler_side_by_side_shows_two_views() {
     assert_eq!(h.state().viewport_rects().0.len(), 2);
 }
 
+/// `lesson` on a 1280 × 800 laptop.
 fn snapshot(lesson: &str, theme: egui::Theme, name: &str) {
-    let mut h = open(lesson, theme);
+    let mut h = common::harness(theme);
+    h.state_mut().state_mut().lesson = lesson.to_owned();
+    h.run();
     h.state_mut().state_mut().theme = match theme {
         egui::Theme::Light => gimbal_app::link::state::ThemeChoice::Light,
         egui::Theme::Dark => gimbal_app::link::state::ThemeChoice::Dark,

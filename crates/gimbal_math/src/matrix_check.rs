@@ -114,17 +114,6 @@ impl OrthonormalityReport {
         }
         Ok(())
     }
-
-    /// The warning to show when the matrix was projected, or `None`.
-    #[must_use]
-    pub fn warning(&self) -> Option<String> {
-        (!self.is_orthonormal()).then(|| {
-            format!(
-                "the matrix is not exactly orthonormal (‖MᵀM − I‖ = {:.3e}); the nearest rotation was used",
-                self.orthogonality_error
-            )
-        })
-    }
 }
 
 /// `‖m‖_F`: the square root of the sum of the squared entries.
@@ -200,7 +189,7 @@ mod tests {
         );
         let report = OrthonormalityReport::of(&typed);
         assert_eq!(report.check(), Ok(()));
-        assert!(report.warning().is_some());
+        assert!(!report.is_orthonormal());
         let r = nearest_rotation(typed).expect("near a rotation");
         assert!(r.abs_diff_eq(DMat3::from_rotation_z(std::f64::consts::FRAC_PI_4), 1e-15));
     }

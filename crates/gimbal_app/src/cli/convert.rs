@@ -30,6 +30,7 @@ pub fn convert(text: &str) -> Result<Value, String> {
         .parse()
         .map_err(|e: gimbal_math::spec::SpecError| e.to_string())?;
     let (rotation, warnings) = spec.rotation().map_err(|e| e.to_string())?;
+    let warnings: Vec<String> = warnings.iter().map(ToString::to_string).collect();
     let axis_angle = rotation.axis_angle();
     let mut euler = Map::new();
     for sequence in EulerSequence::ALL {

@@ -89,9 +89,8 @@ pub(crate) fn png_path(text: &str) -> Result<PathBuf, String> {
     if text.len() > 4 && text.ends_with(".png") {
         Ok(PathBuf::from(text))
     } else {
-        Err(format!(
-            "pictures are PNG files: `{text}` does not end in .png"
-        ))
+        // The Save window checks its file name here too, in its language.
+        Err(crate::words::fill(crate::words::tr().save_not_png, &[text]))
     }
 }
 

@@ -634,6 +634,7 @@ impl eframe::App for GimbalApp {
         self.probe.lesson = self.state.lesson.clone();
         self.probe.slider_rails = self.live.slider_rails.clone();
         self.probe.link_issues = self.link_issues.len();
+        self.probe.lang = lang().code();
         self.probe.zoom = ctx.zoom_factor();
         if let Some(port) = &mut self.port {
             port.drawn(&mut self.probe);

@@ -20,6 +20,8 @@ pub struct FrameProbe {
     pub lesson: String,
     /// How many link issues the banner shows.
     pub link_issues: usize,
+    /// The language spoken (`en`, `de`).
+    pub lang: &'static str,
     /// CSS pixels per point: the UI's zoom (2 in presentation mode).
     pub zoom: f32,
     /// When the first frame was drawn (`performance.now()`, ms).
@@ -40,6 +42,7 @@ impl FrameProbe {
             layout: "",
             lesson: String::new(),
             link_issues: 0,
+            lang: "en",
             zoom: 1.0,
             #[cfg(target_arch = "wasm32")]
             first_frame_ms: None,

@@ -7,7 +7,7 @@ use crate::widgets::{angle_edit, copy_menu, error, number_edit, number_grid, sec
 use crate::words::{fill, tr};
 use gimbal_math::euler::EulerSequence;
 use gimbal_math::export::Representation;
-use gimbal_math::spec::RotationSpec;
+use gimbal_math::spec::{RotationSpec, SpecError};
 use glam::{DMat3, DVec3};
 
 /// The panel's rows, to show an edit's error beside the row it came from.
@@ -34,19 +34,19 @@ pub struct PasteBox {
     /// The text being typed.
     pub text: String,
     /// The row whose edit was refused, and why.
-    pub error: Option<(Row, String)>,
+    pub error: Option<(Row, SpecError)>,
 }
 
 /// Makes `spec` the rotation; on an error (a typed zero quaternion or zero
 /// axis) the last rotation stays and the row says why.
 fn apply_edit(state: &mut State, paste: &mut PasteBox, row: Row, spec: RotationSpec) {
-    paste.error = state.rotation.set(spec).err().map(|e| (row, e.to_string()));
+    paste.error = state.rotation.set(spec).err().map(|e| (row, e));
 }
 
 /// The refused edit's message, under its row.
 fn row_error(ui: &mut egui::Ui, paste: &PasteBox, row: Row) {
-    if let Some((_, message)) = paste.error.as_ref().filter(|(r, _)| *r == row) {
-        error(ui, message);
+    if let Some((_, problem)) = paste.error.as_ref().filter(|(r, _)| *r == row) {
+        error(ui, &crate::words::math::spec_error(problem));
     }
 }
 
@@ -54,7 +54,7 @@ fn row_error(ui: &mut egui::Ui, paste: &PasteBox, row: Row) {
 pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut PasteBox) {
     let t = tr();
     for note in state.rotation.warnings() {
-        warning(ui, note);
+        warning(ui, &note);
     }
     let rotation = *state.rotation.rotation();
     let spec = *state.rotation.spec();
@@ -276,7 +276,7 @@ fn paste_box(ui: &mut egui::Ui, state: &mut State, paste: &mut PasteBox) {
             .trim()
             .parse::<RotationSpec>()
             .and_then(|spec| state.rotation.set(spec));
-        paste.error = result.err().map(|e| (Row::Paste, e.to_string()));
+        paste.error = result.err().map(|e| (Row::Paste, e));
     }
     row_error(ui, paste, Row::Paste);
     secondary(ui, state, t.paste_note);

@@ -195,7 +195,7 @@ impl Lesson for InterpLesson {
                         &mut s.to
                     } = spec
                 })
-                .map_err(|e| e.to_string()),
+                .map_err(|e| crate::words::math::spec_error(&e)),
             "t" => parameter(value).map(|t| s.t = t),
             "method" => method_list::parse(value).map(|m| s.methods = m),
             "ghosts" => ghost_count(value).map(|n| s.ghosts = n),

@@ -269,7 +269,13 @@ fn orthonormality(ui: &mut egui::Ui, state: &mut State, m: &DMat3) {
             }
         });
     if let Some(problem) = state.rotation.problem() {
-        warning(ui, &fill(t.matrix_not_rotation, &[&problem.to_string()]));
+        warning(
+            ui,
+            &fill(
+                t.matrix_not_rotation,
+                &[&crate::words::math::spec_error(problem)],
+            ),
+        );
     } else if let Some(projected) = state.rotation.warnings().first() {
         warning(ui, projected);
     }
@@ -287,7 +293,7 @@ fn orthonormality(ui: &mut egui::Ui, state: &mut State, m: &DMat3) {
             }
             Err(why) => {
                 ui.add_enabled(false, egui::Button::new(t.matrix_nearest))
-                    .on_disabled_hover_text(why.to_string());
+                    .on_disabled_hover_text(crate::words::math::matrix_error(&why));
             }
         }
     }

@@ -152,7 +152,7 @@ impl Lesson for QuatLesson {
         Some(match key {
             "q2" => RotationSpec::parse_rotation(value)
                 .map(|spec| s.second = spec)
-                .map_err(|e| e.to_string()),
+                .map_err(|e| crate::words::math::spec_error(&e)),
             "v" => crate::link::values::vector_key(value).map(|v| s.vector = v),
             "orders" => crate::link::values::flag(value).map(|on| s.both_orders = on),
             "mirrors" => crate::link::values::flag(value).map(|on| s.mirrors = on),
@@ -367,7 +367,7 @@ fn products(ui: &mut egui::Ui, state: &mut State) {
         state.lessons.quat.second = second;
     }
     if let Some(problem) = &edit.problem {
-        error(ui, &problem.to_string());
+        error(ui, &crate::words::math::spec_error(problem));
     }
     let (q1, q2) = (written_quat(state), second_quat(state));
     egui::Grid::new("quat-products")

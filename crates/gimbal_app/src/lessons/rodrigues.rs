@@ -81,7 +81,7 @@ fn set_axis_angle(state: &mut State, axis: DVec3, angle_deg: f64) -> Result<(), 
     state
         .rotation
         .set(RotationSpec::AxisAngle { axis, angle_deg })
-        .map_err(|e| e.to_string())
+        .map_err(|e| crate::words::math::spec_error(&e))
 }
 
 impl Lesson for RodriguesLesson {

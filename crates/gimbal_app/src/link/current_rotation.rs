@@ -6,9 +6,19 @@
 //! is derived from it once per change.
 
 use gimbal_math::rotation::Rotation;
-use gimbal_math::spec::{RotationSpec, SpecError};
+use gimbal_math::spec::{RotationSpec, SpecError, SpecWarning};
 use gimbal_math::{DMat3, DQuat};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+/// What the user is told about a rotation that was adjusted.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Note {
+    /// The text format adjusted it (a quaternion normalised, a matrix
+    /// projected).
+    Spec(SpecWarning),
+    /// A quaternion with w < 0 is shown as its negative.
+    Antipodal,
+}
 
 /// The current rotation: its spec, the rotation it names, and what to tell
 /// the user about it.
@@ -16,8 +26,9 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 pub struct CurrentRotation {
     spec: RotationSpec,
     rotation: Rotation,
-    /// Warnings: a quaternion normalised, a matrix projected, q and −q.
-    warnings: Vec<String>,
+    /// Warnings: a quaternion normalised, a matrix projected, q and −q;
+    /// typed, and worded in the language in use when shown.
+    warnings: Vec<Note>,
     /// Why a written matrix is no rotation (it is still drawn as it is).
     problem: Option<SpecError>,
 }
@@ -52,11 +63,12 @@ impl CurrentRotation {
     /// As [`Self::from_spec`].
     pub fn set(&mut self, spec: RotationSpec) -> Result<(), SpecError> {
         match spec.rotation() {
-            Ok((rotation, mut warnings)) => {
+            Ok((rotation, spec_warnings)) => {
+                let mut warnings: Vec<Note> = spec_warnings.into_iter().map(Note::Spec).collect();
                 if let RotationSpec::Quat([w, x, y, z]) = spec
                     && rotation.quat().dot(DQuat::from_xyzw(x, y, z, w)) < 0.0
                 {
-                    warnings.push(crate::words::tr().warn_antipodal.to_owned());
+                    warnings.push(Note::Antipodal);
                 }
                 *self = Self {
                     spec,
@@ -90,10 +102,16 @@ impl CurrentRotation {
         &self.rotation
     }
 
-    /// What was adjusted to make the spec a rotation.
+    /// What was adjusted to make the spec a rotation, in the language in use.
     #[must_use]
-    pub fn warnings(&self) -> &[String] {
-        &self.warnings
+    pub fn warnings(&self) -> Vec<String> {
+        self.warnings
+            .iter()
+            .map(|note| match note {
+                Note::Spec(warning) => crate::words::math::spec_warning(warning),
+                Note::Antipodal => crate::words::tr().warn_antipodal.to_owned(),
+            })
+            .collect()
     }
 
     /// Why the written matrix is no rotation.

@@ -24,7 +24,7 @@
 
 use crate::link::current_rotation::CurrentRotation;
 use crate::link::state::{AngleUnit, CameraState, MAX_DECIMALS, State, ThemeChoice};
-use crate::words::{Lang, fill, tr};
+use crate::words::{Lang, fill, math, tr};
 use gimbal_math::euler::EulerSequence;
 use gimbal_math::spec::RotationSpec;
 use gimbal_render::OrbitCamera;
@@ -249,11 +249,11 @@ fn apply_key(state: &mut State, key: &str, value: &str) -> Result<(), String> {
             state.lesson = value.to_owned();
         }
         "rotation" => {
-            let spec: RotationSpec = value.parse().map_err(|e| format!("{e}"))?;
-            state.rotation = CurrentRotation::from_spec(spec).map_err(|e| format!("{e}"))?;
+            let spec: RotationSpec = value.parse().map_err(|e| math::spec_error(&e))?;
+            state.rotation = CurrentRotation::from_spec(spec).map_err(|e| math::spec_error(&e))?;
         }
         "convention" => {
-            state.convention = EulerSequence::parse(value).map_err(|e| format!("{e}"))?;
+            state.convention = EulerSequence::parse(value).map_err(|e| math::sequence_error(&e))?;
         }
         "cam" => state.camera = camera(value)?,
         "unit" => {

@@ -11,6 +11,7 @@
 
 use crate::link::fragment::{LinkIssue, state_from_fragment, to_fragment};
 use crate::link::state::State;
+use crate::words::fill;
 use percent_encoding::{AsciiSet, CONTROLS, percent_decode_str, utf8_percent_encode};
 use serde::{Deserialize, Serialize};
 
@@ -38,19 +39,22 @@ pub enum SceneError {
     TooLarge(usize),
 }
 
+/// In the language in use: the Save window shows it; the command line,
+/// which speaks English, prints it.
 impl std::fmt::Display for SceneError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Self::NotAScene(why) => write!(f, "this is not a Gimbal scene file ({why})"),
-            Self::NewerVersion(version) => write!(
-                f,
-                "this scene file is version {version}, from a newer Gimbal; this one reads version {VERSION}"
+        let t = crate::words::tr();
+        let text = match self {
+            Self::NotAScene(why) => fill(t.scene_not_a_scene, &[why]),
+            Self::NewerVersion(version) => {
+                fill(t.scene_newer, &[&version.to_string(), &VERSION.to_string()])
+            }
+            Self::TooLarge(bytes) => fill(
+                t.scene_too_large,
+                &[&MAX_BYTES.to_string(), &bytes.to_string()],
             ),
-            Self::TooLarge(bytes) => write!(
-                f,
-                "a scene file is at most {MAX_BYTES} bytes, and this one is {bytes}"
-            ),
-        }
+        };
+        f.write_str(&text)
     }
 }
 

@@ -41,12 +41,14 @@ pub fn check_size(size_px: [u32; 2]) -> Result<(), String> {
     if size_px.iter().all(|side| SIDES.contains(side)) {
         Ok(())
     } else {
-        Err(format!(
-            "a figure is {} to {} pixels on each side, not {}x{}",
-            SIDES.start(),
-            SIDES.end(),
-            size_px[0],
-            size_px[1]
+        Err(crate::words::fill(
+            crate::words::tr().figure_size,
+            &[
+                &SIDES.start().to_string(),
+                &SIDES.end().to_string(),
+                &size_px[0].to_string(),
+                &size_px[1].to_string(),
+            ],
         ))
     }
 }

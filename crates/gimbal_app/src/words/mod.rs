@@ -10,6 +10,7 @@
 pub mod de;
 pub mod en;
 pub mod fonts;
+pub mod math;
 pub mod numbers;
 
 pub use en::Catalog;

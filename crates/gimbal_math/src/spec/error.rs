@@ -2,11 +2,69 @@
 
 use super::numbers::ROTATION_KINDS;
 use crate::euler::EulerSequenceError;
+use crate::matrix_check::MatrixError;
+use crate::rotation::QuatError;
 use std::fmt;
+
+/// Why numbers that parsed make no rotation: typed, so that a UI can word
+/// it in its own language.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RotationProblem {
+    /// A zero or non-finite quaternion (or rotation vector, Euler angles).
+    Quat(QuatError),
+    /// A matrix that is no rotation.
+    Matrix(MatrixError),
+    /// An axis of length zero.
+    ZeroAxis,
+}
+
+impl fmt::Display for RotationProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Quat(error) => error.fmt(f),
+            Self::Matrix(error) => error.fmt(f),
+            Self::ZeroAxis => f.write_str("the axis (nx,ny,nz) must not be the zero vector"),
+        }
+    }
+}
+
+/// What was adjusted in a spec that still names a rotation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SpecWarning {
+    /// A quaternion of this length, not 1, was normalised.
+    Normalised {
+        /// Its length.
+        length: f64,
+    },
+    /// A matrix this far from orthonormal (`‖MᵀM − I‖_F`) was replaced by
+    /// the nearest rotation.
+    Projected {
+        /// `‖MᵀM − I‖_F`.
+        orthogonality_error: f64,
+    },
+}
+
+impl fmt::Display for SpecWarning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Normalised { length } => write!(
+                f,
+                "the quaternion's length is {}, not 1; it was normalised",
+                super::numbers::number(*length)
+            ),
+            Self::Projected {
+                orthogonality_error,
+            } => write!(
+                f,
+                "the matrix is not exactly orthonormal (‖MᵀM − I‖ = {orthogonality_error:.3e}); the nearest rotation was used"
+            ),
+        }
+    }
+}
 
 /// What is wrong with a specification; its `Display` says it in words a
 /// student can act on.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum SpecError {
     /// Nothing but white space.
     Empty,
@@ -77,7 +135,7 @@ pub enum SpecError {
         /// The kind.
         kind: &'static str,
         /// Why.
-        reason: String,
+        problem: RotationProblem,
     },
     /// Nothing between two `*`, or at an end.
     EmptyFactor {
@@ -164,7 +222,7 @@ impl fmt::Display for SpecError {
                 "euler needs a sequence and angles: euler:SEQ:a,b,c (e.g. euler:ZXZ:10,20,30), not `euler:{body}`"
             ),
             Self::Sequence(error) => write!(f, "euler: {error}"),
-            Self::NoRotation { kind, reason } => write!(f, "{kind}: {reason}"),
+            Self::NoRotation { kind, problem } => write!(f, "{kind}: {problem}"),
             Self::EmptyFactor { position, of } => {
                 write!(
                     f,

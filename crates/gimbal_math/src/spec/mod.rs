@@ -26,7 +26,7 @@ mod numbers;
 mod rotation_spec;
 mod transform_spec;
 
-pub use error::SpecError;
+pub use error::{RotationProblem, SpecError, SpecWarning};
 pub use rotation_spec::RotationSpec;
 pub use transform_spec::{TransformFactor, TransformSpec};
 
@@ -129,7 +129,7 @@ mod tests {
             .expect("parses")
             .rotation()
             .expect("normalises");
-        assert!(warnings[0].contains("normalised"));
+        assert!(warnings[0].to_string().contains("normalised"));
     }
 
     #[test]

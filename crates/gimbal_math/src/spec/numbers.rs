@@ -2,17 +2,13 @@
 //! read with exact error positions and written back so that they read the same.
 
 use super::SpecError;
-use std::fmt;
 
 /// The rotation kinds, for messages.
 pub(super) const ROTATION_KINDS: &str = "quat, matrix, axis, rotvec or euler";
 
-/// Numbers that parsed, but make no rotation of `kind`, because of `reason`.
-pub(super) fn no_rotation(kind: &'static str, reason: impl fmt::Display) -> SpecError {
-    SpecError::NoRotation {
-        kind,
-        reason: reason.to_string(),
-    }
+/// Numbers that parsed, but make no rotation of `kind`, because of `problem`.
+pub(super) fn no_rotation(kind: &'static str, problem: super::RotationProblem) -> SpecError {
+    SpecError::NoRotation { kind, problem }
 }
 
 /// Splits `kind:body`, naming the problem when there is no colon.

@@ -1,7 +1,7 @@
 //! `quat:`, `matrix:`, `axis:`, `rotvec:` and `euler:` specs.
 
-use super::SpecError;
-use super::numbers::{list, no_rotation, number, numbers, split_kind};
+use super::numbers::{list, no_rotation, numbers, split_kind};
+use super::{RotationProblem, SpecError, SpecWarning};
 use crate::euler::EulerSequence;
 use crate::matrix_check::OrthonormalityReport;
 use crate::rotation::Rotation;
@@ -118,38 +118,39 @@ impl RotationSpec {
     ///
     /// # Errors
     /// A zero quaternion or axis, or a matrix that is no rotation.
-    pub fn rotation(&self) -> Result<(Rotation, Vec<String>), SpecError> {
+    pub fn rotation(&self) -> Result<(Rotation, Vec<SpecWarning>), SpecError> {
         let mut warnings = Vec::new();
+        let quat_problem = |kind| move |e| no_rotation(kind, RotationProblem::Quat(e));
         let rotation = match *self {
             Self::Quat([w, x, y, z]) => {
                 let q = glam::DQuat::from_xyzw(x, y, z, w);
                 let length = q.length();
                 if (length - 1.0).abs() > 1e-12 && length > 0.0 {
-                    warnings.push(format!(
-                        "the quaternion's length is {}, not 1; it was normalised",
-                        number(length)
-                    ));
+                    warnings.push(SpecWarning::Normalised { length });
                 }
-                Rotation::from_quat(q).map_err(|e| no_rotation("quat", e))?
+                Rotation::from_quat(q).map_err(quat_problem("quat"))?
             }
             Self::Matrix(m) => {
                 let matrix = DMat3::from_cols_array(&m).transpose();
-                let (rotation, report) =
-                    Rotation::from_matrix(matrix).map_err(|e| no_rotation("matrix", e))?;
-                warnings.extend(report.warning());
+                let (rotation, report) = Rotation::from_matrix(matrix)
+                    .map_err(|e| no_rotation("matrix", RotationProblem::Matrix(e)))?;
+                if !report.is_orthonormal() {
+                    warnings.push(SpecWarning::Projected {
+                        orthogonality_error: report.orthogonality_error,
+                    });
+                }
                 rotation
             }
             Self::AxisAngle { axis, angle_deg } => {
-                Rotation::from_axis_angle(axis, angle_deg.to_radians()).map_err(|_| {
-                    no_rotation("axis", "the axis (nx,ny,nz) must not be the zero vector")
-                })?
+                Rotation::from_axis_angle(axis, angle_deg.to_radians())
+                    .map_err(|_| no_rotation("axis", RotationProblem::ZeroAxis))?
             }
-            Self::RotVec(v) => Rotation::from_rotvec(v).map_err(|e| no_rotation("rotvec", e))?,
+            Self::RotVec(v) => Rotation::from_rotvec(v).map_err(quat_problem("rotvec"))?,
             Self::Euler {
                 sequence,
                 angles_deg,
             } => Rotation::from_euler(sequence, angles_deg.map(f64::to_radians))
-                .map_err(|e| no_rotation("euler", e))?,
+                .map_err(quat_problem("euler"))?,
         };
         Ok((rotation, warnings))
     }

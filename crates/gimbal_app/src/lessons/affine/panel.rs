@@ -330,7 +330,7 @@ fn rotation_field(ui: &mut egui::Ui, spec: &RotationSpec, name: &str) -> Option<
     let edit = rotation_spec_edit(ui, spec, 180.0, name);
     if let Some(problem) = &edit.problem {
         ui.colored_label(ui.visuals().error_fg_color, "⚠")
-            .on_hover_text(problem.to_string());
+            .on_hover_text(crate::words::math::spec_error(problem));
     }
     edit.changed_to.map(TransformFactor::Rotation)
 }

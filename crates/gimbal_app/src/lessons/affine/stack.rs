@@ -124,11 +124,12 @@ pub enum StackError {
 impl std::fmt::Display for StackError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::Spec(error) => error.fmt(f),
-            Self::TooMany(count) => write!(
-                f,
-                "{count} factors are more than the {MAX_FACTORS} a stack holds"
-            ),
+            // In the language in use: a link's issues are shown in the UI.
+            Self::Spec(error) => f.write_str(&crate::words::math::spec_error(error)),
+            Self::TooMany(count) => f.write_str(&crate::words::fill(
+                crate::words::tr().affine_too_many,
+                &[&count.to_string(), &MAX_FACTORS.to_string()],
+            )),
         }
     }
 }

@@ -100,7 +100,7 @@ fn keys(ui: &mut egui::Ui, state: &mut State) {
             *key = spec;
         }
         if let Some(problem) = &edit.problem {
-            error(ui, &problem.to_string());
+            error(ui, &crate::words::math::spec_error(problem));
         }
     }
     let (from, to) = endpoints(&state.lessons.interp);

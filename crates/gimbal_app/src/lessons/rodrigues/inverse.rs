@@ -56,7 +56,13 @@ pub fn show(ui: &mut egui::Ui, state: &mut State) {
     presets(ui, state);
     let r = state.rotation.written_matrix();
     if let Some(problem) = state.rotation.problem() {
-        warning(ui, &fill(t.rodrigues_not_rotation, &[&problem.to_string()]));
+        warning(
+            ui,
+            &fill(
+                t.rodrigues_not_rotation,
+                &[&crate::words::math::spec_error(problem)],
+            ),
+        );
         return;
     }
     let found = axis_angle_of_matrix(&r);

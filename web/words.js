@@ -1,0 +1,54 @@
+// The page's own words, shown before and beside the app (loading, why it
+// cannot start, an embed waiting to be scrolled to), in the language the
+// app will speak: the link's `lang=`, else the one chosen in Settings on an
+// earlier visit (kept under `gimbal-lang`, as `web/languages.rs` keeps it),
+// else the first of the browser's languages that Gimbal speaks.
+
+const WORDS = {
+  en: {
+    loading: 'Loading Gimbal…',
+    cannotStart: 'Gimbal could not start',
+    internal: (why) => `Gimbal stopped because of an internal error: ${why}. Reload the page to start again.`,
+    noWasm: 'This browser cannot run WebAssembly, which Gimbal is written in. Try a current Chrome, Edge, Firefox or Safari.',
+    noGpu: 'Gimbal draws in 3D with WebGPU or WebGL2, and this browser offers neither. Turn on hardware acceleration, or try a current Chrome, Edge, Firefox or Safari.',
+    notLoaded: (why) => `The Gimbal program could not be loaded (${why}). Check the connection and reload the page.`,
+    noView: (why) => `Gimbal could not start its 3D view: ${why}. If hardware acceleration is off, turn it on and reload.`,
+    embedFailed: (why) => `Gimbal could not start here: ${why}`,
+    waiting: 'Gimbal starts when you scroll here.',
+  },
+  de: {
+    loading: 'Gimbal wird geladen …',
+    cannotStart: 'Gimbal konnte nicht starten',
+    internal: (why) => `Gimbal wurde durch einen internen Fehler angehalten: ${why}. Laden Sie die Seite neu, um wieder zu beginnen.`,
+    noWasm: 'Dieser Browser kann kein WebAssembly ausführen, in dem Gimbal geschrieben ist. Versuchen Sie ein aktuelles Chrome, Edge, Firefox oder Safari.',
+    noGpu: 'Gimbal zeichnet in 3D mit WebGPU oder WebGL2, und dieser Browser bietet keins von beiden. Schalten Sie die Hardwarebeschleunigung ein oder versuchen Sie ein aktuelles Chrome, Edge, Firefox oder Safari.',
+    notLoaded: (why) => `Das Programm Gimbal konnte nicht geladen werden (${why}). Prüfen Sie die Verbindung und laden Sie die Seite neu.`,
+    noView: (why) => `Gimbal konnte seine 3D-Ansicht nicht starten: ${why}. Ist die Hardwarebeschleunigung aus, schalten Sie sie ein und laden Sie neu.`,
+    embedFailed: (why) => `Gimbal konnte hier nicht starten: ${why}`,
+    waiting: 'Gimbal startet, sobald Sie hierher scrollen.',
+  },
+};
+
+/// The language of a view whose link is `state` (a fragment, `#` or not).
+export function languageOf(state = '') {
+  const key = String(state).replace(/^#/, '').split('&').find((pair) => pair.startsWith('lang='));
+  const named = key?.slice('lang='.length);
+  if (named in WORDS) return named;
+  let chosen = null;
+  try {
+    chosen = window.localStorage.getItem('gimbal-lang');
+  } catch {
+    // Storage refused (a sandboxed frame, a private window): nothing kept.
+  }
+  if (chosen in WORDS) return chosen;
+  for (const tag of navigator.languages ?? [navigator.language]) {
+    const primary = String(tag).split(/[-_]/)[0].toLowerCase();
+    if (primary in WORDS) return primary;
+  }
+  return 'en';
+}
+
+/// The page's words in `lang`.
+export function wordsIn(lang) {
+  return WORDS[lang] ?? WORDS.en;
+}
