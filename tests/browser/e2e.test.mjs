@@ -18,8 +18,8 @@ import {
 import { serveDirectory } from './static_server.mjs';
 
 /// A page of the served bundle, on a fresh browser profile.
-function openPage(mode, path, viewport, prepare) {
-  return openUrl(mode, `${server.url}${path}`, viewport, prepare);
+function openPage(mode, path, viewport, prepare, options) {
+  return openUrl(mode, `${server.url}${path}`, viewport, prepare, options);
 }
 
 let server;
@@ -146,10 +146,10 @@ for (const mode of Object.keys(MODES)) {
           assert.equal(probe.linkIssues, 0);
           assert.equal(info.backend, MODES[mode].backend);
           const png = await screenshot(session.page, `${mode}-link-${lesson}`);
-          // The largest view (interpolation shows one per method).
-          const area = ([, , w, h]) => w * h;
-          const [x, y, width, height] = probe.viewports.reduce((a, b) => (area(b) > area(a) ? b : a));
-          const amber = share(png, isAmber, { x: Math.round(x), y: Math.round(y), width: Math.round(width), height: Math.round(height) });
+          // The view the F fills most (interpolation shows one per method,
+          // tiled: a wide, short one holds it smaller).
+          const amber = Math.max(...probe.viewports.map(([x, y, width, height]) =>
+            share(png, isAmber, { x: Math.round(x), y: Math.round(y), width: Math.round(width), height: Math.round(height) })));
           assert.ok(amber > 0.005, `the F covers only ${(100 * amber).toFixed(2)}% of the viewport`);
           assert.match(await hashOf(session.page), /rotation=euler:ZYX:30,0,0/);
           assert.deepEqual(session.errors, []);
@@ -512,4 +512,37 @@ describe('the loader picks the bundle the browser can run', () => {
       }
     });
   }
+});
+
+describe('the reader\'s language', () => {
+  /// The page in a browser whose language is `locale`, with `prepare` run
+  /// before it loads: which language the app and the page speak.
+  async function spoken(locale, path, name, prepare) {
+    const session = await openPage('webgpu', path, { width: 1280, height: 800 }, prepare, { locale });
+    try {
+      await waitForFirstFrame(session.page);
+      await settle(session.page);
+      const probe = await session.page.evaluate(() => window.__gimbal);
+      const page = await session.page.evaluate(() => document.documentElement.lang);
+      await screenshot(session.page, name);
+      assert.deepEqual(session.errors, []);
+      return { app: probe.lang, page };
+    } finally {
+      await session.close();
+    }
+  }
+
+  test('a German browser opens the lab in German, with no lang key', async () => {
+    assert.deepEqual(await spoken('de-DE', '/#lesson=euler&theme=light', 'lang-de-browser'), { app: 'de', page: 'de' });
+  });
+
+  test('lang=en wins over a German browser, lang=de over an English one', async () => {
+    assert.deepEqual(await spoken('de-DE', '/#lesson=euler&theme=light&lang=en', 'lang-en-link'), { app: 'en', page: 'en' });
+    assert.deepEqual(await spoken('en-US', '/#lesson=quat&theme=light&lang=de', 'lang-de-link'), { app: 'de', page: 'de' });
+  });
+
+  test('the language chosen in Settings on an earlier visit is kept', async () => {
+    const chosen = (page) => page.addInitScript(() => window.localStorage.setItem('gimbal-lang', 'de'));
+    assert.deepEqual(await spoken('en-US', '/#lesson=matrix&theme=light', 'lang-de-kept', chosen), { app: 'de', page: 'de' });
+  });
 });

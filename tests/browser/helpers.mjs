@@ -12,9 +12,10 @@ export const artifacts = process.env.GIMBAL_ARTIFACTS ?? new URL('../artifacts/b
 mkdirSync(artifacts, { recursive: true });
 
 /// A page at `url` on a fresh browser profile, with its console errors
-/// collected. `prepare(page)` runs before navigation (init scripts, routes).
-export async function openUrl(mode, url, viewport, prepare = async () => {}) {
-  const { page, close } = await launch(mode, viewport, { hasTouch: true });
+/// collected. `prepare(page)` runs before navigation (init scripts, routes);
+/// `options` go to the browser's context (a `locale`, for one).
+export async function openUrl(mode, url, viewport, prepare = async () => {}, options = {}) {
+  const { page, close } = await launch(mode, viewport, { hasTouch: true, ...options });
   const errors = [];
   page.on('console', (message) => {
     if (message.type() === 'error') errors.push(`${message.text()} (${message.location().url})`);

@@ -26,6 +26,18 @@ pub fn number_edit(
     named(response, name)
 }
 
+/// The room a button labelled `text` takes in a row of `ui`, spacing
+/// included: what a field beside it leaves free, in any language.
+#[must_use]
+pub fn button_width(ui: &egui::Ui, text: &str) -> f32 {
+    let galley = ui.painter().layout_no_wrap(
+        text.to_owned(),
+        egui::TextStyle::Button.resolve(ui.style()),
+        egui::Color32::WHITE,
+    );
+    galley.size().x + 2.0 * ui.spacing().button_padding.x + 2.0 * ui.spacing().item_spacing.x
+}
+
 /// Gives `response`'s widget the accessible label `name`.
 pub fn named(response: egui::Response, name: &str) -> egui::Response {
     response

@@ -162,3 +162,77 @@ fn every_lesson_has_its_german_snapshot() {
         assert!(file.exists(), "{} has no German snapshot", lesson.id());
     }
 }
+
+/// The labels and controls that are cut off: a widget that straddles the
+/// edge of the views (so part of it lies under them) or of the screen, in
+/// sight vertically. Widgets in the top bar are checked against the screen.
+fn cut_off(h: &Harness<'_, GimbalApp>) -> Vec<String> {
+    use egui_kittest::kittest::NodeT as _;
+    let (views, layout) = h.state().viewport_rects();
+    let views = views
+        .iter()
+        .copied()
+        .reduce(|a, b| a.union(b))
+        .expect("a view");
+    let screen = h.ctx.content_rect();
+    let mut edges = vec![screen.min.x, screen.max.x];
+    if layout != "stacked" {
+        edges.extend([views.min.x, views.max.x]);
+    }
+    let mut cut = Vec::new();
+    for node in h.root().children_recursive() {
+        let access = node.accesskit_node();
+        let Some(text) = access.label().or_else(|| access.value()) else {
+            continue;
+        };
+        // A panel's resize handle sits on the edge by design.
+        let splitter = access.role() == egui::accesskit::Role::Splitter;
+        if splitter || node.children().next().is_some() || access.bounding_box().is_none() {
+            continue;
+        }
+        let rect = node.rect();
+        let in_sight = rect.max.y > screen.min.y && rect.min.y < screen.max.y;
+        if rect.width() <= 0.0 || !in_sight {
+            continue;
+        }
+        let below_the_bar = rect.min.y >= views.min.y - 1.0;
+        let straddles = |edge: f32| rect.min.x < edge - 1.0 && rect.max.x > edge + 1.0;
+        let at_screen = rect.min.x < screen.min.x - 1.0 || rect.max.x > screen.max.x + 1.0;
+        if at_screen || (below_the_bar && edges.iter().any(|&edge| straddles(edge))) {
+            cut.push(format!("`{text}` at {rect:?}"));
+        }
+    }
+    cut
+}
+
+#[test]
+fn nothing_is_cut_off_on_a_phone_a_laptop_or_a_projector_in_either_language() {
+    let mut failures = Vec::new();
+    for lang in ["de", "en"] {
+        for lesson in gimbal_app::lessons::LESSONS {
+            for (size, present) in [
+                (egui::vec2(390.0, 844.0), false),
+                (egui::vec2(1280.0, 800.0), false),
+                (egui::vec2(1920.0, 1080.0), true),
+            ] {
+                let link = format!(
+                    "lesson={}&rotation=euler:ZYX:30,-20,60&lang={lang}",
+                    lesson.id()
+                );
+                let mut h = app(size, Lang::En, &link);
+                h.state_mut().state_mut().present = present;
+                h.run();
+                h.run();
+                for cut in cut_off(&h) {
+                    failures.push(format!(
+                        "{} {lang} {}×{}: {cut}",
+                        lesson.id(),
+                        size.x,
+                        size.y
+                    ));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -134,3 +134,38 @@ fn bad_input_exits_2_with_a_message_and_writes_nothing() {
         assert!(!file.exists(), "{args:?} wrote a file");
     }
 }
+
+#[test]
+fn lang_de_draws_german_labels_and_the_command_still_speaks_english() {
+    let state = |lang: &str| {
+        format!(
+            "lesson=interp&from=axis:0,0,1,0&to=axis:1,1,0,150&method=slerp&t=0.4&theme=light&lang={lang}"
+        )
+    };
+    let (_, english) = render(&["--state", &state("en"), "--size", "400x300"], "en.png");
+    let (report, german) = render(&["--state", &state("de"), "--size", "400x300"], "de.png");
+    assert_eq!(report["lesson"], "interp");
+    // The keys' labels read "from" and "to" in English, "von" and "nach" in
+    // German: the pictures differ there, and only a little.
+    let differing = english
+        .pixels()
+        .zip(german.pixels())
+        .filter(|(a, b)| a != b)
+        .count();
+    let all = 400 * 300;
+    assert!(
+        differing > 20 && differing < all / 20,
+        "{differing} of {all} pixels differ"
+    );
+    // A bad key in a German link: the command's own message stays English.
+    let out = gimbal(&[
+        "render",
+        "--state",
+        "lang=de&decimals=99",
+        "-o",
+        scratch("never.png").to_str().expect("a UTF-8 path"),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("is no whole number"), "{stderr}");
+}

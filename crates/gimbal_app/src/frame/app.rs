@@ -519,8 +519,8 @@ impl GimbalApp {
             Layout::Narrow if self.panel_open => {
                 egui::Panel::left("controls")
                     .resizable(true)
-                    .default_size(layout.side_panel_width(size.x))
-                    .max_size(layout.lesson_panel_max(size.x))
+                    .default_size(layout.side_panel_width(size.x, self.state.present))
+                    .max_size(layout.lesson_panel_max(size.x, self.state.present))
                     .show(ui, |ui| {
                         side_scroll(ui, "controls", |ui| self.combined_panel(ui));
                     });
@@ -529,15 +529,15 @@ impl GimbalApp {
             Layout::Wide => {
                 egui::Panel::left("controls")
                     .resizable(true)
-                    .default_size(layout.side_panel_width(size.x))
-                    .max_size(layout.lesson_panel_max(size.x))
+                    .default_size(layout.side_panel_width(size.x, self.state.present))
+                    .max_size(layout.lesson_panel_max(size.x, self.state.present))
                     .show(ui, |ui| {
                         side_scroll(ui, "controls", |ui| self.lesson_panel(ui));
                     });
                 if self.panel_open {
                     egui::Panel::right("representations")
                         .resizable(true)
-                        .default_size(layout.side_panel_width(size.x))
+                        .default_size(layout.side_panel_width(size.x, self.state.present))
                         .max_size(Layout::representations_panel_max(size.x))
                         .show(ui, |ui| {
                             side_scroll(ui, "reps", |ui| {

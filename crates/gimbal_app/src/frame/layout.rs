@@ -91,24 +91,27 @@ impl Layout {
     /// A side panel's starting width for a screen `width` points wide:
     /// never more than [`Self::lesson_panel_max`].
     #[must_use]
-    pub fn side_panel_width(self, width: f32) -> f32 {
+    pub fn side_panel_width(self, width: f32, presenting: bool) -> f32 {
         let start = match self {
             Self::Wide => (width * 0.25).clamp(300.0, 380.0),
             // The widest lesson's rows (a stack factor, the symbolic matrix,
             // an elementary rotation beside its numbers) need about 430.
             _ => (width * 0.40).clamp(240.0, 440.0),
         };
-        start.min(self.lesson_panel_max(width))
+        start.min(self.lesson_panel_max(width, presenting))
     }
 
     /// The most the lesson's panel may take of a screen `width` points
     /// wide, so that the views keep at least half of it whatever the panel
-    /// holds (German's longer words, touch-sized rows, ten decimals, which
-    /// then scroll): 28 % beside the representations, 45 % alone.
+    /// holds (German's longer words, touch-sized rows): 28 % beside the
+    /// representations, 45 % alone, and half when presenting, where the
+    /// widest rows (a point's parts beside their formulas, about 450
+    /// points) would not fit 45 % of the projector's 960.
     #[must_use]
-    pub fn lesson_panel_max(self, width: f32) -> f32 {
+    pub fn lesson_panel_max(self, width: f32, presenting: bool) -> f32 {
         match self {
             Self::Wide => width * 0.28,
+            _ if presenting => width * 0.5,
             _ => width * 0.45,
         }
     }

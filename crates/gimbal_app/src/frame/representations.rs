@@ -248,17 +248,7 @@ fn paste_box(ui: &mut egui::Ui, state: &mut State, paste: &mut PasteBox) {
     ui.horizontal(|ui| {
         // The field takes what the button leaves, in any language: a field
         // that overflowed would widen the panel, and so itself, every frame.
-        let button = ui
-            .painter()
-            .layout_no_wrap(
-                t.paste_apply.to_owned(),
-                egui::TextStyle::Button.resolve(ui.style()),
-                egui::Color32::WHITE,
-            )
-            .size()
-            .x
-            + 2.0 * ui.spacing().button_padding.x
-            + 2.0 * ui.spacing().item_spacing.x;
+        let button = crate::widgets::button_width(ui, t.paste_apply);
         let response = crate::widgets::named(
             ui.add(
                 egui::TextEdit::singleline(&mut paste.text)

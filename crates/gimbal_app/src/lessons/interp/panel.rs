@@ -81,7 +81,10 @@ fn keys(ui: &mut egui::Ui, state: &mut State) {
         let edit = ui
             .horizontal(|ui| {
                 ui.label(format!("{label}:"));
-                let edit = rotation_spec_edit(ui, key, 190.0, name);
+                // The field gives way on a phone, so the button stays in sight.
+                let room =
+                    ui.available_width() - crate::widgets::button_width(ui, t.interp_use_current);
+                let edit = rotation_spec_edit(ui, key, room.clamp(110.0, 190.0), name);
                 let take = ui
                     .small_button(t.interp_use_current)
                     .on_hover_text(t.interp_use_current_hint);
