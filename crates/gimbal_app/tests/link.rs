@@ -5,6 +5,7 @@ use gimbal_app::lessons::LESSONS;
 use gimbal_app::link::current_rotation::CurrentRotation;
 use gimbal_app::link::fragment::{MAX_FRAGMENT_BYTES, state_from_fragment, to_fragment};
 use gimbal_app::link::state::{AngleUnit, CameraState, State, ThemeChoice};
+use gimbal_app::words::Lang;
 use gimbal_math::euler::EulerSequence;
 use gimbal_math::spec::RotationSpec;
 use glam::DVec3;
@@ -75,6 +76,7 @@ fn state() -> impl Strategy<Value = State> {
         0..=10_u8,
         any::<bool>(),
         0..3_usize,
+        0..3_usize,
     )
         .prop_map(
             |(
@@ -87,6 +89,7 @@ fn state() -> impl Strategy<Value = State> {
                 decimals,
                 present,
                 theme,
+                lang,
             )| State {
                 lesson: LESSONS[lesson].id().to_owned(),
                 rotation: CurrentRotation::from_spec(spec)
@@ -106,6 +109,7 @@ fn state() -> impl Strategy<Value = State> {
                 decimals,
                 present,
                 theme: [ThemeChoice::System, ThemeChoice::Light, ThemeChoice::Dark][theme],
+                lang: [None, Some(Lang::En), Some(Lang::De)][lang],
                 ..State::default()
             },
         )
@@ -167,6 +171,8 @@ const MALFORMED: &[(&str, &str, &str)] = &[
     ("decimals=99999999999999999999", "decimals", "0 to 10"),
     ("present=yes", "present", "none of"),
     ("theme=blue", "theme", "none of"),
+    ("lang=fr", "lang", "no language Gimbal speaks: en, de"),
+    ("lang=DE", "lang", "no language"),
     ("zoom=2", "zoom", "not a key"),
     ("lesson", "lesson", "no value"),
     ("lesson=matrix;rotation=quat:1,0,0,0", "lesson", "none of"),

@@ -364,6 +364,20 @@ mod tests {
     }
 
     #[test]
+    fn a_chosen_language_is_written_after_the_frame_keys_and_read_back() {
+        let state = State {
+            lang: Some(Lang::De),
+            ..State::default()
+        };
+        let fragment = to_fragment(&state);
+        assert!(fragment.ends_with("&theme=system&lang=de"), "{fragment}");
+        assert_eq!(state_from_fragment(&State::default(), &fragment).0, state);
+        // A link without `lang` keeps the language chosen where it opens.
+        let (kept, _) = state_from_fragment(&state, "lesson=euler");
+        assert_eq!(kept.lang, Some(Lang::De));
+    }
+
+    #[test]
     fn good_keys_apply_beside_bad_ones() {
         let (state, issues) = state_from_fragment(
             &State::default(),

@@ -276,6 +276,7 @@ mod tests {
             present: true,
             theme: ThemeChoice::Dark,
             ui_scale: 1.25,
+            lang: Some(crate::words::Lang::De),
             camera: CameraState {
                 azimuth_deg: 12.5,
                 ..CameraState::HOME

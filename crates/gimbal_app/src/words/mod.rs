@@ -109,14 +109,10 @@ pub fn set_lang(lang: Lang) {
 
 /// `f`'s result, with this thread speaking `lang` while it runs.
 pub fn speaking<T>(lang: Lang, f: impl FnOnce() -> T) -> T {
-    let before = lang_swap(lang);
+    let before = CURRENT.with(|current| current.replace(lang));
     let result = f();
     set_lang(before);
     result
-}
-
-fn lang_swap(lang: Lang) -> Lang {
-    CURRENT.with(|current| current.replace(lang))
 }
 
 /// Keeps the language chosen in Settings for the next visit: the browser
