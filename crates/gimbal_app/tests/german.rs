@@ -205,8 +205,42 @@ fn cut_off(h: &Harness<'_, GimbalApp>) -> Vec<String> {
     cut
 }
 
+/// Pairs of labels and controls in sight that lie over one another.
+fn overlapping(h: &Harness<'_, GimbalApp>) -> Vec<String> {
+    use egui_kittest::kittest::NodeT as _;
+    let screen = h.ctx.content_rect();
+    let mut shown: Vec<(String, egui::Rect)> = Vec::new();
+    for node in h.root().children_recursive() {
+        let access = node.accesskit_node();
+        let Some(text) = access.label().or_else(|| access.value()) else {
+            continue;
+        };
+        let splitter = access.role() == egui::accesskit::Role::Splitter;
+        if splitter || node.children().next().is_some() || access.bounding_box().is_none() {
+            continue;
+        }
+        let rect = node.rect();
+        if rect.width() > 0.0 && rect.height() > 0.0 && rect.intersects(screen) {
+            shown.push((text, rect));
+        }
+    }
+    let mut pairs = Vec::new();
+    for (i, (a, ra)) in shown.iter().enumerate() {
+        for (b, rb) in &shown[i + 1..] {
+            // A combo box and its labelled row are one widget, told twice.
+            let one_widget = a == b && (ra.contains_rect(*rb) || rb.contains_rect(*ra));
+            // More than a rounding's worth of shared area.
+            let shared = ra.intersect(*rb);
+            if !one_widget && shared.area() > 4.0 && shared.width() > 1.0 {
+                pairs.push(format!("`{a}` {ra:?} and `{b}` {rb:?}"));
+            }
+        }
+    }
+    pairs
+}
+
 #[test]
-fn nothing_is_cut_off_on_a_phone_a_laptop_or_a_projector_in_either_language() {
+fn nothing_is_cut_off_or_overlaps_on_a_phone_a_laptop_or_a_projector_in_either_language() {
     let mut failures = Vec::new();
     for lang in ["de", "en"] {
         for lesson in gimbal_app::lessons::LESSONS {
@@ -223,9 +257,9 @@ fn nothing_is_cut_off_on_a_phone_a_laptop_or_a_projector_in_either_language() {
                 h.state_mut().state_mut().present = present;
                 h.run();
                 h.run();
-                for cut in cut_off(&h) {
+                for problem in cut_off(&h).into_iter().chain(overlapping(&h)) {
                     failures.push(format!(
-                        "{} {lang} {}×{}: {cut}",
+                        "{} {lang} {}×{}: {problem}",
                         lesson.id(),
                         size.x,
                         size.y
