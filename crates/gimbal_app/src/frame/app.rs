@@ -2,16 +2,17 @@
 //! lays out the bars, panels and viewports for the screen it is on, handles
 //! the keyboard, and keeps the link (the URL fragment) in step.
 
-use crate::frame::layout::Layout;
 use crate::frame::probe::FrameProbe;
-use crate::frame::representations::{PasteBox, representations_panel};
+use crate::frame::representations::PasteBox;
 use crate::frame::viewport::{split, viewport};
 use crate::frame::viewport_callback::ViewportResources;
 use crate::lessons::{LESSONS, Live, by_id};
 use crate::link::fragment::{LinkIssue, state_from_fragment, to_fragment};
 use crate::link::port::{Incoming, LinkPort};
 use crate::link::state::{CameraState, State};
-use crate::words::{Lang, lang, set_lang, tr};
+use crate::words::{Lang, lang, set_lang};
+
+mod panels;
 
 /// How much of the app's chrome is around the views.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -39,9 +40,6 @@ impl Controls {
         }
     }
 }
-
-/// An embed narrower than this (points) shortens "Open in Gimbal ↗".
-const NARROW_EMBED: f32 = 360.0;
 
 /// How the app starts.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -362,80 +360,6 @@ impl GimbalApp {
         }
     }
 
-    /// The lesson's words and controls.
-    fn lesson_panel(&mut self, ui: &mut egui::Ui) {
-        let lesson = by_id(&self.state.lesson);
-        ui.heading(lesson.title());
-        if !self.state.present {
-            ui.label(lesson.intro());
-            ui.label(
-                egui::RichText::new(format!("{} {}", tr().try_this_prefix, lesson.try_this()))
-                    .italics(),
-            );
-        }
-        ui.separator();
-        self.live.slider_rails.clear();
-        lesson.panel(ui, &mut self.state, &mut self.live);
-    }
-
-    fn representations(&mut self, ui: &mut egui::Ui) {
-        representations_panel(ui, &mut self.state, &mut self.paste);
-    }
-
-    /// The lesson panel, then the representations folded below it.
-    fn combined_panel(&mut self, ui: &mut egui::Ui) {
-        self.lesson_panel(ui);
-        ui.add_space(8.0);
-        egui::CollapsingHeader::new(egui::RichText::new(tr().representations).strong())
-            .id_salt("representations")
-            .default_open(false)
-            .show(ui, |ui| self.representations(ui));
-    }
-
-    fn banner(&mut self, ui: &mut egui::Ui) {
-        if self.link_issues.is_empty() {
-            return;
-        }
-        egui::Panel::top("link-issues")
-            .frame(egui::Frame::side_top_panel(ui.style()).fill(ui.visuals().extreme_bg_color))
-            .show(ui, |ui| self.issues_ui(ui));
-    }
-
-    /// In an embed, the issues sit in a box across the top, over the
-    /// captions, until dismissed.
-    fn embed_banner(&mut self, ctx: &egui::Context) {
-        if self.link_issues.is_empty() {
-            return;
-        }
-        egui::Area::new(egui::Id::unique("embed-link-issues"))
-            .anchor(egui::Align2::LEFT_TOP, egui::vec2(6.0, 6.0))
-            .show(ctx, |ui| {
-                egui::Frame::popup(ui.style()).show(ui, |ui| {
-                    ui.set_max_width(ctx.content_rect().width() - 24.0);
-                    self.issues_ui(ui);
-                });
-            });
-    }
-
-    /// What was wrong with the last link or state, and "Dismiss".
-    fn issues_ui(&mut self, ui: &mut egui::Ui) {
-        let t = tr();
-        let heading = if self.issues_refused {
-            t.state_refused
-        } else {
-            t.link_banner
-        };
-        ui.horizontal_wrapped(|ui| {
-            ui.colored_label(ui.visuals().warn_fg_color, heading);
-            if ui.button(t.dismiss).clicked() {
-                self.link_issues.clear();
-            }
-        });
-        for issue in &self.link_issues {
-            ui.label(issue.to_string());
-        }
-    }
-
     /// Hands the link to the port (the address bar, the host page) when it
     /// changed.
     fn publish_link(&mut self) {
@@ -447,122 +371,6 @@ impl GimbalApp {
             self.written_fragment = fragment;
         }
     }
-
-    /// The views, the lesson's controls as the embed's chrome asks, the
-    /// issues, and "Open in Gimbal".
-    fn embed_ui(&mut self, ui: &mut egui::Ui) {
-        let ctx = ui.ctx().clone();
-        egui::CentralPanel::no_frame().show(ui, |ui| {
-            let rect = ui.available_rect_before_wrap();
-            self.views_ui(ui, rect);
-        });
-        if self.options.controls == Controls::Compact {
-            egui::Window::new(by_id(&self.state.lesson).title())
-                .default_open(false)
-                .resizable(false)
-                .vscroll(true)
-                .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(6.0, -6.0))
-                .show(&ctx, |ui| self.lesson_panel(ui));
-        }
-        self.embed_banner(&ctx);
-        // The whole app on this view, in a new tab: notes stay open. The
-        // corners along the bottom leave the views' captions in sight.
-        egui::Area::new(egui::Id::unique("open-in-gimbal"))
-            .anchor(egui::Align2::RIGHT_BOTTOM, egui::vec2(-6.0, -6.0))
-            .show(&ctx, |ui| {
-                let t = tr();
-                // A box under 360 points wide keeps the corner small, so
-                // that it does not cover the lesson's folded controls.
-                let label = if ctx.content_rect().width() < NARROW_EMBED {
-                    t.open_in_gimbal_short
-                } else {
-                    t.open_in_gimbal
-                };
-                let button = ui.button(label).on_hover_text(t.open_in_gimbal_hint);
-                if button.clicked() {
-                    let url = crate::share::snippet::full_app_url(
-                        &self.app_folder(),
-                        &to_fragment(&self.state),
-                    );
-                    ui.ctx().open_url(egui::OpenUrl::new_tab(url));
-                }
-            });
-    }
-
-    fn layout_ui(&mut self, ui: &mut egui::Ui) {
-        let size = ui.ctx().content_rect().size();
-        let layout = Layout::of(size, self.state.present);
-        let touched = ui.input(egui::InputState::has_touch_screen);
-        Layout::apply_style(ui.ctx(), layout.is_touch(size, self.state.present, touched));
-        crate::frame::top_bar::top_bar(
-            ui,
-            (&mut self.state, self.options.lang),
-            (&mut self.help_open, &mut self.panel_open),
-            &mut self.save,
-            layout,
-            (&self.written_fragment, self.options.app_folder.as_deref()),
-        );
-        self.banner(ui);
-        match layout {
-            Layout::Stacked => {
-                let height =
-                    layout.stacked_controls_height(size.y, ui.available_rect_before_wrap().min.y);
-                egui::Panel::bottom("controls")
-                    .exact_size(height)
-                    .resizable(false)
-                    .show(ui, |ui| {
-                        egui::ScrollArea::vertical().show(ui, |ui| self.combined_panel(ui));
-                    });
-            }
-            // Side panels are capped (Layout::lesson_panel_max and
-            // representations_panel_max), so the views keep half the screen.
-            Layout::Narrow if self.panel_open => {
-                egui::Panel::left("controls")
-                    .resizable(true)
-                    .default_size(layout.side_panel_width(size.x, self.state.present))
-                    .max_size(layout.lesson_panel_max(size.x, self.state.present))
-                    .show(ui, |ui| {
-                        side_scroll(ui, "controls", |ui| self.combined_panel(ui));
-                    });
-            }
-            Layout::Narrow => {}
-            Layout::Wide => {
-                egui::Panel::left("controls")
-                    .resizable(true)
-                    .default_size(layout.side_panel_width(size.x, self.state.present))
-                    .max_size(layout.lesson_panel_max(size.x, self.state.present))
-                    .show(ui, |ui| {
-                        side_scroll(ui, "controls", |ui| self.lesson_panel(ui));
-                    });
-                if self.panel_open {
-                    egui::Panel::right("representations")
-                        .resizable(true)
-                        .default_size(layout.side_panel_width(size.x, self.state.present))
-                        .max_size(Layout::representations_panel_max(size.x))
-                        .show(ui, |ui| {
-                            side_scroll(ui, "reps", |ui| {
-                                ui.heading(tr().representations);
-                                self.representations(ui);
-                            });
-                        });
-                }
-            }
-        }
-        egui::CentralPanel::no_frame().show(ui, |ui| {
-            let rect = ui.available_rect_before_wrap();
-            self.views_ui(ui, rect);
-        });
-        self.probe.layout = layout.name();
-    }
-}
-
-/// A side panel's contents, scrolling down. The panel grows with its
-/// widest row up to its cap (`Layout::lesson_panel_max`): a row that scrolled
-/// sideways instead would widen the wrap width of every text in the panel.
-fn side_scroll(ui: &mut egui::Ui, id: &str, add_contents: impl FnOnce(&mut egui::Ui)) {
-    egui::ScrollArea::vertical()
-        .id_salt(id)
-        .show(ui, add_contents);
 }
 
 /// The state `link` opens from `current`, and what was wrong with it, in
