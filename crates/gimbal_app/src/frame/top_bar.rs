@@ -148,6 +148,8 @@ fn settings_menu(ui: &mut egui::Ui, state: &mut State, system_lang: Lang) {
     ui.add(
         egui::Slider::new(&mut state.ui_scale, 0.75..=2.0)
             .step_by(0.05)
+            .custom_formatter(|v, _| crate::words::numbers::fixed(v, 2))
+            .custom_parser(crate::words::numbers::parse)
             .text(t.ui_scale),
     );
 }

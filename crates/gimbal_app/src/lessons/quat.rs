@@ -274,12 +274,11 @@ fn half_angle(ui: &mut egui::Ui, state: &mut State) {
             ui.label("n");
             ui.label(mono(state.tuple(&axis.to_array())));
             ui.end_row();
-            ui.label("cos ω/2, sin ω/2");
-            ui.label(mono(format!(
-                "{}, {}",
-                state.number(half.cos()),
-                state.number(half.sin())
-            )));
+            ui.label(format!(
+                "cos ω/2{}sin ω/2",
+                crate::words::numbers::separator()
+            ));
+            ui.label(mono(state.list(&[half.cos(), half.sin()])));
             ui.end_row();
             ui.label("q = (cos ω/2, n sin ω/2)");
             ui.label(mono(quat_text(state, q)));

@@ -237,15 +237,7 @@ fn terms(ui: &mut egui::Ui, state: &State) {
                 ui.end_row();
             }
             ui.label(format!("cos ω{}sin ω", crate::words::numbers::separator()));
-            ui.label(
-                egui::RichText::new(format!(
-                    "{}{}{}",
-                    state.number(c),
-                    crate::words::numbers::separator(),
-                    state.number(s)
-                ))
-                .monospace(),
-            );
+            ui.label(egui::RichText::new(state.list(&[c, s])).monospace());
             ui.end_row();
             ui.label("R = P + cos ω (I − P) + sin ω Q");
             number_grid(ui, "rodrigues-r", &rows(&r.rotation), state);

@@ -219,8 +219,15 @@ impl State {
     /// where the decimal mark is a comma.
     #[must_use]
     pub fn tuple(&self, values: &[f64]) -> String {
+        format!("({})", self.list(values))
+    }
+
+    /// `values` as `a, b` with the decimals shown (`a; b` where the decimal
+    /// mark is a comma), for a row that names them `cos ω, sin ω`.
+    #[must_use]
+    pub fn list(&self, values: &[f64]) -> String {
         let numbers: Vec<String> = values.iter().map(|&v| self.number(v)).collect();
-        format!("({})", numbers.join(crate::words::numbers::separator()))
+        numbers.join(crate::words::numbers::separator())
     }
 
     /// An angle (radians) in the unit shown, with its unit.

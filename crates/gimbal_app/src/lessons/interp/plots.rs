@@ -136,6 +136,23 @@ fn tick(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> St
     crate::words::numbers::fixed(mark.value, decimals)
 }
 
+/// What hovering a plot shows: the method and the point, as egui_plot
+/// writes it (three decimals), with the language's decimal mark.
+fn hover_label(position: &egui_plot::HoverPosition<'_>) -> Option<String> {
+    let xy = |p: &egui_plot::PlotPoint| {
+        let fixed = crate::words::numbers::fixed;
+        format!("t = {}\ny = {}", fixed(p.x, 3), fixed(p.y, 3))
+    };
+    Some(match position {
+        egui_plot::HoverPosition::NearDataPoint {
+            plot_name,
+            position,
+            ..
+        } => format!("{plot_name}\n{}", xy(position)),
+        egui_plot::HoverPosition::Elsewhere { position } => xy(position),
+    })
+}
+
 fn plot(ui: &mut egui::Ui, quantity: Quantity, all: &[Series], at: f64) {
     let marker = ui.visuals().weak_text_color();
     let (low, high) = match quantity {
@@ -158,6 +175,7 @@ fn plot(ui: &mut egui::Ui, quantity: Quantity, all: &[Series], at: f64) {
         .allow_double_click_reset(false)
         .x_axis_formatter(tick)
         .y_axis_formatter(tick)
+        .label_formatter(hover_label)
         .show(ui, |plot_ui| {
             for series in all.iter().filter(|s| s.quantity == quantity) {
                 let color = color32(method_color(series.method));

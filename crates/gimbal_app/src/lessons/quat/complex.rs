@@ -40,13 +40,9 @@ pub fn panel(ui: &mut egui::Ui, state: &State) {
                     ui.label(mono(complex_text(state, value)));
                     ui.end_row();
                 }
-                ui.label("|w|, |z w|");
+                ui.label(format!("|w|{}|z w|", crate::words::numbers::separator()));
                 let length = |(a, b): (f64, f64)| a.hypot(b);
-                ui.label(mono(format!(
-                    "{}, {}",
-                    state.number(length(W)),
-                    state.number(length(zw))
-                )));
+                ui.label(mono(state.list(&[length(W), length(zw)])));
                 ui.end_row();
             });
         drawing(ui, z, zw);
