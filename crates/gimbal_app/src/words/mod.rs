@@ -1,6 +1,7 @@
 //! Every string the UI shows, in two catalogs: English ([`en`], which
-//! defines [`Catalog`]) and German ([`de`]); the numbers as the language
-//! writes them ([`numbers`]); and the fonts that hold their glyphs.
+//! defines [`Catalog`]) and German ([`de`]); gimbal_math's messages in the
+//! language in use ([`math`]); the numbers as the language writes them
+//! ([`numbers`]); and the fonts that hold their glyphs.
 //!
 //! The language in use is per thread: the UI thread's app sets it every
 //! frame from its state, and each test (a thread of its own) can speak
