@@ -242,28 +242,36 @@ fn overlapping(h: &Harness<'_, GimbalApp>) -> Vec<String> {
 #[test]
 fn nothing_is_cut_off_or_overlaps_on_a_phone_a_laptop_or_a_projector_in_either_language() {
     let mut failures = Vec::new();
-    for lang in ["de", "en"] {
-        for lesson in gimbal_app::lessons::LESSONS {
-            for (size, present) in [
-                (egui::vec2(390.0, 844.0), false),
-                (egui::vec2(1280.0, 800.0), false),
-                (egui::vec2(1920.0, 1080.0), true),
-            ] {
-                let link = format!(
-                    "lesson={}&rotation=euler:ZYX:30,-20,60&lang={lang}",
-                    lesson.id()
-                );
-                let mut h = app(size, Lang::En, &link);
-                h.state_mut().state_mut().present = present;
-                h.run();
-                h.run();
-                for problem in cut_off(&h).into_iter().chain(overlapping(&h)) {
-                    failures.push(format!(
-                        "{} {lang} {}×{}: {problem}",
+    // An ordinary rotation, and one with every note shown: gimbal lock in
+    // ZYX, and a quaternion given with w < 0.
+    for rotation in ["euler:ZYX:30,-20,60", "quat:-0.5,0.5,0.5,0.5"] {
+        for lang in [Lang::De, Lang::En] {
+            for lesson in gimbal_app::lessons::LESSONS {
+                for (size, present) in [
+                    (egui::vec2(390.0, 844.0), false),
+                    (egui::vec2(1280.0, 800.0), false),
+                    (egui::vec2(1920.0, 1080.0), true),
+                ] {
+                    let link = format!(
+                        "lesson={}&rotation={rotation}&lang={}",
                         lesson.id(),
-                        size.x,
-                        size.y
-                    ));
+                        lang.code()
+                    );
+                    let mut h = app(size, Lang::En, &link);
+                    h.state_mut().state_mut().present = present;
+                    h.run();
+                    // The representations, folded under the lesson, too.
+                    h.get_by_label(lang.catalog().representations).click();
+                    h.run();
+                    h.run();
+                    for problem in cut_off(&h).into_iter().chain(overlapping(&h)) {
+                        failures.push(format!(
+                            "{} {lang:?} {rotation} {}×{}: {problem}",
+                            lesson.id(),
+                            size.x,
+                            size.y
+                        ));
+                    }
                 }
             }
         }

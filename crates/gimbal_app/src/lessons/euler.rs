@@ -346,6 +346,20 @@ fn matrix_and_formulas(ui: &mut egui::Ui, state: &State) {
     let symbolic = SymbolicMatrix::of(sequence);
     let m = state.rotation.rotation().matrix();
     ui.label(egui::RichText::new(fill(t.euler_symbolic_heading, &[&sequence.name()])).strong());
+    // The formulas keep their lines (they scroll instead); only inside this
+    // scope, or the note below and the panels after the lesson would not
+    // wrap either.
+    ui.scope(|ui| formula_rows(ui, state, &symbolic, &m));
+    if state.rotation.rotation().euler(sequence).gimbal_lock {
+        secondary(ui, state, t.euler_formulas_at_lock);
+    }
+}
+
+/// The symbolic matrix beside its numbers, and the formulas evaluated, on
+/// lines of their own.
+fn formula_rows(ui: &mut egui::Ui, state: &State, symbolic: &SymbolicMatrix, m: &glam::DMat3) {
+    let t = tr();
+    let sequence = state.convention;
     ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Extend);
     egui::ScrollArea::horizontal()
         .id_salt("symbolic-scroll")
@@ -375,12 +389,9 @@ fn matrix_and_formulas(ui: &mut egui::Ui, state: &State) {
     ui.add_space(4.0);
     ui.label(egui::RichText::new(t.euler_formulas_heading).strong());
     let formulas = RecoveryFormulas::of(sequence);
-    let values = formulas.evaluate(&m);
+    let values = formulas.evaluate(m);
     for (text, value) in formulas.texts().iter().zip(values) {
         ui.label(egui::RichText::new(format!("{text} = {}", state.angle(value))).monospace());
-    }
-    if state.rotation.rotation().euler(sequence).gimbal_lock {
-        secondary(ui, state, t.euler_formulas_at_lock);
     }
 }
 

@@ -27,7 +27,9 @@ impl GimbalApp {
         }
         ui.separator();
         self.live.slider_rails.clear();
-        lesson.panel(ui, &mut self.state, &mut self.live);
+        // In a scope: a style a lesson sets (a wrap mode, a spacing) stays
+        // in its panel, not in the representations folded under it.
+        ui.scope(|ui| lesson.panel(ui, &mut self.state, &mut self.live));
     }
 
     fn representations(&mut self, ui: &mut egui::Ui) {
