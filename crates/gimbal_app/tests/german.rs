@@ -240,7 +240,8 @@ fn overlapping(h: &Harness<'_, GimbalApp>) -> Vec<String> {
 }
 
 #[test]
-fn nothing_is_cut_off_or_overlaps_on_a_phone_a_laptop_or_a_projector_in_either_language() {
+fn nothing_is_cut_off_or_overlaps_on_a_phone_a_laptop_a_desktop_or_a_projector_in_either_language()
+{
     let mut failures = Vec::new();
     // An ordinary rotation, and one with every note shown: gimbal lock in
     // ZYX, and a quaternion given with w < 0.
@@ -250,6 +251,7 @@ fn nothing_is_cut_off_or_overlaps_on_a_phone_a_laptop_or_a_projector_in_either_l
                 for (size, present) in [
                     (egui::vec2(390.0, 844.0), false),
                     (egui::vec2(1280.0, 800.0), false),
+                    (egui::vec2(1680.0, 1050.0), false),
                     (egui::vec2(1920.0, 1080.0), true),
                 ] {
                     let link = format!(
@@ -260,9 +262,12 @@ fn nothing_is_cut_off_or_overlaps_on_a_phone_a_laptop_or_a_projector_in_either_l
                     let mut h = app(size, Lang::En, &link);
                     h.state_mut().state_mut().present = present;
                     h.run();
-                    // The representations, folded under the lesson, too.
-                    h.get_by_label(lang.catalog().representations).click();
-                    h.run();
+                    // The representations, folded under the lesson, too
+                    // (beside it they are open already).
+                    if h.state().viewport_rects().1 != "wide" {
+                        h.get_by_label(lang.catalog().representations).click();
+                        h.run();
+                    }
                     h.run();
                     for problem in cut_off(&h).into_iter().chain(overlapping(&h)) {
                         failures.push(format!(

@@ -34,12 +34,12 @@ pub enum Layout {
     Wide,
 }
 
-/// The narrowest screen (points) with two side panels: the lessons' panels
-/// (about 420 points: a stack row, the symbolic matrix) and the
-/// representations (about 350) then fit in half of it. Narrower landscape
-/// screens, a 1280-point laptop among them, fold the representations into
-/// the one panel, under the lesson.
-pub const WIDE_FROM: f32 = 1600.0;
+/// The narrowest screen (points) with two side panels: the widest lesson
+/// rows (about 460 points: a point's parts beside their formulas) then fit
+/// the lesson panel's 28 %, and the representations (about 350) their 22 %.
+/// Narrower landscape screens, a 1280-point laptop among them, fold the
+/// representations into the one panel, under the lesson.
+pub const WIDE_FROM: f32 = 1680.0;
 
 impl Layout {
     /// The layout for a screen of `size` points.
