@@ -9,7 +9,7 @@
 # says so).
 # The monospace face, for numbers, specs and code, keeps less: ASCII and
 # Latin-1, Greek, punctuation, super- and subscripts and the operators; egui
-# falls back to the proportional face for anything else (`src/fonts.rs`).
+# falls back to the proportional face for anything else (`src/words/fonts.rs`).
 # No emoji: egui's default fonts (about 0.78 MB gzip) are not shipped.
 # Run from this folder; the outputs are committed.
 set -euo pipefail

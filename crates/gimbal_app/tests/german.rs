@@ -168,12 +168,7 @@ fn every_lesson_has_its_german_snapshot() {
 /// sight vertically. Widgets in the top bar are checked against the screen.
 fn cut_off(h: &Harness<'_, GimbalApp>) -> Vec<String> {
     use egui_kittest::kittest::NodeT as _;
-    let (views, layout) = h.state().viewport_rects();
-    let views = views
-        .iter()
-        .copied()
-        .reduce(|a, b| a.union(b))
-        .expect("a view");
+    let (views, layout) = common::views_union(h);
     let screen = h.ctx.content_rect();
     let mut edges = vec![screen.min.x, screen.max.x];
     if layout != "stacked" {

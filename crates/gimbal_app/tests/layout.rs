@@ -9,6 +9,8 @@
 
 #![cfg(not(target_arch = "wasm32"))]
 
+mod common;
+
 use egui_kittest::Harness;
 use gimbal_app::words::Lang;
 use gimbal_app::{AppOptions, GimbalApp};
@@ -50,12 +52,7 @@ fn views_share(h: &mut Harness<'_, GimbalApp>, size: egui::Vec2) -> (f32, &'stat
     h.set_size(size);
     h.run();
     h.run();
-    let (rects, layout) = h.state().viewport_rects();
-    let union = rects
-        .iter()
-        .copied()
-        .reduce(|a, b| a.union(b))
-        .expect("a view");
+    let (union, layout) = common::views_union(h);
     // Presentation mode draws at zoom 2: the screen is half as many points.
     let points = size / h.ctx.zoom_factor();
     let share = if layout == "stacked" {

@@ -77,7 +77,7 @@ pub struct Words {
 
 /// A lesson: its words, its panel, and what it draws.
 pub trait Lesson: Sync {
-    /// Its id, title, intro and something to try (the words from `text.rs`).
+    /// Its id, title, intro and something to try (the words from the catalog, `words/`).
     fn words(&self) -> Words;
     /// The id in links (`lesson=…`).
     fn id(&self) -> &'static str {

@@ -36,6 +36,18 @@ pub fn harness_60fps() -> Harness<'static, GimbalApp> {
         .build_eframe(|cc| GimbalApp::new(cc, AppOptions::default()))
 }
 
+/// The rectangle (points) around all the views the app drew last, and
+/// the layout's name.
+pub fn views_union(h: &Harness<'_, GimbalApp>) -> (egui::Rect, &'static str) {
+    let (rects, layout) = h.state().viewport_rects();
+    let union = rects
+        .iter()
+        .copied()
+        .reduce(|a, b| a.union(b))
+        .expect("a view");
+    (union, layout)
+}
+
 /// UI snapshots: text antialiasing may differ by a little on other rasterizers.
 pub fn snapshot_options() -> SnapshotOptions {
     SnapshotOptions::new().threshold(0.6).max_failed_pixels(200)
