@@ -163,11 +163,35 @@ fn every_lesson_has_its_german_snapshot() {
     }
 }
 
-/// The labels and controls that are cut off: a widget that straddles the
-/// edge of the views (so part of it lies under them) or of the screen, in
-/// sight vertically. Widgets in the top bar are checked against the screen.
-fn cut_off(h: &Harness<'_, GimbalApp>) -> Vec<String> {
+/// The labels and controls in sight (vertically: a panel scrolls), each
+/// with its text and rectangle: the leaves of the accessibility tree, less
+/// the panels' resize handles, which sit on an edge by design.
+fn shown_widgets(h: &Harness<'_, GimbalApp>) -> Vec<(String, egui::Rect)> {
     use egui_kittest::kittest::NodeT as _;
+    let screen = h.ctx.content_rect();
+    let mut shown = Vec::new();
+    for node in h.root().children_recursive() {
+        let access = node.accesskit_node();
+        let Some(text) = access.label().or_else(|| access.value()) else {
+            continue;
+        };
+        let splitter = access.role() == egui::accesskit::Role::Splitter;
+        if splitter || node.children().next().is_some() || access.bounding_box().is_none() {
+            continue;
+        }
+        let rect = node.rect();
+        let in_sight = rect.max.y > screen.min.y && rect.min.y < screen.max.y;
+        if rect.width() > 0.0 && rect.height() > 0.0 && in_sight {
+            shown.push((text, rect));
+        }
+    }
+    shown
+}
+
+/// The labels and controls that are cut off: a widget that straddles the
+/// edge of the views (so part of it lies under them) or of the screen.
+/// Widgets in the top bar are checked against the screen.
+fn cut_off(h: &Harness<'_, GimbalApp>) -> Vec<String> {
     let (views, layout) = common::views_union(h);
     let screen = h.ctx.content_rect();
     let mut edges = vec![screen.min.x, screen.max.x];
@@ -175,21 +199,7 @@ fn cut_off(h: &Harness<'_, GimbalApp>) -> Vec<String> {
         edges.extend([views.min.x, views.max.x]);
     }
     let mut cut = Vec::new();
-    for node in h.root().children_recursive() {
-        let access = node.accesskit_node();
-        let Some(text) = access.label().or_else(|| access.value()) else {
-            continue;
-        };
-        // A panel's resize handle sits on the edge by design.
-        let splitter = access.role() == egui::accesskit::Role::Splitter;
-        if splitter || node.children().next().is_some() || access.bounding_box().is_none() {
-            continue;
-        }
-        let rect = node.rect();
-        let in_sight = rect.max.y > screen.min.y && rect.min.y < screen.max.y;
-        if rect.width() <= 0.0 || !in_sight {
-            continue;
-        }
+    for (text, rect) in shown_widgets(h) {
         let below_the_bar = rect.min.y >= views.min.y - 1.0;
         let straddles = |edge: f32| rect.min.x < edge - 1.0 && rect.max.x > edge + 1.0;
         let at_screen = rect.min.x < screen.min.x - 1.0 || rect.max.x > screen.max.x + 1.0;
@@ -202,23 +212,7 @@ fn cut_off(h: &Harness<'_, GimbalApp>) -> Vec<String> {
 
 /// Pairs of labels and controls in sight that lie over one another.
 fn overlapping(h: &Harness<'_, GimbalApp>) -> Vec<String> {
-    use egui_kittest::kittest::NodeT as _;
-    let screen = h.ctx.content_rect();
-    let mut shown: Vec<(String, egui::Rect)> = Vec::new();
-    for node in h.root().children_recursive() {
-        let access = node.accesskit_node();
-        let Some(text) = access.label().or_else(|| access.value()) else {
-            continue;
-        };
-        let splitter = access.role() == egui::accesskit::Role::Splitter;
-        if splitter || node.children().next().is_some() || access.bounding_box().is_none() {
-            continue;
-        }
-        let rect = node.rect();
-        if rect.width() > 0.0 && rect.height() > 0.0 && rect.intersects(screen) {
-            shown.push((text, rect));
-        }
-    }
+    let shown = shown_widgets(h);
     let mut pairs = Vec::new();
     for (i, (a, ra)) in shown.iter().enumerate() {
         for (b, rb) in &shown[i + 1..] {
