@@ -158,25 +158,26 @@ impl GimbalApp {
             }
             // Side panels are capped (Layout::lesson_panel_max and
             // representations_panel_max), so the views keep half the screen.
-            Layout::Narrow if self.panel_open => {
-                egui::Panel::left("controls")
-                    .resizable(true)
-                    .default_size(layout.side_panel_width(size.x, self.state.present))
-                    .max_size(layout.lesson_panel_max(size.x, self.state.present))
-                    .show(ui, |ui| {
-                        side_scroll(ui, "controls", |ui| self.combined_panel(ui));
-                    });
-            }
-            Layout::Narrow => {}
-            Layout::Wide => {
-                egui::Panel::left("controls")
-                    .resizable(true)
-                    .default_size(layout.side_panel_width(size.x, self.state.present))
-                    .max_size(layout.lesson_panel_max(size.x, self.state.present))
-                    .show(ui, |ui| {
-                        side_scroll(ui, "controls", |ui| self.lesson_panel(ui));
-                    });
-                if self.panel_open {
+            // Beside the representations the lesson's panel always shows;
+            // alone, it holds them folded and may itself fold away.
+            Layout::Narrow | Layout::Wide => {
+                let wide = layout == Layout::Wide;
+                if wide || self.panel_open {
+                    egui::Panel::left("controls")
+                        .resizable(true)
+                        .default_size(layout.side_panel_width(size.x, self.state.present))
+                        .max_size(layout.lesson_panel_max(size.x, self.state.present))
+                        .show(ui, |ui| {
+                            side_scroll(ui, "controls", |ui| {
+                                if wide {
+                                    self.lesson_panel(ui);
+                                } else {
+                                    self.combined_panel(ui);
+                                }
+                            });
+                        });
+                }
+                if wide && self.panel_open {
                     egui::Panel::right("representations")
                         .resizable(true)
                         .default_size(layout.side_panel_width(size.x, self.state.present))
