@@ -52,6 +52,7 @@ pub mod decompose;
 pub mod euler;
 pub mod euler_formulas;
 mod euler_recover;
+pub mod exercise;
 pub mod export;
 pub mod format;
 pub mod gimbal;

@@ -22,7 +22,7 @@
 //! ```
 
 mod error;
-mod numbers;
+pub(crate) mod numbers;
 mod rotation_spec;
 mod transform_spec;
 

@@ -68,7 +68,7 @@ pub(super) fn numbers<const N: usize>(
 }
 
 /// Shortest text that reads back as the same `f64`.
-pub(super) fn number(value: f64) -> String {
+pub(crate) fn number(value: f64) -> String {
     let plain = value.to_string();
     if plain.len() > 18 {
         format!("{value:e}")
@@ -77,7 +77,7 @@ pub(super) fn number(value: f64) -> String {
     }
 }
 
-pub(super) fn list(values: &[f64]) -> String {
+pub(crate) fn list(values: &[f64]) -> String {
     values
         .iter()
         .map(|&v| number(v))
