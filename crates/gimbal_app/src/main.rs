@@ -38,6 +38,16 @@ fn main() -> std::process::ExitCode {
         }
         Some(Command::Affine(args)) => json_exit(gimbal_app::cli::affine::run(&args).map(Some)),
         Some(Command::Render(args)) => json_exit(gimbal_app::cli::render::run(&args).map(Some)),
+        Some(Command::Exercise { command }) => text_exit(gimbal_app::cli::exercise::run(&command)),
+        Some(Command::Grade(args)) => match gimbal_app::cli::grade::run(&args) {
+            Ok((out, bad)) => {
+                for row in bad {
+                    eprintln!("gimbal grade: skipped {row}");
+                }
+                text_exit(Ok(out))
+            }
+            Err(message) => text_exit(Err(message)),
+        },
     }
 }
 
@@ -49,6 +59,24 @@ fn json_exit(result: Result<Option<serde_json::Value>, String>) -> std::process:
         Ok(value) => {
             if let Some(value) = value {
                 println!("{value}");
+            }
+            std::process::ExitCode::SUCCESS
+        }
+        Err(message) => {
+            eprintln!("gimbal: {message}");
+            std::process::ExitCode::from(2)
+        }
+    }
+}
+
+/// Prints a subcommand's text, or its error on stderr with exit code 2.
+#[cfg(not(target_arch = "wasm32"))]
+fn text_exit(result: Result<String, String>) -> std::process::ExitCode {
+    match result {
+        Ok(text) => {
+            print!("{text}");
+            if !text.ends_with('\n') {
+                println!();
             }
             std::process::ExitCode::SUCCESS
         }

@@ -154,3 +154,109 @@ fn a_bad_value_names_the_option_and_exits_2() {
         "{err}"
     );
 }
+
+#[test]
+fn exercise_show_and_check_agree_and_every_exit_path_is_taken() {
+    let list = json(&gimbal(&["exercise", "list", "--json"], ""));
+    assert_eq!(list.as_array().map(Vec::len), Some(17));
+    let shown = json(&gimbal(
+        &["exercise", "show", "quat-of", "--seed", "12", "--json"],
+        "",
+    ));
+    let answer = shown["answer"].as_str().expect("the answer");
+    // Right, and wrong with a diagnosis: both judged, exit 0.
+    let right = json(&gimbal(
+        &[
+            "exercise", "check", "quat-of", "--seed", "12", "--answer", answer, "--json",
+        ],
+        "",
+    ));
+    assert_eq!(
+        (right["correct"].as_bool(), right["diagnosis"].is_null()),
+        (Some(true), true)
+    );
+    let q: Vec<&str> = answer.split(',').collect();
+    let conjugate = format!("{},-{},-{},-{}", q[0], q[1], q[2], q[3]).replace("--", "");
+    let wrong = json(&gimbal(
+        &[
+            "exercise", "check", "quat-of", "--seed", "12", "--answer", &conjugate, "--json",
+        ],
+        "",
+    ));
+    assert_eq!(wrong["diagnosis"], "inverse");
+    assert!(wrong["off"].as_f64().expect("degrees") > 1.0);
+    // Malformed, another kind, a bad id, a bad seed: exit 2, the reason on stderr.
+    for (args, reason) in [
+        (
+            vec![
+                "exercise", "check", "quat-of", "--seed", "12", "--answer", "1,2,x,4",
+            ],
+            "`x`, is not a number",
+        ),
+        (
+            vec![
+                "exercise",
+                "check",
+                "quat-of",
+                "--seed",
+                "12",
+                "--answer",
+                "euler:ZYX:1,2,3",
+            ],
+            "converting is the exercise",
+        ),
+        (
+            vec!["exercise", "show", "quat-off", "--seed", "1"],
+            "no exercise `quat-off`",
+        ),
+        (
+            vec!["exercise", "show", "quat-of", "--seed", "-1"],
+            "not a whole number",
+        ),
+        (vec!["exercise", "show", "quat-of"], "--seed"),
+    ] {
+        let out = gimbal(&args, "");
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(out.stdout.is_empty(), "{args:?}");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(stderr.contains(reason), "{args:?}: {stderr}");
+    }
+    let text = gimbal(&["exercise", "show", "euler-angles", "--seed", "1"], "");
+    let text = String::from_utf8_lossy(&text.stdout);
+    assert!(
+        text.contains("convention = ") && text.contains("Answer: "),
+        "{text}"
+    );
+}
+
+#[test]
+fn grade_reports_bad_rows_on_stderr_and_grades_the_rest() {
+    let dir = std::env::temp_dir().join(format!("gimbal-grade-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a scratch folder");
+    let file = dir.join("class.csv");
+    std::fs::write(
+        &file,
+        "student,link,answer\nada,exercise=affine-order&seed=2,TR\nbob,exercise=affine-order&seed=2,RT\nbob,nonsense,TR\n",
+    )
+    .expect("written");
+    let out = gimbal(&["grade", file.to_str().expect("UTF-8"), "--json"], "");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let lines: Vec<serde_json::Value> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("JSON lines"))
+        .collect();
+    assert_eq!(lines.len(), 3, "two verdicts and a summary");
+    assert_ne!(
+        lines[0]["correct"], lines[1]["correct"],
+        "TR and RT cannot both be right"
+    );
+    assert_eq!(lines[2]["summary"]["attempts"], 2);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("skipped line 4"), "{stderr}");
+    let missing = gimbal(&["grade", "/no/such/class.csv"], "");
+    assert_eq!(missing.status.code(), Some(2));
+}

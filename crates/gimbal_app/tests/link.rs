@@ -4,9 +4,10 @@
 use gimbal_app::lessons::LESSONS;
 use gimbal_app::link::current_rotation::CurrentRotation;
 use gimbal_app::link::fragment::{MAX_FRAGMENT_BYTES, state_from_fragment, to_fragment};
-use gimbal_app::link::state::{AngleUnit, CameraState, State, ThemeChoice};
+use gimbal_app::link::state::{AngleUnit, CameraState, ExerciseChoice, State, ThemeChoice};
 use gimbal_app::words::Lang;
 use gimbal_math::euler::EulerSequence;
+use gimbal_math::exercise::ExerciseId;
 use gimbal_math::spec::RotationSpec;
 use glam::DVec3;
 use proptest::prelude::*;
@@ -77,6 +78,7 @@ fn state() -> impl Strategy<Value = State> {
         any::<bool>(),
         0..3_usize,
         0..3_usize,
+        proptest::option::of((0..ExerciseId::ALL.len(), any::<u32>(), 0..4_usize)),
     )
         .prop_map(
             |(
@@ -90,8 +92,19 @@ fn state() -> impl Strategy<Value = State> {
                 present,
                 theme,
                 lang,
+                exercise,
             )| State {
-                lesson: LESSONS[lesson].id().to_owned(),
+                // An exercise opens in one of its own lessons.
+                lesson: exercise
+                    .map_or(LESSONS[lesson].id(), |(id, _, home)| {
+                        let lessons = ExerciseId::ALL[id].lessons();
+                        lessons[home % lessons.len()]
+                    })
+                    .to_owned(),
+                exercise: exercise.map(|(id, seed, _)| ExerciseChoice {
+                    id: ExerciseId::ALL[id],
+                    seed: Some(seed),
+                }),
                 rotation: CurrentRotation::from_spec(spec)
                     .expect("the strategy makes rotations or matrices"),
                 convention: EulerSequence::ALL[convention],
@@ -174,6 +187,20 @@ const MALFORMED: &[(&str, &str, &str)] = &[
     ("lang=fr", "lang", "no language Gimbal speaks: en, de"),
     ("lang=DE", "lang", "no language"),
     ("zoom=2", "zoom", "not a key"),
+    (
+        "exercise=euler-angle",
+        "exercise",
+        "no exercise `euler-angle`",
+    ),
+    ("exercise=", "exercise", "no exercise"),
+    ("exercise=quat-of&seed=x", "seed", "not a whole number"),
+    (
+        "exercise=quat-of&seed=4294967296",
+        "seed",
+        "0 to 4294967295",
+    ),
+    ("exercise=quat-of&seed=-3", "seed", "not a whole number"),
+    ("seed=3", "seed", "belongs to an exercise"),
     ("lesson", "lesson", "no value"),
     ("lesson=matrix;rotation=quat:1,0,0,0", "lesson", "none of"),
     ("rotation=%zz", "rotation", "hexadecimal"),

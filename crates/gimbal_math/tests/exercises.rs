@@ -532,3 +532,97 @@ fn a_seed_draws_the_same_exercise_every_time_and_seeds_differ() {
         );
     }
 }
+
+/// The committed draws: what each id's first seeds give. A change here
+/// changes what shared links and graded class lists mean, so it fails
+/// until the file is written anew (`UPDATE_SNAPSHOTS=1`); scipy's answers
+/// (`exercise_scipy.json`) and the browser's wasm draws are checked
+/// against the same file.
+fn seed_listing() -> serde_json::Value {
+    let mut all = Vec::new();
+    for id in ExerciseId::ALL {
+        for seed in 0..20 {
+            let e = Exercise::new(id, seed);
+            let given: serde_json::Map<String, serde_json::Value> = e
+                .given()
+                .into_iter()
+                .map(|g| (g.name.to_owned(), g.value.to_string().into()))
+                .collect();
+            all.push(serde_json::json!({
+                "id": id.name(),
+                "seed": seed,
+                "given": given,
+                "answer": e.expected_text(),
+            }));
+        }
+    }
+    serde_json::Value::Array(all)
+}
+
+#[test]
+fn seeds_keep_their_meaning() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/conformance/exercise_seeds.json");
+    let now = serde_json::to_string_pretty(&seed_listing()).expect("JSON") + "\n";
+    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
+        std::fs::write(&path, &now).expect("written");
+    }
+    let committed = std::fs::read_to_string(&path)
+        .expect("the committed draws (UPDATE_SNAPSHOTS=1 writes them)");
+    assert!(
+        committed == now,
+        "the draws changed: links to exercises would change meaning"
+    );
+}
+
+/// scipy's answers to the committed draws (`conformance/generate_exercise_scipy.py`).
+#[test]
+fn expected_answers_agree_with_scipy() {
+    let scipy: serde_json::Value =
+        serde_json::from_str(include_str!("conformance/exercise_scipy.json")).expect("JSON");
+    let cases = scipy.as_array().expect("an array");
+    assert!(cases.len() > 200, "{} cases", cases.len());
+    for case in cases {
+        let id = ExerciseId::parse(case["id"].as_str().expect("id")).expect("an id");
+        let seed = u32::try_from(case["seed"].as_u64().expect("seed")).expect("u32");
+        let e = Exercise::new(id, seed);
+        let ours = expected(&e);
+        let theirs: Vec<f64> = case["answer"]
+            .as_array()
+            .expect("numbers")
+            .iter()
+            .map(|v| v.as_f64().expect("a number"))
+            .collect();
+        let close = |a: &[f64], b: &[f64]| {
+            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9)
+        };
+        let agrees = match case["compare"].as_str().expect("how") {
+            "numbers" => close(&ours, &theirs),
+            "quat" => {
+                close(&ours, &theirs)
+                    || close(&ours, &theirs.iter().map(|v| -v).collect::<Vec<_>>())
+            }
+            // Euler angles, axis–angle and rotation vectors: the same rotation.
+            "rotation" => {
+                let target = e.target().expect("a target");
+                let (sequence, _) =
+                    if matches!(e.form(), AnswerForm::Numbers(NumbersForm::Euler(_))) {
+                        euler_target(&e)
+                    } else {
+                        (EulerSequence::ALL[0], target)
+                    };
+                let theirs_rotation = match e.form() {
+                    AnswerForm::Numbers(NumbersForm::Euler(_)) => Rotation::from_euler(
+                        sequence,
+                        [theirs[0], theirs[1], theirs[2]].map(f64::to_radians),
+                    )
+                    .expect("finite"),
+                    _ => Rotation::from_rotvec(DVec3::from_slice(&theirs)).expect("finite"),
+                };
+                theirs_rotation.angle_to(&target) < 1e-9 && e.check(&e.expected()).correct
+            }
+            other => panic!("{other}"),
+        };
+        assert!(agrees, "{id} {seed}: ours {ours:?}, scipy's {theirs:?}");
+    }
+}

@@ -5,6 +5,8 @@
 
 pub mod affine;
 pub mod convert;
+pub mod exercise;
+pub mod grade;
 pub mod interpolate;
 mod json;
 pub mod render;
@@ -14,6 +16,8 @@ use std::path::PathBuf;
 
 pub use affine::AffineArgs;
 pub use convert::ConvertArgs;
+pub use exercise::ExerciseCommand;
+pub use grade::GradeArgs;
 pub use interpolate::InterpolateArgs;
 pub use render::RenderArgs;
 
@@ -30,7 +34,8 @@ Gimbal web address:
   lesson=affine|matrix|euler|rodrigues|quat|interp  rotation=SPEC  convention=SEQ
   cam=azimuth,elevation,distance  unit=deg|rad  decimals=0-10  present=0|1
   theme=light|dark|system, and each lesson's own keys (the README lists them), e.g.
-  stack=EXPR  point=x,y,z  q2=SPEC  from=SPEC  to=SPEC  t=0-1  method=slerp,nlerp";
+  stack=EXPR  point=x,y,z  q2=SPEC  from=SPEC  to=SPEC  t=0-1  method=slerp,nlerp
+  exercise=ID  seed=N (gimbal exercise list lists the ids)";
 
 /// Gimbal: an interactive lab for 3D affine transformations and rotations.
 ///
@@ -69,6 +74,14 @@ pub enum Command {
     Affine(AffineArgs),
     /// Draw a link's views into a PNG, with no window (figures for notes and slides)
     Render(RenderArgs),
+    /// The exercises: list them, show one with its answer, judge an answer
+    Exercise {
+        /// What to do
+        #[command(subcommand)]
+        command: ExerciseCommand,
+    },
+    /// Grade a class's answers: a CSV of student,link,answer with a header line
+    Grade(GradeArgs),
 }
 
 /// The link `gimbal open` was given: the argument itself, or, if it names

@@ -16,6 +16,8 @@
 //! | `present` | `0` or `1` |
 //! | `theme` | `light`, `dark` or `system` |
 //! | `lang` | `en` or `de`, written only when chosen: without it the page follows the browser's languages |
+//! | `exercise` | an exercise's id (`euler-angles`, …; `gimbal exercise list` lists them), written only while one is open; it opens the exercise's lesson unless the link's lesson offers it too |
+//! | `seed` | the exercise's seed, 0 to 4294967295; left out, the app draws one and writes it |
 //!
 //! Each lesson adds keys of its own settings, written only where they
 //! differ from the defaults: `transpose=1` and `elementary=z,30` (matrix),
@@ -23,9 +25,12 @@
 //! skipped; the others still apply.
 
 use crate::link::current_rotation::CurrentRotation;
-use crate::link::state::{AngleUnit, CameraState, MAX_DECIMALS, State, ThemeChoice};
-use crate::words::{Lang, fill, math, tr};
+use crate::link::state::{
+    AngleUnit, CameraState, ExerciseChoice, MAX_DECIMALS, State, ThemeChoice,
+};
+use crate::words::{Lang, feedback, fill, math, tr};
 use gimbal_math::euler::EulerSequence;
+use gimbal_math::exercise::{ExerciseId, parse_seed};
 use gimbal_math::spec::RotationSpec;
 use gimbal_render::OrbitCamera;
 use percent_encoding::{AsciiSet, CONTROLS, percent_decode_str, utf8_percent_encode};
@@ -47,7 +52,7 @@ pub const KEYS: [&str; 8] = [
 
 /// The frame's keys written only when set: a link without `lang` speaks
 /// its reader's language.
-pub const OPTIONAL_KEYS: [&str; 1] = ["lang"];
+pub const OPTIONAL_KEYS: [&str; 3] = ["lang", "exercise", "seed"];
 
 /// What is wrong with one part of a link.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -108,7 +113,15 @@ pub fn to_fragment(state: &State) -> String {
             ThemeChoice::Dark => "dark".into(),
         },
     ];
-    let optional = state.lang.map(|lang| ("lang", lang.code().to_owned()));
+    let exercise = state.exercise.iter().flat_map(|choice| {
+        let seed = choice.seed.map(|seed| ("seed", seed.to_string()));
+        std::iter::once(("exercise", choice.id.name().to_owned())).chain(seed)
+    });
+    let optional = state
+        .lang
+        .map(|lang| ("lang", lang.code().to_owned()))
+        .into_iter()
+        .chain(exercise);
     // Then the lessons' own settings, where they differ from the defaults.
     let lesson_keys = crate::lessons::LESSONS
         .iter()
@@ -284,6 +297,21 @@ fn apply_key(state: &mut State, key: &str, value: &str) -> Result<(), String> {
             let lang = Lang::from_code(value)
                 .ok_or_else(|| fill(t.link_lang, &[value, &codes.join(", ")]))?;
             state.lang = Some(lang);
+        }
+        "exercise" => {
+            let id = ExerciseId::parse(value).map_err(|e| feedback::exercise_error(&e))?;
+            if !id.lessons().contains(&state.lesson.as_str()) {
+                state.lesson = id.lesson().to_owned();
+            }
+            state.exercise = Some(ExerciseChoice { id, seed: None });
+        }
+        "seed" => {
+            let seed = parse_seed(value).map_err(|e| feedback::exercise_error(&e))?;
+            let choice = state
+                .exercise
+                .as_mut()
+                .ok_or_else(|| t.link_seed_alone.to_owned())?;
+            choice.seed = Some(seed);
         }
         _ => {
             for lesson in crate::lessons::LESSONS {

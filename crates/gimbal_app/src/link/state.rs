@@ -181,6 +181,18 @@ pub struct State {
     pub lang: Option<crate::words::Lang>,
     /// Each lesson's own settings, kept for it (see `lessons!`).
     pub lessons: crate::lessons::Settings,
+    /// The exercise open, if one is.
+    pub exercise: Option<ExerciseChoice>,
+}
+
+/// An exercise as a link names it: `exercise=ID&seed=N`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ExerciseChoice {
+    /// Which exercise.
+    #[serde(with = "exercise_name")]
+    pub id: gimbal_math::exercise::ExerciseId,
+    /// Its seed; `None` until the app draws one (a link may leave it out).
+    pub seed: Option<u32>,
 }
 
 impl Default for State {
@@ -197,6 +209,7 @@ impl Default for State {
             ui_scale: 1.0,
             lang: None,
             lessons: crate::lessons::Settings::default(),
+            exercise: None,
         }
     }
 }
@@ -253,6 +266,20 @@ mod sequence_name {
     pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<EulerSequence, D::Error> {
         let name = String::deserialize(d)?;
         EulerSequence::parse(&name).map_err(serde::de::Error::custom)
+    }
+}
+
+mod exercise_name {
+    use gimbal_math::exercise::ExerciseId;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(id: &ExerciseId, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(id.name())
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<ExerciseId, D::Error> {
+        let name = String::deserialize(d)?;
+        ExerciseId::parse(&name).map_err(serde::de::Error::custom)
     }
 }
 

@@ -116,6 +116,7 @@ pub static DE: Catalog = Catalog {
     link_cam_distance: "Abstand",
     link_cam_target: "Zielpunkt-Koordinatenwert",
     link_lang: "`{}` ist keine Sprache von Gimbal: {}",
+    link_seed_alone: "ein Startwert gehört zu einer Übung: schreiben Sie exercise=ID davor",
     link_banner: "Teile dieses Links waren nicht verwendbar; der Rest wurde übernommen:",
     state_refused: "Dieser Zustand wurde nicht übernommen, die Ansicht ist unverändert:",
     rep_matrix: "Matrix R (3 × 3)",

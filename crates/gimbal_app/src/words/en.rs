@@ -115,6 +115,7 @@ catalog! {
     link_cam_distance: "distance",
     link_cam_target: "target coordinate",
     link_lang: "`{}` is no language Gimbal speaks: {}",
+    link_seed_alone: "a seed belongs to an exercise: write exercise=ID before it",
     link_banner: "Parts of this link could not be used; the rest was applied:",
     state_refused: "This state was not applied, and the view is unchanged:",
     rep_matrix: "Matrix R (3 × 3)",

@@ -10,6 +10,8 @@
 
 pub mod de;
 pub mod en;
+pub mod exercises;
+pub mod feedback;
 pub mod fonts;
 pub mod math;
 pub mod numbers;

@@ -40,8 +40,8 @@ use crate::rotation::Rotation;
 use std::fmt;
 use tasks::Task;
 
-/// Every exercise, by its stable id.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+/// Every exercise, by its stable id; ordered as [`ExerciseId::ALL`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum ExerciseId {
     /// `affine-matrix`: the 4 × 4 matrix of a stack.
     AffineMatrix,
