@@ -6,6 +6,7 @@
 pub mod download;
 pub mod embed;
 pub mod languages;
+pub mod progress;
 
 use crate::frame::probe::FrameProbe;
 use crate::link::port::{Incoming, LinkPort};

@@ -10,26 +10,11 @@ mod common;
 use common::{snapshot_options, value_of};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
+use gimbal_app::GimbalApp;
 use gimbal_app::link::state::ThemeChoice;
 use gimbal_app::words::Lang;
-use gimbal_app::{AppOptions, GimbalApp};
 
-/// The app on a screen of `size` points, on a reader whose browser or
-/// desktop speaks `lang`, opened with `link` (if not empty).
-fn app(size: egui::Vec2, lang: Lang, link: &str) -> Harness<'static, GimbalApp> {
-    let options = AppOptions {
-        lang,
-        link: (!link.is_empty()).then(|| link.to_owned()),
-        ..AppOptions::default()
-    };
-    let mut h = Harness::builder()
-        .with_size(size)
-        .with_theme(egui::Theme::Light)
-        .wgpu()
-        .build_eframe(move |cc| GimbalApp::new(cc, options));
-    h.run();
-    h
-}
+use common::app;
 
 fn laptop(lang: Lang, link: &str) -> Harness<'static, GimbalApp> {
     app(egui::vec2(1280.0, 800.0), lang, link)
@@ -163,71 +148,6 @@ fn every_lesson_has_its_german_snapshot() {
     }
 }
 
-/// The labels and controls in sight (vertically: a panel scrolls), each
-/// with its text and rectangle: the leaves of the accessibility tree, less
-/// the panels' resize handles, which sit on an edge by design.
-fn shown_widgets(h: &Harness<'_, GimbalApp>) -> Vec<(String, egui::Rect)> {
-    use egui_kittest::kittest::NodeT as _;
-    let screen = h.ctx.content_rect();
-    let mut shown = Vec::new();
-    for node in h.root().children_recursive() {
-        let access = node.accesskit_node();
-        let Some(text) = access.label().or_else(|| access.value()) else {
-            continue;
-        };
-        let splitter = access.role() == egui::accesskit::Role::Splitter;
-        if splitter || node.children().next().is_some() || access.bounding_box().is_none() {
-            continue;
-        }
-        let rect = node.rect();
-        let in_sight = rect.max.y > screen.min.y && rect.min.y < screen.max.y;
-        if rect.width() > 0.0 && rect.height() > 0.0 && in_sight {
-            shown.push((text, rect));
-        }
-    }
-    shown
-}
-
-/// The labels and controls that are cut off: a widget that straddles the
-/// edge of the views (so part of it lies under them) or of the screen.
-/// Widgets in the top bar are checked against the screen.
-fn cut_off(h: &Harness<'_, GimbalApp>) -> Vec<String> {
-    let (views, layout) = common::views_union(h);
-    let screen = h.ctx.content_rect();
-    let mut edges = vec![screen.min.x, screen.max.x];
-    if layout != "stacked" {
-        edges.extend([views.min.x, views.max.x]);
-    }
-    let mut cut = Vec::new();
-    for (text, rect) in shown_widgets(h) {
-        let below_the_bar = rect.min.y >= views.min.y - 1.0;
-        let straddles = |edge: f32| rect.min.x < edge - 1.0 && rect.max.x > edge + 1.0;
-        let at_screen = rect.min.x < screen.min.x - 1.0 || rect.max.x > screen.max.x + 1.0;
-        if at_screen || (below_the_bar && edges.iter().any(|&edge| straddles(edge))) {
-            cut.push(format!("`{text}` at {rect:?}"));
-        }
-    }
-    cut
-}
-
-/// Pairs of labels and controls in sight that lie over one another.
-fn overlapping(h: &Harness<'_, GimbalApp>) -> Vec<String> {
-    let shown = shown_widgets(h);
-    let mut pairs = Vec::new();
-    for (i, (a, ra)) in shown.iter().enumerate() {
-        for (b, rb) in &shown[i + 1..] {
-            // A combo box and its labelled row are one widget, told twice.
-            let one_widget = a == b && (ra.contains_rect(*rb) || rb.contains_rect(*ra));
-            // More than a rounding's worth of shared area.
-            let shared = ra.intersect(*rb);
-            if !one_widget && shared.area() > 4.0 && shared.width() > 1.0 {
-                pairs.push(format!("`{a}` {ra:?} and `{b}` {rb:?}"));
-            }
-        }
-    }
-    pairs
-}
-
 #[test]
 fn nothing_is_cut_off_or_overlaps_on_a_phone_a_laptop_a_desktop_or_a_projector_in_either_language()
 {
@@ -258,7 +178,10 @@ fn nothing_is_cut_off_or_overlaps_on_a_phone_a_laptop_a_desktop_or_a_projector_i
                         h.run();
                     }
                     h.run();
-                    for problem in cut_off(&h).into_iter().chain(overlapping(&h)) {
+                    for problem in common::cut_off(&h)
+                        .into_iter()
+                        .chain(common::overlapping(&h))
+                    {
                         failures.push(format!(
                             "{} {lang:?} {rotation} {}×{}: {problem}",
                             lesson.id(),

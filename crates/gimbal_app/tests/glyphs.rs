@@ -94,6 +94,55 @@ fn every_ui_string() -> Vec<String> {
         });
         all.extend(issues.iter().map(ToString::to_string));
     }
+    all.extend(exercise_strings());
+    all
+}
+
+/// What the exercises show: titles, prompts, hints, given data, every
+/// diagnosis and detail a mistake gets, and malformed answers' messages.
+fn exercise_strings() -> Vec<String> {
+    use gimbal_app::words::{exercises, feedback};
+    use gimbal_math::exercise::{Exercise, ExerciseError, ExerciseId, form_words};
+    let mut all = vec!["✔ • ".to_owned()];
+    for lang in Lang::ALL {
+        speaking(lang, || {
+            for id in ExerciseId::ALL {
+                let words = exercises::text(id);
+                all.extend([words.title, words.prompt, words.hint].map(str::to_owned));
+                for seed in 0..4 {
+                    let exercise = Exercise::new(id, seed);
+                    all.extend(exercise.given().iter().map(|g| g.value.to_string()));
+                    all.push(feedback::form(exercise.form()));
+                    all.push(form_words(exercise.form()));
+                    all.push(feedback::verdict(&exercise.check(&exercise.expected())));
+                    for (_, answer) in exercise.mistakes() {
+                        all.push(feedback::verdict(&exercise.check(&answer)));
+                    }
+                    for bad in [
+                        "",
+                        "1",
+                        "x,1,2",
+                        "1,inf,2",
+                        "matrix:1,0,0,0,1,0,0,0,1",
+                        "euler:ZYX:1,2,3",
+                        "axis:0,0,0,1",
+                        "0,0,0,0",
+                        "spin:1",
+                    ] {
+                        if let Err(e) = exercise.parse_answer(bad) {
+                            all.push(feedback::answer_error(&e));
+                        }
+                    }
+                }
+            }
+            for e in [
+                ExerciseError::UnknownId("x".into()),
+                ExerciseError::BadSeed("-1".into()),
+            ] {
+                all.push(feedback::exercise_error(&e));
+            }
+        });
+    }
     all
 }
 

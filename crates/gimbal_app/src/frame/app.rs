@@ -65,6 +65,23 @@ pub struct AppOptions {
 /// The key under which the desktop app keeps its state.
 #[cfg(not(target_arch = "wasm32"))]
 const STORAGE_KEY: &str = "gimbal-state";
+/// The key under which the desktop app keeps the exercises' progress.
+#[cfg(not(target_arch = "wasm32"))]
+const PROGRESS_KEY: &str = "gimbal-progress";
+
+/// The progress kept: the desktop's saved state, the browser's storage.
+fn load_progress(cc: &eframe::CreationContext<'_>) -> crate::exercises::Progress {
+    #[cfg(not(target_arch = "wasm32"))]
+    return cc
+        .storage
+        .and_then(|s| eframe::get_value(s, PROGRESS_KEY))
+        .unwrap_or_default();
+    #[cfg(target_arch = "wasm32")]
+    {
+        let _ = cc;
+        crate::web::progress::load()
+    }
+}
 
 /// The Gimbal app.
 pub struct GimbalApp {
@@ -88,6 +105,10 @@ pub struct GimbalApp {
     written_fragment: String,
     /// Where the link goes and new links come from, if anywhere.
     port: Option<Box<dyn LinkPort>>,
+    /// The exercise open and what was done with it.
+    exercise: crate::exercises::Session,
+    /// Exercises tried and solved, kept on the device.
+    progress: crate::exercises::Progress,
     #[cfg(not(target_arch = "wasm32"))]
     screenshot: Option<crate::share::screenshot::Screenshot>,
 }
@@ -147,6 +168,8 @@ impl GimbalApp {
             probe: FrameProbe::new(backend),
             written_fragment,
             port: None,
+            exercise: crate::exercises::Session::default(),
+            progress: load_progress(cc),
         }
     }
 
@@ -192,10 +215,35 @@ impl GimbalApp {
         self.help_open
     }
 
-    /// The viewports the current lesson shows, as drawn last (scene data for tests).
+    /// The viewports the current lesson shows, with the open exercise's
+    /// ghosts, as drawn last (scene data for tests).
     #[must_use]
     pub fn views(&self, dark_mode: bool) -> Vec<crate::lessons::View> {
-        by_id(&self.state.lesson).views(&self.state, &self.live, dark_mode)
+        let mut views = by_id(&self.state.lesson).views(&self.state, &self.live, dark_mode);
+        crate::exercises::decorate(&mut views, &self.state, &self.exercise);
+        views
+    }
+
+    /// The exercise open and what was done with it, for tests.
+    #[must_use]
+    pub fn exercise(&self) -> &crate::exercises::Session {
+        &self.exercise
+    }
+
+    /// Exercises tried and solved, for tests.
+    #[must_use]
+    pub fn progress(&self) -> &crate::exercises::Progress {
+        &self.progress
+    }
+
+    /// An answer was judged: the progress kept, the host page told.
+    fn answered(&mut self, event: &crate::exercises::AnswerEvent) {
+        #[cfg(target_arch = "wasm32")]
+        crate::web::progress::save(&self.progress);
+        if let Some(port) = &mut self.port {
+            port.answered(event);
+        }
+        self.probe.answers += 1;
     }
 
     /// The viewports' rectangles (points) and the layout's name, as last drawn.
@@ -327,7 +375,8 @@ impl GimbalApp {
     /// The current lesson's viewports in `rect`; camera moves go to the state.
     fn views_ui(&mut self, ui: &mut egui::Ui, rect: egui::Rect) {
         let lesson = by_id(&self.state.lesson);
-        let views = lesson.views(&self.state, &self.live, ui.visuals().dark_mode);
+        let mut views = lesson.views(&self.state, &self.live, ui.visuals().dark_mode);
+        crate::exercises::decorate(&mut views, &self.state, &self.exercise);
         let mut camera = self.state.camera.orbit();
         let before = camera;
         let rects = split(rect, views.len());
@@ -399,6 +448,7 @@ impl eframe::App for GimbalApp {
             self.receive(incoming);
         }
         self.handle_keys(&ctx);
+        self.exercise.sync(&mut self.state);
         self.apply_look(&ctx);
         let lesson = by_id(&self.state.lesson);
         lesson.advance(&mut self.live);
@@ -444,6 +494,7 @@ impl eframe::App for GimbalApp {
         self.probe.link_issues = self.link_issues.len();
         self.probe.lang = lang().code();
         self.probe.zoom = ctx.zoom_factor();
+        self.probe.exercise = crate::frame::probe::ExerciseProbe::of(&self.exercise);
         if let Some(port) = &mut self.port {
             port.drawn(&mut self.probe);
         }
@@ -457,6 +508,7 @@ impl eframe::App for GimbalApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         if self.options.screenshot_to.is_none() {
             eframe::set_value(storage, STORAGE_KEY, &self.state);
+            eframe::set_value(storage, PROGRESS_KEY, &self.progress);
         }
     }
 }

@@ -1,6 +1,45 @@
 //! Counts the frames the app draws and where its widgets are, for the
 //! browser tests: on the web it publishes them as `window.__gimbal`.
 
+/// The exercise open, as the browser tests read it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExerciseProbe {
+    /// Its id.
+    pub id: &'static str,
+    /// Its seed.
+    pub seed: u32,
+    /// `name=value` of each given value, joined by `&`.
+    pub given: String,
+    /// The expected answer's text.
+    pub answer: String,
+    /// The last verdict's diagnosis code (`""` when right or none yet).
+    pub diagnosis: &'static str,
+    /// Whether the last verdict was right.
+    pub correct: bool,
+}
+
+impl ExerciseProbe {
+    /// The probe of `session`'s exercise.
+    #[must_use]
+    pub fn of(session: &crate::exercises::Session) -> Option<Self> {
+        let exercise = session.exercise()?;
+        let given: Vec<String> = exercise
+            .given()
+            .iter()
+            .map(|g| format!("{}={}", g.name, g.value))
+            .collect();
+        let verdict = session.verdict();
+        Some(Self {
+            id: exercise.id().name(),
+            seed: exercise.seed(),
+            given: given.join("&"),
+            answer: exercise.expected_text(),
+            diagnosis: verdict.and_then(|v| v.diagnosis).map_or("", |d| d.code()),
+            correct: verdict.is_some_and(|v| v.correct),
+        })
+    }
+}
+
 /// What the browser tests read.
 #[derive(Clone, Debug)]
 pub struct FrameProbe {
@@ -24,6 +63,12 @@ pub struct FrameProbe {
     pub lang: &'static str,
     /// CSS pixels per point: the UI's zoom (2 in presentation mode).
     pub zoom: f32,
+    /// Answers judged since start.
+    pub answers: u64,
+    /// The exercise open: its id, seed, given data and expected answer as
+    /// the text format writes them (the browser tests compare the wasm's
+    /// draws with the native ones).
+    pub exercise: Option<ExerciseProbe>,
     /// When the first frame was drawn (`performance.now()`, ms).
     #[cfg(target_arch = "wasm32")]
     pub first_frame_ms: Option<f64>,
@@ -44,6 +89,8 @@ impl FrameProbe {
             link_issues: 0,
             lang: "en",
             zoom: 1.0,
+            answers: 0,
+            exercise: None,
             #[cfg(target_arch = "wasm32")]
             first_frame_ms: None,
         }

@@ -65,6 +65,11 @@ pub trait LinkPort {
         None
     }
 
+    /// An exercise's answer was judged (an embed tells its host page).
+    fn answered(&mut self, event: &crate::exercises::AnswerEvent) {
+        let _ = event;
+    }
+
     /// A frame was drawn (the web page publishes the probe for its tests).
     fn drawn(&mut self, probe: &mut FrameProbe) {
         let _ = probe;

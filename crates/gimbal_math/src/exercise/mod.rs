@@ -236,6 +236,24 @@ pub fn parse_seed(text: &str) -> Result<u32, ExerciseError> {
         .map_err(|_| ExerciseError::BadSeed(text.to_owned()))
 }
 
+/// What an exercise draws in the view as part of its given data.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Picture {
+    /// The object placed by this transform (`affine-order`).
+    Placed(glam::DMat4),
+    /// The path `method` takes from one rotation to another (`interp-method`).
+    Path {
+        /// The method that drew it.
+        method: crate::interpolate::Method,
+        /// At t = 0.
+        from: Rotation,
+        /// At t = 1.
+        to: Rotation,
+    },
+    /// A ghost at this rotation, to be covered (`match-ghost`).
+    Target(Rotation),
+}
+
 /// How many draws the generator tries before it keeps the last one.
 const MAX_DRAWS: usize = 400;
 
@@ -323,6 +341,12 @@ impl Exercise {
     #[must_use]
     pub fn target(&self) -> Option<Rotation> {
         self.task.target()
+    }
+
+    /// What the exercise draws as part of its given data, if anything.
+    #[must_use]
+    pub fn picture(&self) -> Option<Picture> {
+        self.task.picture()
     }
 
     /// The answers a student gives who makes each known mistake that applies.

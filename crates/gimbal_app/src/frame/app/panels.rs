@@ -18,18 +18,33 @@ impl GimbalApp {
     fn lesson_panel(&mut self, ui: &mut egui::Ui) {
         let lesson = by_id(&self.state.lesson);
         ui.heading(lesson.title());
-        if !self.state.present {
+        // An exercise open takes the intro's place: on a phone's sheet it
+        // is then the first thing in sight.
+        if !self.state.present && self.state.exercise.is_none() {
             ui.label(lesson.intro());
             ui.label(
                 egui::RichText::new(format!("{} {}", tr().try_this_prefix, lesson.try_this()))
                     .italics(),
             );
         }
+        self.exercise_only(ui);
         ui.separator();
         self.live.slider_rails.clear();
         // In a scope: a style a lesson sets (a wrap mode, a spacing) stays
         // in its panel, not in the representations folded under it.
         ui.scope(|ui| lesson.panel(ui, &mut self.state, &mut self.live));
+    }
+
+    /// The open exercise alone: an embed without controls.
+    fn exercise_only(&mut self, ui: &mut egui::Ui) {
+        if let Some(event) = crate::exercises::exercise_part(
+            ui,
+            &mut self.state,
+            &mut self.exercise,
+            &mut self.progress,
+        ) {
+            self.answered(&event);
+        }
     }
 
     fn representations(&mut self, ui: &mut egui::Ui) {
@@ -98,13 +113,22 @@ impl GimbalApp {
             let rect = ui.available_rect_before_wrap();
             self.views_ui(ui, rect);
         });
-        if self.options.controls == Controls::Compact {
+        // An exercise opens the folded controls; without controls, it
+        // still shows (and only it), so that the figure can be answered.
+        let exercise = self.state.exercise.is_some();
+        if self.options.controls == Controls::Compact || exercise {
             egui::Window::new(by_id(&self.state.lesson).title())
-                .default_open(false)
+                .default_open(exercise)
                 .resizable(false)
                 .vscroll(true)
                 .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(6.0, -6.0))
-                .show(&ctx, |ui| self.lesson_panel(ui));
+                .show(&ctx, |ui| {
+                    if self.options.controls == Controls::Compact {
+                        self.lesson_panel(ui);
+                    } else {
+                        self.exercise_only(ui);
+                    }
+                });
         }
         self.embed_banner(&ctx);
         // The whole app on this view, in a new tab: notes stay open. The

@@ -350,6 +350,10 @@ impl Task for AffineOrder {
         None
     }
 
+    fn picture(&self) -> Option<super::super::Picture> {
+        Some(super::super::Picture::Placed(self.drawn_matrix()))
+    }
+
     fn well_posed(&self) -> bool {
         // The two products put the origin at t and at R t: far apart.
         let (a, b) = (self.product_of(0).w_axis, self.product_of(1).w_axis);

@@ -74,6 +74,10 @@ impl Task for MatchGhost {
         Some(self.turn.rotation())
     }
 
+    fn picture(&self) -> Option<super::super::Picture> {
+        Some(super::super::Picture::Target(self.turn.rotation()))
+    }
+
     fn tolerance(&self) -> Tolerance {
         Tolerance {
             rotation_deg: 2.0,

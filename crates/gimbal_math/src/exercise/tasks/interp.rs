@@ -295,6 +295,14 @@ impl Task for InterpMethod {
         None
     }
 
+    fn picture(&self) -> Option<super::super::Picture> {
+        Some(super::super::Picture::Path {
+            method: self.method(self.drawn),
+            from: self.from.rotation(),
+            to: self.to.rotation(),
+        })
+    }
+
     fn well_posed(&self) -> bool {
         if !euler_lerp_is_defined(self.convention, [&self.from, &self.to]) {
             return false;

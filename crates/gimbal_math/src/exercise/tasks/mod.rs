@@ -47,6 +47,10 @@ pub(crate) trait Task: std::fmt::Debug {
     fn tolerance(&self) -> Tolerance {
         Tolerance::default()
     }
+    /// What it draws as part of its given data.
+    fn picture(&self) -> Option<super::Picture> {
+        None
+    }
     /// Conditions beyond the mistakes' (a picture that tells the choices apart).
     fn well_posed(&self) -> bool {
         true
