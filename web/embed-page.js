@@ -7,7 +7,9 @@
 //   frame.contentWindow.postMessage({ type: 'gimbal:get', id: 2 }, gimbalOrigin);
 //     → { type: 'gimbal:state', id: 2, state }
 //   and, unasked: { type: 'gimbal:ready', state } once it runs, and
-//   { type: 'gimbal:change', state } after each change made in the view.
+//   { type: 'gimbal:change', state } after each change made in the view, and
+//   { type: 'gimbal:answer', exercise, seed, answer, correct, diagnosis, attempts, link, url }
+//   after each answer to an exercise is judged.
 //
 // Messages are taken only from the embedding page, and only from its own
 // origin or one listed in `?origins=` (`embed.html?origins=https://lms.example#…`);
@@ -47,6 +49,8 @@ view.on('change', (state) => {
   history.replaceState(null, '', `#${state}`);
   tell({ type: 'gimbal:change', state });
 });
+
+view.on('answer', (answer) => tell({ type: 'gimbal:answer', ...answer }));
 
 // A new fragment (the host changed the frame's `src` after the `#`): set,
 // or refused with why, as a message's state is.

@@ -5,6 +5,8 @@
 //   await view.set('lesson=euler&rotation=euler:ZYX:0,90,0');  // rejects a bad state, with why
 //   view.get();                                                // the link of what is shown
 //   view.on('change', (state) => …);                           // after a drag in the embed
+//   view.on('answer', (answer) => …);  // an exercise's answer judged: { exercise, seed, answer,
+//                                      //   correct, diagnosis, attempts, link, url }
 //   await view.saveImage({ width: 1600, height: 1000, transparent: true }); // a PNG download
 //   view.destroy();
 //
@@ -95,6 +97,7 @@ class View {
     this.embed = null;
     this.started = null;
     this.listeners = new Set();
+    this.answerListeners = new Set();
     this.visible = false;
     this.destroyed = false;
     prepareBox(element, !page, state);
@@ -102,7 +105,7 @@ class View {
       set: (next) => this.set(next),
       get: () => this.get(),
       on: (event, listener) => this.on(event, listener),
-      off: (event, listener) => this.listeners.delete(listener),
+      off: (event, listener) => (event === 'answer' ? this.answerListeners : this.listeners).delete(listener),
       destroy: () => this.destroy(),
       saveImage: (options) => this.saveImage(options),
       // Whether it has started, frames drawn, the backend, problems shown.
@@ -140,7 +143,8 @@ class View {
       Object.assign(canvas.style, { display: 'block', width: '100%', height: '100%', touchAction: 'none' });
       this.element.replaceChildren(canvas);
       const onChange = (link) => queueMicrotask(() => this.changed(link));
-      const embed = await Embed.mount(canvas, this.state, this.controls, APP_FOLDER, this.page, onChange);
+      const onAnswer = (answer) => queueMicrotask(() => this.answered(answer));
+      const embed = await Embed.mount(canvas, this.state, this.controls, APP_FOLDER, this.page, onChange, onAnswer);
       if (this.destroyed) {
         // destroy() came while it started.
         embed.destroy();
@@ -166,6 +170,19 @@ class View {
         listener(link);
       } catch (error) {
         console.error('Gimbal: a change listener failed', error);
+      }
+    }
+  }
+
+  /// An exercise's answer was judged: each `answer` listener hears of it,
+  /// with the address that opens the exercise (`url`, an xAPI object id).
+  answered(answer) {
+    const event = Object.freeze({ ...answer, url: new URL(`index.html#${answer.link}`, APP_FOLDER).href });
+    for (const listener of this.answerListeners) {
+      try {
+        listener(event);
+      } catch (error) {
+        console.error('Gimbal: an answer listener failed', error);
       }
     }
   }
@@ -196,9 +213,10 @@ class View {
   }
 
   on(event, listener) {
-    if (event !== 'change') throw new RangeError(`Gimbal: no \`${event}\` event; there is \`change\``);
-    this.listeners.add(listener);
-    return () => this.listeners.delete(listener);
+    const listeners = { change: this.listeners, answer: this.answerListeners }[event];
+    if (!listeners) throw new RangeError(`Gimbal: no \`${event}\` event; there are \`change\` and \`answer\``);
+    listeners.add(listener);
+    return () => listeners.delete(listener);
   }
 
   destroy() {
@@ -206,6 +224,7 @@ class View {
     observer.unobserve(this.element);
     views.delete(this.element);
     this.listeners.clear();
+    this.answerListeners.clear();
     if (this.embed) {
       this.embed.destroy();
       this.embed = null;

@@ -546,3 +546,69 @@ describe('the reader\'s language', () => {
     assert.deepEqual(await spoken('en-US', '/#lesson=matrix&theme=light', 'lang-de-kept', chosen), { app: 'de', page: 'de' });
   });
 });
+
+/// The exercises' committed native draws: id, seed, given data, answer.
+const nativeDraws = JSON.parse(readFileSync(
+  new URL('../../crates/gimbal_math/tests/conformance/exercise_seeds.json', import.meta.url), 'utf8'));
+
+/// `name=value&…` of a draw's given data, as the probe writes it.
+const givenText = (draw) => Object.entries(draw.given).map(([name, value]) => `${name}=${value}`).join('&');
+
+describe('exercises, webgpu', () => {
+  test('the wasm draws every exercise as the native build does', async () => {
+    const session = await openPage('webgpu', '/#lesson=matrix', { width: 1280, height: 800 });
+    try {
+      await waitForFirstFrame(session.page);
+      // Two seeds of each exercise, opened as a pasted link would be.
+      const draws = nativeDraws.filter((draw) => draw.seed === 0 || draw.seed === 7);
+      assert.equal(draws.length, 34);
+      for (const draw of draws) {
+        await session.page.evaluate((link) => { window.location.hash = link; }, `exercise=${draw.id}&seed=${draw.seed}`);
+        await session.page.waitForFunction(
+          ([id, seed]) => window.__gimbal.exercise?.id === id && window.__gimbal.exercise.seed === seed,
+          [draw.id, draw.seed],
+        );
+        const shown = await session.page.evaluate(() => window.__gimbal.exercise);
+        assert.equal(shown.given, givenText(draw), `${draw.id} ${draw.seed}: the given data`);
+        assert.equal(shown.answer, draw.answer, `${draw.id} ${draw.seed}: the answer`);
+      }
+      await settle(session.page);
+      await screenshot(session.page, 'exercise-last-drawn');
+      assert.deepEqual(session.errors, []);
+    } finally {
+      await session.close();
+    }
+  });
+
+  test('an exercise link opens its lesson, and a seed left out is drawn and written', async () => {
+    const session = await openPage('webgpu', '/#exercise=quat-of&theme=light', { width: 390, height: 844 });
+    try {
+      await waitForFirstFrame(session.page);
+      await settle(session.page);
+      const probe = await session.page.evaluate(() => window.__gimbal);
+      assert.equal(probe.lesson, 'quat');
+      assert.equal(probe.linkIssues, 0);
+      assert.ok(probe.exercise.seed > 0, 'a seed was drawn');
+      assert.match(await hashOf(session.page), new RegExp(`exercise=quat-of&seed=${probe.exercise.seed}`));
+      assert.ok(probe.exercise.check, 'the Check button is in sight on a phone');
+      await screenshot(session.page, 'exercise-phone-link');
+      assert.deepEqual(session.errors, []);
+    } finally {
+      await session.close();
+    }
+  });
+
+  test('a bad exercise or seed in a link gets the banner', async () => {
+    const session = await openPage('webgpu', '/#lesson=euler&exercise=euler-angle&seed=x', { width: 1280, height: 800 });
+    try {
+      await waitForFirstFrame(session.page);
+      await settle(session.page);
+      const probe = await session.page.evaluate(() => window.__gimbal);
+      assert.equal(probe.linkIssues, 2);
+      assert.equal(probe.exercise, null);
+      assert.deepEqual(session.errors, []);
+    } finally {
+      await session.close();
+    }
+  });
+});

@@ -18,6 +18,11 @@ import { serveDirectory } from './static_server.mjs';
 export const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; "
   + "img-src 'self' data:; connect-src 'self'; worker-src 'self'; frame-src 'self'; object-src 'none'; base-uri 'none'";
 
+/// A draw of `match-ghost` from the native build's committed ones.
+const matchGhost = JSON.parse(readFileSync(
+  new URL('../../crates/gimbal_math/tests/conformance/exercise_seeds.json', import.meta.url), 'utf8'))
+  .find((draw) => draw.id === 'match-ghost' && draw.seed === 3);
+
 let gimbal;
 before(async () => {
   gimbal = await serveDirectory(dist);
@@ -261,6 +266,10 @@ describe('notes on another origin, webgpu', () => {
     notes = await serveDirectory(folder, { host: 'localhost' });
     writeFileSync(join(folder, 'frames.html'), `<!doctype html><html><head><meta charset="utf-8"><link rel="icon" href="data:,"></head><body>
       ${frames(notes.url)}<script src="frames.js"></script></body></html>`);
+    // An exercise in a frame that lets this page hear its answers.
+    const exercise = `${gimbal.url}/embed.html?origins=${encodeURIComponent(notes.url)}#lesson=quat&rotation=${matchGhost.answer}&exercise=match-ghost&seed=${matchGhost.seed}`;
+    writeFileSync(join(folder, 'exercise.html'), `<!doctype html><html><head><meta charset="utf-8"><link rel="icon" href="data:,"></head><body style="margin: 0">
+      <iframe id="allowed" src="${exercise}" width="720" height="540" style="border: 0"></iframe><script src="frames.js"></script></body></html>`);
   });
   after(async () => {
     await notes?.close();
@@ -328,6 +337,52 @@ describe('notes on another origin, webgpu', () => {
       assert.equal(await page.evaluate(() => window.__messages.some((m) => m.id === 4)), false, 'a reply went out');
       assert.equal(await other.evaluate(() => window.__gimbal.lesson), 'euler', 'the message was obeyed');
       await screenshot(page, 'embed-frames-messages');
+    } finally {
+      await session.close();
+    }
+  });
+
+  test('a frame tells its page each judged answer, which the module reports as an answer event', async () => {
+    const session = await openUrl('webgpu', `${notes.url}/exercise.html`, { width: 800, height: 600 });
+    const { page } = session;
+    try {
+      await page.waitForFunction(() => window.__messages.some((m) => m.type === 'gimbal:ready'), null, { timeout: 90_000 });
+      const frame = page.frames().find((f) => f.url().includes('exercise=match-ghost'));
+      // The module's own event, heard inside the frame.
+      await frame.evaluate(async () => {
+        const { mounted } = await import('/gimbal-embed.js');
+        window.__answers = [];
+        mounted()[0].on('answer', (answer) => window.__answers.push(answer));
+      });
+      const check = async () => {
+        await frame.waitForFunction(() => window.__gimbal?.exercise?.check);
+        const [x, y, width, height] = await frame.evaluate(() => window.__gimbal.exercise.check);
+        const box = await page.locator('#allowed').boundingBox();
+        await page.mouse.click(box.x + x + width / 2, box.y + y + height / 2);
+      };
+      await check();
+      await page.waitForFunction(() => window.__messages.some((m) => m.type === 'gimbal:answer'));
+      const right = await page.evaluate(() => window.__messages.find((m) => m.type === 'gimbal:answer'));
+      assert.equal(right.origin, gimbal.url);
+      assert.deepEqual(
+        [right.exercise, right.seed, right.correct, right.diagnosis, right.attempts, right.link],
+        ['match-ghost', matchGhost.seed, true, null, 1, `exercise=match-ghost&seed=${matchGhost.seed}`],
+      );
+      assert.equal(right.url, `${gimbal.url}/index.html#exercise=match-ghost&seed=${matchGhost.seed}`);
+      assert.match(right.answer, /^axis:/);
+      // Turned the other way: wrong, and diagnosed; the attempts go on.
+      const inverse = matchGhost.answer.replace(/,([^,]+)$/, (_, angle) => `,${-Number(angle)}`);
+      await page.evaluate((state) => window.send('allowed', { type: 'gimbal:set', id: 5, state }),
+        `lesson=quat&rotation=${inverse}&exercise=match-ghost&seed=${matchGhost.seed}`);
+      await page.waitForFunction(() => window.__messages.some((m) => m.id === 5));
+      await check();
+      await page.waitForFunction(() => window.__messages.filter((m) => m.type === 'gimbal:answer').length === 2);
+      const wrong = await page.evaluate(() => window.__messages.filter((m) => m.type === 'gimbal:answer')[1]);
+      assert.deepEqual([wrong.correct, wrong.diagnosis, wrong.attempts], [false, 'inverse', 2]);
+      const heard = await frame.evaluate(() => window.__answers.map((a) => [a.correct, a.diagnosis, a.attempts]));
+      assert.deepEqual(heard, [[true, null, 1], [false, 'inverse', 2]]);
+      await screenshot(page, 'embed-exercise-answered');
+      assert.deepEqual(session.errors, []);
     } finally {
       await session.close();
     }

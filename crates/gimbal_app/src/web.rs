@@ -174,6 +174,29 @@ pub(crate) fn publish_probe(probe: &mut FrameProbe) {
     set("lesson", probe.lesson.as_str().into());
     set("linkIssues", JsValue::from_f64(probe.link_issues as f64));
     set("lang", probe.lang.into());
+    set("answers", JsValue::from_f64(probe.answers as f64));
+    set(
+        "exercise",
+        probe.exercise.as_ref().map_or(JsValue::NULL, |e| {
+            let exercise = js_sys::Object::new();
+            for (key, value) in [
+                ("id", JsValue::from_str(e.id)),
+                ("seed", JsValue::from_f64(f64::from(e.seed))),
+                ("given", e.given.as_str().into()),
+                ("answer", e.answer.as_str().into()),
+                ("diagnosis", e.diagnosis.into()),
+                ("correct", JsValue::from_bool(e.correct)),
+                (
+                    "check",
+                    e.check
+                        .map_or(JsValue::NULL, |r| rect_array(&r, probe.zoom).into()),
+                ),
+            ] {
+                let _ = js_sys::Reflect::set(&exercise, &key.into(), &value);
+            }
+            exercise.into()
+        }),
+    );
     // The page's language follows the app's, for screen readers and
     // hyphenation; an embed leaves its host page's alone.
     if let Some(root) = window.document().and_then(|d| d.document_element())

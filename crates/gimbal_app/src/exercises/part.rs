@@ -184,10 +184,9 @@ fn card_ui(
         };
         let mut checked = entered;
         ui.horizontal_wrapped(|ui| {
-            checked |= ui
-                .button(t.ex_check)
-                .on_hover_text(t.ex_check_hint)
-                .clicked();
+            let check = ui.button(t.ex_check).on_hover_text(t.ex_check_hint);
+            session.check_button = Some(check.rect);
+            checked |= check.clicked();
             if ui.selectable_label(session.hint, t.ex_hint).clicked() {
                 session.hint = !session.hint;
             }

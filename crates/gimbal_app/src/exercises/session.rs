@@ -53,6 +53,8 @@ pub struct Session {
     pub hint: bool,
     /// The solution is shown.
     pub solution: bool,
+    /// Where the Check button was drawn last, in points (for the browser tests).
+    pub check_button: Option<egui::Rect>,
 }
 
 /// A seed for a new variant: short, so that links stay short; from the

@@ -16,6 +16,8 @@ pub struct ExerciseProbe {
     pub diagnosis: &'static str,
     /// Whether the last verdict was right.
     pub correct: bool,
+    /// Where the Check button is, in points, if it was drawn.
+    pub check: Option<egui::Rect>,
 }
 
 impl ExerciseProbe {
@@ -36,6 +38,7 @@ impl ExerciseProbe {
             answer: exercise.expected_text(),
             diagnosis: verdict.and_then(|v| v.diagnosis).map_or("", |d| d.code()),
             correct: verdict.is_some_and(|v| v.correct),
+            check: session.check_button,
         })
     }
 }

@@ -32,6 +32,8 @@ struct Host {
     link: RefCell<String>,
     /// Called with the new link when the view changes in the embed.
     on_change: js_sys::Function,
+    /// Called with each judged answer of an exercise.
+    on_answer: js_sys::Function,
     on_screen: Cell<bool>,
     ctx: RefCell<Option<egui::Context>>,
     frames: Cell<u64>,
@@ -77,6 +79,13 @@ impl LinkPort for HostPort {
         self.0.image_request.borrow_mut().take()
     }
 
+    fn answered(&mut self, event: &crate::exercises::AnswerEvent) {
+        let _ = self
+            .0
+            .on_answer
+            .call1(&JsValue::NULL, &answer_object(event));
+    }
+
     fn drawn(&mut self, probe: &mut FrameProbe) {
         self.0.frames.set(probe.frames);
         self.0.backend.set(probe.backend_name());
@@ -85,6 +94,30 @@ impl LinkPort for HostPort {
             publish_probe(probe);
         }
     }
+}
+
+/// A judged answer as the host page's `answer` event has it: `{ exercise,
+/// seed, answer, correct, diagnosis, attempts, link }` (`diagnosis` null
+/// when right; `link` the exercise's, `exercise=ID&seed=N`).
+fn answer_object(event: &crate::exercises::AnswerEvent) -> JsValue {
+    let object = js_sys::Object::new();
+    let set = |key: &str, value: JsValue| {
+        let _ = js_sys::Reflect::set(&object, &key.into(), &value);
+    };
+    set("exercise", event.exercise.name().into());
+    set("seed", JsValue::from_f64(f64::from(event.seed)));
+    set("answer", event.answer.as_str().into());
+    set("correct", JsValue::from_bool(event.correct));
+    set(
+        "diagnosis",
+        event.diagnosis.map_or(JsValue::NULL, JsValue::from_str),
+    );
+    set("attempts", JsValue::from_f64(f64::from(event.attempts)));
+    set(
+        "link",
+        format!("exercise={}&seed={}", event.exercise.name(), event.seed).into(),
+    );
+    object.into()
 }
 
 /// The link a state gives once opened: its good keys applied to the
@@ -128,7 +161,8 @@ impl Embed {
     /// are reported in the embed, the others apply), with `controls`
     /// (`full`, `compact` or `none`). "Open in Gimbal" goes to
     /// `app_folder`'s `index.html`. `on_change(link)` is called when the
-    /// view changes in the embed. `is_page`: the embed fills `embed.html`.
+    /// view changes in the embed, `on_answer(answer)` when an exercise's
+    /// answer was judged. `is_page`: the embed fills `embed.html`.
     ///
     /// # Errors
     /// When `controls` is none of the three, or neither WebGPU nor WebGL2
@@ -140,6 +174,7 @@ impl Embed {
         app_folder: String,
         is_page: bool,
         on_change: js_sys::Function,
+        on_answer: js_sys::Function,
     ) -> Result<Embed, JsValue> {
         init_logger();
         let controls = Controls::parse(&controls).ok_or_else(|| {
@@ -151,6 +186,7 @@ impl Embed {
             incoming: RefCell::new(None),
             link: RefCell::new(opened_link(&state)),
             on_change,
+            on_answer,
             on_screen: Cell::new(true),
             ctx: RefCell::new(None),
             frames: Cell::new(0),
