@@ -59,18 +59,24 @@ impl Progress {
     /// exercise with two counts are dropped (storage is the user's to edit).
     #[must_use]
     pub fn from_text(text: &str) -> Self {
-        let counts = text
-            .split(';')
-            .filter_map(|part| {
-                let mut pieces = part.split(':');
+        let mut progress = Self::default();
+        // One by one: collecting into the map would sort, and bring a sort
+        // into the web bundle for this alone.
+        for part in text.split(';') {
+            let mut pieces = part.split(':');
+            let mut read = || -> Option<(ExerciseId, u32, u32)> {
                 let id = ExerciseId::parse(pieces.next()?).ok()?;
                 let tried: u32 = pieces.next()?.parse().ok()?;
                 let solved: u32 = pieces.next()?.parse().ok()?;
-                (pieces.next().is_none() && solved <= tried)
-                    .then(|| (id.name().to_owned(), (tried, solved)))
-            })
-            .collect();
-        Self { counts }
+                (pieces.next().is_none() && solved <= tried).then_some((id, tried, solved))
+            };
+            if let Some((id, tried, solved)) = read() {
+                progress
+                    .counts
+                    .insert(id.name().to_owned(), (tried, solved));
+            }
+        }
+        progress
     }
 }
 

@@ -365,7 +365,7 @@ fn choice(text: &str, choices: &[Choice]) -> Result<Answer, AnswerError> {
     let squeeze = |s: &str| -> String {
         s.chars()
             .filter(|c| !c.is_whitespace() && !"*·⋅×".contains(*c))
-            .flat_map(char::to_lowercase)
+            .map(|c| c.to_ascii_lowercase())
             .collect()
     };
     let typed = squeeze(text);
