@@ -15,10 +15,10 @@ fn symbol(name: &str, value: &GivenValue) -> String {
     let t = tr();
     match (name, value) {
         ("rotation", GivenValue::Rotation(RotationSpec::Quat(_))) => "q".into(),
-        ("rotation" | "matrix", _) => if name == "matrix" { "M" } else { "R" }.into(),
+        ("rotation", _) => "R".into(),
+        ("matrix" | "stack", _) => "M".into(),
         ("q1", _) => "q₁".into(),
         ("q2", _) => "q₂".into(),
-        ("stack", _) => "M".into(),
         ("from", _) => t.ex_given_from.into(),
         ("to", _) => t.ex_given_to.into(),
         ("convention", _) => t.ex_given_convention.into(),

@@ -258,11 +258,20 @@ pub enum Picture {
 const MAX_DRAWS: usize = 400;
 
 /// One exercise, drawn from its id and seed.
-#[derive(Debug)]
 pub struct Exercise {
     id: ExerciseId,
     seed: u32,
     task: Box<dyn Task>,
+}
+
+impl fmt::Debug for Exercise {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        // Its id and seed say which it is: the rest is drawn from them.
+        f.debug_struct("Exercise")
+            .field("id", &self.id)
+            .field("seed", &self.seed)
+            .finish_non_exhaustive()
+    }
 }
 
 impl Clone for Exercise {
@@ -392,8 +401,9 @@ impl Exercise {
 }
 
 impl fmt::Display for Answer {
-    /// The text [`parse_answer`] reads back: numbers joined by commas, a
-    /// choice's id (as the exercise's form names it), or a spec.
+    /// Numbers joined by commas, or a spec: the text [`parse_answer`] reads
+    /// back. A choice is written `#index` here, for it knows no ids; use
+    /// [`answer_text`] for the choice's id.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Numbers(values) => f.write_str(&given::list(values)),

@@ -16,8 +16,9 @@ use crate::rotation::Rotation;
 use crate::spec::RotationSpec;
 use glam::{DMat3, DQuat, DVec3};
 
-/// One kind of exercise, drawn.
-pub(crate) trait Task: std::fmt::Debug {
+/// One kind of exercise, drawn. (No `Debug` bound: each vtable would keep
+/// its struct's formatting code in the web bundle, never called.)
+pub(crate) trait Task {
     /// The given data.
     fn given(&self) -> Vec<Given>;
     /// What is asked.
