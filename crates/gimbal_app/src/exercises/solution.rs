@@ -24,12 +24,7 @@ fn rotation_spec(exercise: &Exercise, name: &str) -> Option<RotationSpec> {
         GivenValue::Rotation(spec) => Some(spec),
         GivenValue::Matrix(m) => {
             let mut rows = [0.0; 9];
-            for (value, x) in rows
-                .iter_mut()
-                .zip((0..3).flat_map(|r| m.row(r).to_array()))
-            {
-                *value = x;
-            }
+            rows.copy_from_slice(&gimbal_math::format::rows3(&m).concat());
             Some(RotationSpec::Matrix(rows))
         }
         _ => None,

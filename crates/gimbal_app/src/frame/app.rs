@@ -494,7 +494,11 @@ impl eframe::App for GimbalApp {
         self.probe.link_issues = self.link_issues.len();
         self.probe.lang = lang().code();
         self.probe.zoom = ctx.zoom_factor();
-        self.probe.exercise = crate::frame::probe::ExerciseProbe::of(&self.exercise);
+        // Only the page publishes the probe: no texts built every frame natively.
+        #[cfg(target_arch = "wasm32")]
+        {
+            self.probe.exercise = crate::frame::probe::ExerciseProbe::of(&self.exercise);
+        }
         if let Some(port) = &mut self.port {
             port.drawn(&mut self.probe);
         }

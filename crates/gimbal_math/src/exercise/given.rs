@@ -1,6 +1,7 @@
 //! The data an exercise gives, each named and written in the text format,
 //! so that the command line, the JSON and a UI read the same thing.
 
+use super::tasks::rows;
 use crate::euler::EulerSequence;
 use crate::spec::numbers;
 use crate::spec::{RotationSpec, TransformFactor, TransformSpec};
@@ -43,11 +44,6 @@ impl Given {
     pub fn new(name: &'static str, value: GivenValue) -> Self {
         Self { name, value }
     }
-}
-
-/// Row by row.
-fn rows(m: &DMat3) -> Vec<f64> {
-    (0..3).flat_map(|r| m.row(r).to_array()).collect()
 }
 
 /// `x` rounded to 14 decimals, and `-0` as `0`: the given data and answers

@@ -238,7 +238,7 @@ pub(crate) fn rotation_of(q: DQuat) -> Rotation {
 
 /// The rows of `m`, top to bottom.
 pub(crate) fn rows(m: &DMat3) -> Vec<f64> {
-    (0..3).flat_map(|r| m.row(r).to_array()).collect()
+    crate::format::rows3(m).concat()
 }
 
 /// The matrix of 9 numbers row by row.
