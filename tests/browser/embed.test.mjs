@@ -354,14 +354,19 @@ describe('notes on another origin, webgpu', () => {
         window.__answers = [];
         mounted()[0].on('answer', (answer) => window.__answers.push(answer));
       });
+      // Check, clicked where the frame drew it once the frame has settled:
+      // on a slow machine the exercise's window still grows over its first
+      // frames, and a button read too early has moved by the click.
       const check = async () => {
         await frame.waitForFunction(() => window.__gimbal?.exercise?.check);
+        await settle(frame);
         const [x, y, width, height] = await frame.evaluate(() => window.__gimbal.exercise.check);
         const box = await page.locator('#allowed').boundingBox();
+        await page.mouse.move(box.x + x + width / 2, box.y + y + height / 2);
         await page.mouse.click(box.x + x + width / 2, box.y + y + height / 2);
       };
       await check();
-      await page.waitForFunction(() => window.__messages.some((m) => m.type === 'gimbal:answer'));
+      await page.waitForFunction(() => window.__messages.some((m) => m.type === 'gimbal:answer'), null, { timeout: 60_000 });
       const right = await page.evaluate(() => window.__messages.find((m) => m.type === 'gimbal:answer'));
       assert.equal(right.origin, gimbal.url);
       assert.deepEqual(
@@ -376,7 +381,7 @@ describe('notes on another origin, webgpu', () => {
         `lesson=quat&rotation=${inverse}&exercise=match-ghost&seed=${matchGhost.seed}`);
       await page.waitForFunction(() => window.__messages.some((m) => m.id === 5));
       await check();
-      await page.waitForFunction(() => window.__messages.filter((m) => m.type === 'gimbal:answer').length === 2);
+      await page.waitForFunction(() => window.__messages.filter((m) => m.type === 'gimbal:answer').length === 2, null, { timeout: 60_000 });
       const wrong = await page.evaluate(() => window.__messages.filter((m) => m.type === 'gimbal:answer')[1]);
       assert.deepEqual([wrong.correct, wrong.diagnosis, wrong.attempts], [false, 'inverse', 2]);
       const heard = await frame.evaluate(() => window.__answers.map((a) => [a.correct, a.diagnosis, a.attempts]));
