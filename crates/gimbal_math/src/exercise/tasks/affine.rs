@@ -168,10 +168,6 @@ impl Task for AffineMatrix {
         let reversed = product(self.factors.iter().rev());
         vec![(Diagnosis::Order, Answer::Numbers(rows4(&reversed)))]
     }
-
-    fn off(&self, answer: &Answer) -> Option<Off> {
-        Some(Off::between(answer.numbers(), self.expected().numbers()))
-    }
 }
 
 /// `affine-point`: the image of a point (w = 1) or a direction (w = 0).
@@ -265,10 +261,6 @@ impl Task for AffinePoint {
                 Answer::Numbers(self.image(&m, 1.0 - self.w())),
             ),
         ]
-    }
-
-    fn off(&self, answer: &Answer) -> Option<Off> {
-        Some(Off::between(answer.numbers(), self.expected().numbers()))
     }
 }
 

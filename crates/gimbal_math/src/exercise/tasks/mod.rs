@@ -30,8 +30,12 @@ pub(crate) trait Task {
     fn judge(&self, answer: &Answer, tolerance: &Tolerance) -> Result<(), Diagnosis>;
     /// The answer each known mistake gives.
     fn mistakes(&self) -> Vec<(Diagnosis, Answer)>;
-    /// How far off `answer` is.
-    fn off(&self, answer: &Answer) -> Option<Off>;
+    /// How far off `answer` is: by default the distance of its numbers
+    /// from the expected ones (a rotation's angle, or none for a choice,
+    /// where a task says so).
+    fn off(&self, answer: &Answer) -> Option<Off> {
+        Some(Off::between(answer.numbers(), self.expected().numbers()))
+    }
     /// The answer's rotation, where it has one.
     fn answer_rotation(&self, _answer: &Answer) -> Option<Rotation> {
         None
@@ -195,6 +199,12 @@ impl Turn {
     /// Whether the axis as written has length 1.
     pub fn axis_is_unit(&self) -> bool {
         self.axis.iter().map(|c| c.abs()).sum::<i32>() == 1
+    }
+
+    /// Whether turning moves `v` visibly: a vector on the axis stays put,
+    /// and leaves nothing to compute.
+    pub fn moves(&self, v: DVec3) -> bool {
+        self.unit_axis().cross(v).length() > 0.5
     }
 
     /// The same axis, another angle.

@@ -337,15 +337,11 @@ impl Task for QuatRotate {
         mistakes
     }
 
-    fn off(&self, answer: &Answer) -> Option<Off> {
-        Some(Off::between(answer.numbers(), self.expected().numbers()))
-    }
-
     fn target(&self) -> Option<Rotation> {
         Some(self.turn.rotation())
     }
 
     fn well_posed(&self) -> bool {
-        self.turn.unit_axis().cross(self.v).length() > 0.5
+        self.turn.moves(self.v)
     }
 }

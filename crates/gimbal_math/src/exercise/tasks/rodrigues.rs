@@ -182,17 +182,12 @@ impl Task for RodriguesPoint {
         mistakes
     }
 
-    fn off(&self, answer: &Answer) -> Option<Off> {
-        Some(Off::between(answer.numbers(), self.expected().numbers()))
-    }
-
     fn target(&self) -> Option<Rotation> {
         Some(self.turn.rotation())
     }
 
     fn well_posed(&self) -> bool {
-        // p on the axis does not move: nothing to compute.
-        self.turn.unit_axis().cross(self.p).length() > 0.5
+        self.turn.moves(self.p)
     }
 }
 
