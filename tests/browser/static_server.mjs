@@ -18,10 +18,16 @@ const TYPES = {
 
 /// Serves `root` at `prefix` (default the top: `/course/gimbal` serves it
 /// from a sub-path, as a university's web space would), on `host`, with
-/// `headers` added to every answer (a Content-Security-Policy).
-export async function serveDirectory(root, { prefix = '', host = '127.0.0.1', headers = {} } = {}) {
+/// `headers` added to every answer (a Content-Security-Policy), and `files`
+/// served in place of the folder's (`{ '/class.json': text }`).
+export async function serveDirectory(root, { prefix = '', host = '127.0.0.1', headers = {}, files = {} } = {}) {
   const server = createServer(async (request, response) => {
     const full = decodeURIComponent(new URL(request.url, 'http://127.0.0.1').pathname);
+    if (Object.hasOwn(files, full)) {
+      response.writeHead(200, { 'Content-Type': 'application/json', 'Cache-Control': 'no-store' });
+      response.end(files[full]);
+      return;
+    }
     if (!full.startsWith(`${prefix}/`)) {
       response.writeHead(404).end();
       return;

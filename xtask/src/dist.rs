@@ -14,8 +14,23 @@ const COMPRESS_FROM_BYTES: u64 = 1024;
 /// What the folder's own README says.
 const HOSTING: &str = include_str!("dist_readme.md");
 
-pub fn run() -> Result<(), String> {
+pub fn run(args: &[String]) -> Result<(), String> {
+    let broker = match args {
+        [] => None,
+        [flag, url] if flag == "--broker" => {
+            if !(url.starts_with("ws://") || url.starts_with("wss://")) {
+                return Err(format!(
+                    "--broker takes the broker's WebSocket address, ws://… or wss://…, not `{url}`"
+                ));
+            }
+            Some(url)
+        }
+        _ => return Err("usage: cargo xtask dist [--broker ws(s)://HOST:PORT/PATH]".into()),
+    };
     let dist = web::build()?;
+    if let Some(url) = broker {
+        crate::class::write_class_json(&dist, url, None)?;
+    }
     let mut written = 0_u64;
     let mut compressed = Vec::new();
     for path in files(&dist)? {

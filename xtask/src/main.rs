@@ -1,6 +1,7 @@
 //! `cargo xtask`: Gimbal's build, serve, test and bench commands, one each.
 
 mod bench;
+mod class;
 mod desktop;
 mod dist;
 mod process;
@@ -14,9 +15,13 @@ use std::process::ExitCode;
 const USAGE: &str = "\
 Usage: cargo xtask <command>
 
-  serve [--port N]   build the web bundle into dist/ and serve it on http://127.0.0.1:8080/
+  serve [--port N] [--class]
+                     build the web bundle into dist/ and serve it on http://127.0.0.1:8080/;
+                     --class: on the hall's network too, with a class broker (Mosquitto)
   build-web          build the web bundle into dist/ only
-  dist               build dist/ to host anywhere: .gz and .br copies, a hosting README
+  dist [--broker URL]
+                     build dist/ to host anywhere: .gz and .br copies, a hosting README;
+                     --broker ws(s)://…: the class broker the page uses (its class.json)
   test               install what is missing, then run every check and test
   bench [--baseline REV|none] [--runs N]
                      print the benchmarks: speed ratios, bundle sizes, and the
@@ -30,7 +35,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("serve") => serve::run(&args[1..]),
         Some("build-web") => web::build().map(|_| ()),
-        Some("dist") => dist::run(),
+        Some("dist") => dist::run(&args[1..]),
         Some("test") => test::run(),
         Some("bench") => bench::run(&args[1..]),
         Some("help" | "--help" | "-h") | None => {

@@ -1,4 +1,6 @@
-//! `cargo xtask serve`: builds the bundle and serves `dist/` on 127.0.0.1.
+//! `cargo xtask serve`: builds the bundle and serves `dist/` on 127.0.0.1
+//! (`--class`: on every interface, with a class broker beside it, see
+//! [`crate::class`]).
 //!
 //! A small static server of our own (std only): loopback, GET and HEAD, the
 //! MIME types a wasm page needs (`application/wasm` for streaming
@@ -11,18 +13,49 @@ use std::io::{BufRead as _, BufReader, Write as _};
 use std::net::{TcpListener, TcpStream};
 use std::path::{Component, Path, PathBuf};
 
+const USAGE: &str = "usage: cargo xtask serve [--port N] [--class]";
+
 pub fn run(args: &[String]) -> Result<(), String> {
-    let port = match args {
-        [] => 8080,
-        [flag, value] if flag == "--port" => value
-            .parse()
-            .map_err(|_| format!("--port needs a number from 1 to 65535, not `{value}`"))?,
-        _ => return Err("usage: cargo xtask serve [--port N]".into()),
-    };
+    let mut port = 8080;
+    let mut class = false;
+    let mut rest = args.iter();
+    while let Some(arg) = rest.next() {
+        match arg.as_str() {
+            "--port" => {
+                let value = rest.next().ok_or(USAGE)?;
+                port = value
+                    .parse()
+                    .map_err(|_| format!("--port needs a number from 1 to 65535, not `{value}`"))?;
+            }
+            "--class" => class = true,
+            _ => return Err(USAGE.into()),
+        }
+    }
     let dist = web::build()?;
-    let listener = TcpListener::bind(("127.0.0.1", port)).map_err(|err| {
-        format!("cannot listen on 127.0.0.1:{port} ({err}); try --port with another number")
+    // A class's phones reach the laptop over the hall's network; a page
+    // for one person stays on loopback.
+    let host = if class { "0.0.0.0" } else { "127.0.0.1" };
+    let listener = TcpListener::bind((host, port)).map_err(|err| {
+        format!("cannot listen on {host}:{port} ({err}); try --port with another number")
     })?;
+    // Stopped with the page (dropped when `run` returns or the process ends
+    // with Ctrl+C, which the terminal also sends the broker).
+    let _broker = if class {
+        crate::setup::ensure_apt_packages()?;
+        let broker = crate::class::start_broker("0.0.0.0")?;
+        let students = format!("http://{}:{port}/", crate::class::lan_address());
+        crate::class::write_class_json(&dist, &broker.url, Some(&students))?;
+        println!(
+            "\nClass mode: the broker is at {} (Mosquitto). Teacher's password: {}\n\
+             (kept in {}). Share → Teach a class opens a room; students open {students}index.html#room=…",
+            broker.url,
+            broker.password,
+            broker.password_file.display()
+        );
+        Some(broker)
+    } else {
+        None
+    };
     println!(
         "\nGimbal is served at http://127.0.0.1:{port}/ (embed page: http://127.0.0.1:{port}/embed.html, \
          example notes: http://127.0.0.1:{port}/examples/notes.html)"

@@ -93,6 +93,13 @@ const APT_NEEDS: &[AptNeed] = &[
         package: "xauth",
         present: || process::have("xauth"),
     },
+    // Class mode's broker: `serve --class` and the class tests start it.
+    AptNeed {
+        package: "mosquitto",
+        present: || {
+            std::path::Path::new("/usr/sbin/mosquitto").exists() || process::have("mosquitto")
+        },
+    },
     // Every bundle that ships is optimised: wasm-opt saves about 0.25 MB gzip.
     AptNeed {
         package: "binaryen",
@@ -149,6 +156,26 @@ pub fn ensure_apt_packages() -> Result<(), String> {
         .map_err(|err| format!("{err}\nInstall by hand: apt-get install {list}"))
 }
 
+/// `npm ci` in `web/vendor` unless mqtt.js is there: class mode's client,
+/// which the page loads only when a room is joined or opened.
+pub fn ensure_web_vendor() -> Result<std::path::PathBuf, String> {
+    let dir = root().join("web/vendor");
+    let module = dir.join("node_modules/mqtt/dist/mqtt.esm.js");
+    if module.is_file() {
+        return Ok(dir);
+    }
+    if !process::have("npm") {
+        return Err("the page's mqtt.js comes from npm: apt-get install nodejs npm".into());
+    }
+    println!("xtask: installing the page's npm packages (npm ci in web/vendor)…");
+    process::run(
+        Command::new("npm")
+            .args(["ci", "--no-audit", "--no-fund"])
+            .current_dir(&dir),
+    )?;
+    Ok(dir)
+}
+
 /// The browser tests' folder.
 pub fn browser_tests_dir() -> std::path::PathBuf {
     root().join("tests/browser")
@@ -161,6 +188,7 @@ pub fn ensure_npm_packages() -> Result<(), String> {
         .join("node_modules/playwright-core/package.json")
         .is_file()
         && dir.join("node_modules/pngjs/package.json").is_file()
+        && dir.join("node_modules/mqtt/package.json").is_file()
     {
         return Ok(());
     }

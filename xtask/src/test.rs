@@ -134,6 +134,7 @@ pub fn run() -> Result<(), String> {
                 "--test-reporter=tap",
                 "e2e.test.mjs",
                 "embed.test.mjs",
+                "class.test.mjs",
             ])
             .current_dir(setup::browser_tests_dir())
             .env("GIMBAL_DIST", &dist)

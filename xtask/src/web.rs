@@ -74,6 +74,7 @@ pub fn build() -> Result<PathBuf, String> {
         ("web/gimbal.css", "gimbal.css"),
         ("web/favicon.svg", "favicon.svg"),
         ("web/sw.js", "sw.js"),
+        ("web/class.js", "class.js"),
         ("web/manifest.webmanifest", "manifest.webmanifest"),
     ] {
         let to = dist.join(to);
@@ -82,6 +83,17 @@ pub fn build() -> Result<PathBuf, String> {
                 .map_err(|err| format!("creating {}: {err}", folder.display()))?;
         }
         std::fs::copy(root().join(from), &to).map_err(|err| format!("copying {from}: {err}"))?;
+    }
+    // mqtt.js, with its licence, loaded only by class mode (`class.js`).
+    let vendor = setup::ensure_web_vendor()?.join("node_modules/mqtt");
+    std::fs::create_dir_all(dist.join("vendor"))
+        .map_err(|err| format!("creating dist/vendor: {err}"))?;
+    for (from, to) in [
+        ("dist/mqtt.esm.js", "vendor/mqtt.esm.js"),
+        ("LICENSE.md", "vendor/mqtt.LICENSE.md"),
+    ] {
+        std::fs::copy(vendor.join(from), dist.join(to))
+            .map_err(|err| format!("copying mqtt's {from}: {err}"))?;
     }
     Ok(dist)
 }

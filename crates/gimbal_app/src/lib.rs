@@ -9,6 +9,7 @@
 //! |---|---|
 //! | [`frame`] | the lesson frame: the app, its layout, bars, keys, viewports and the representations panel |
 //! | [`lessons`] | one folder or file per lesson, behind the small [`lessons::Lesson`] trait |
+//! | [`class`] | class mode: the teacher leads the students' Gimbals over an MQTT broker |
 //! | [`exercises`] | each lesson's Exercises part: the exercise open, its answer fields, feedback, solution and pictures, the progress kept |
 //! | [`link`] | the state a link carries, the shared rotation, the fragment grammar, link ports, scene files |
 //! | [`share`] | the Share menu: snippets, saved pictures and scenes, static figures, screenshots |
@@ -17,6 +18,7 @@
 //! | `cli` | the `gimbal` command line (native) |
 //! | `web` | the browser's entry points (wasm) |
 
+pub mod class;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod exercises;

@@ -3,6 +3,7 @@
 //! on `hashchange`, and written back with `history.replaceState` (no
 //! history entry per change). Embeds in notes start through [`embed`].
 
+pub mod class;
 pub mod download;
 pub mod embed;
 pub mod languages;
@@ -65,6 +66,7 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, controls: String) -> Resu
                 app.set_port(Box::new(PagePort {
                     arrived: listen_for_links(cc.egui_ctx.clone()),
                 }));
+                app.set_class_network(Box::new(class::WebNetwork::new(cc.egui_ctx.clone())));
                 // Pipelines, fonts and state are set up.
                 mark("app-ready");
                 Ok(Box::new(app))
@@ -175,6 +177,13 @@ pub(crate) fn publish_probe(probe: &mut FrameProbe) {
     set("linkIssues", JsValue::from_f64(probe.link_issues as f64));
     set("lang", probe.lang.into());
     set("answers", JsValue::from_f64(probe.answers as f64));
+    set("class", probe.class.into());
+    set(
+        "classRejoin",
+        probe
+            .class_rejoin
+            .map_or(JsValue::NULL, |r| rect_array(&r, probe.zoom).into()),
+    );
     set(
         "exercise",
         probe.exercise.as_ref().map_or(JsValue::NULL, |e| {

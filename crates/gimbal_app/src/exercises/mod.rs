@@ -21,9 +21,9 @@ mod part;
 mod picture;
 mod progress;
 mod session;
-mod solution;
+pub(crate) mod solution;
 
 pub use part::exercise_part;
 pub use picture::decorate;
 pub use progress::{Mark, Progress};
-pub use session::{AnswerEvent, Feedback, Session};
+pub use session::{AnswerEvent, Feedback, Session, fresh_seed};

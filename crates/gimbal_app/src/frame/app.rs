@@ -109,6 +109,8 @@ pub struct GimbalApp {
     exercise: crate::exercises::Session,
     /// Exercises tried and solved, kept on the device.
     progress: crate::exercises::Progress,
+    /// Class mode: the room led or followed, if any.
+    class: crate::class::ClassMode,
     #[cfg(not(target_arch = "wasm32"))]
     screenshot: Option<crate::share::screenshot::Screenshot>,
 }
@@ -170,7 +172,25 @@ impl GimbalApp {
             port: None,
             exercise: crate::exercises::Session::default(),
             progress: load_progress(cc),
+            class: crate::class::ClassMode::default(),
         }
+    }
+
+    /// Gives class mode its broker: the page's (`class.json`), the
+    /// desktop's (`--broker`), or a test's.
+    pub fn set_class_network(&mut self, network: Box<dyn crate::class::broker::ClassNetwork>) {
+        self.class.set_network(network);
+    }
+
+    /// Class mode: the room led or followed, for tests.
+    #[must_use]
+    pub fn class(&self) -> &crate::class::ClassMode {
+        &self.class
+    }
+
+    /// Class mode, to drive (tests open a room this way).
+    pub fn class_mut(&mut self) -> &mut crate::class::ClassMode {
+        &mut self.class
     }
 
     /// Connects the app to the place it runs in: it publishes its link
@@ -221,6 +241,7 @@ impl GimbalApp {
     pub fn views(&self, dark_mode: bool) -> Vec<crate::lessons::View> {
         let mut views = by_id(&self.state.lesson).views(&self.state, &self.live, dark_mode);
         crate::exercises::decorate(&mut views, &self.state, &self.exercise);
+        crate::class::decorate(&mut views, &self.class);
         views
     }
 
@@ -243,6 +264,7 @@ impl GimbalApp {
         if let Some(port) = &mut self.port {
             port.answered(event);
         }
+        self.class.answered(event);
         self.probe.answers += 1;
     }
 
@@ -377,6 +399,7 @@ impl GimbalApp {
         let lesson = by_id(&self.state.lesson);
         let mut views = lesson.views(&self.state, &self.live, ui.visuals().dark_mode);
         crate::exercises::decorate(&mut views, &self.state, &self.exercise);
+        crate::class::decorate(&mut views, &self.class);
         let mut camera = self.state.camera.orbit();
         let before = camera;
         let rects = split(rect, views.len());
@@ -447,8 +470,20 @@ impl eframe::App for GimbalApp {
         if let Some(incoming) = self.port.as_mut().and_then(|port| port.take_incoming()) {
             self.receive(incoming);
         }
-        self.handle_keys(&ctx);
+        let news = self.class.begin_frame(&mut self.state, &ctx);
+        if let Some(issues) = news.refused {
+            self.link_issues = issues;
+            self.issues_refused = true;
+        }
         self.exercise.sync(&mut self.state);
+        if news.reveal
+            && let Some(exercise) = self.exercise.exercise()
+        {
+            crate::exercises::solution::apply(&mut self.state, exercise);
+            self.exercise.solution = true;
+        }
+        self.class.mark_view(&self.state);
+        self.handle_keys(&ctx);
         self.apply_look(&ctx);
         let lesson = by_id(&self.state.lesson);
         lesson.advance(&mut self.live);
@@ -488,6 +523,7 @@ impl eframe::App for GimbalApp {
         if self.state != state_before {
             ctx.request_repaint();
         }
+        self.class.end_frame(&self.state, &ctx);
         self.publish_link();
         self.probe.lesson = self.state.lesson.clone();
         self.probe.slider_rails = self.live.slider_rails.clone();
@@ -498,6 +534,8 @@ impl eframe::App for GimbalApp {
         #[cfg(target_arch = "wasm32")]
         {
             self.probe.exercise = crate::frame::probe::ExerciseProbe::of(&self.exercise);
+            self.probe.class = self.class.probe_word();
+            self.probe.class_rejoin = self.class.student().and_then(|s| s.rejoin_button);
         }
         if let Some(port) = &mut self.port {
             port.drawn(&mut self.probe);

@@ -72,6 +72,11 @@ pub struct FrameProbe {
     /// the text format writes them (the browser tests compare the wasm's
     /// draws with the native ones).
     pub exercise: Option<ExerciseProbe>,
+    /// Class mode: `""` (none), `teaching`, `waiting`, `following`,
+    /// `exploring`, `connecting`, `reconnecting` or `refused`.
+    pub class: &'static str,
+    /// The student's "back to the teacher's view", where it was drawn.
+    pub class_rejoin: Option<egui::Rect>,
     /// When the first frame was drawn (`performance.now()`, ms).
     #[cfg(target_arch = "wasm32")]
     pub first_frame_ms: Option<f64>,
@@ -94,6 +99,8 @@ impl FrameProbe {
             zoom: 1.0,
             answers: 0,
             exercise: None,
+            class: "",
+            class_rejoin: None,
             #[cfg(target_arch = "wasm32")]
             first_frame_ms: None,
         }

@@ -5,8 +5,9 @@ use crate::lessons::LESSONS;
 use crate::link::state::{AngleUnit, MAX_DECIMALS, State, ThemeChoice};
 use crate::words::{Lang, fill, tr};
 
-/// The lesson bar and the settings; `fragment` is the current link, and
-/// `app_folder` the app's folder when it runs inside another page.
+/// The lesson bar and the settings; `fragment` is the current link,
+/// `app_folder` the app's folder when it runs inside another page, and
+/// `teach` opens "Teach a class" where a class broker is known.
 pub fn top_bar(
     ui: &mut egui::Ui,
     (state, system_lang): (&mut State, Lang),
@@ -14,6 +15,7 @@ pub fn top_bar(
     save: &mut crate::share::export::SaveDialog,
     layout: Layout,
     (fragment, app_folder): (&str, Option<&str>),
+    teach: Option<&mut bool>,
 ) {
     let t = tr();
     egui::Panel::top("top-bar").show(ui, |ui| {
@@ -65,6 +67,14 @@ pub fn top_bar(
                         &app_folder.map_or_else(crate::share::snippet::page_folder, str::to_owned),
                         fragment,
                     ));
+                }
+                if let Some(teach) = teach
+                    && ui
+                        .button(t.class_teach)
+                        .on_hover_text(t.class_teach_hint)
+                        .clicked()
+                {
+                    *teach = true;
                 }
                 ui.separator();
                 crate::share::export::save_menu(ui, save);

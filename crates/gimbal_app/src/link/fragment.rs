@@ -18,6 +18,7 @@
 //! | `lang` | `en` or `de`, written only when chosen: without it the page follows the browser's languages |
 //! | `exercise` | an exercise's id (`euler-angles`, …; `gimbal exercise list` lists them), written only while one is open; it opens the exercise's lesson unless the link's lesson offers it too |
 //! | `seed` | the exercise's seed, 0 to 4294967295; left out, the app draws one and writes it |
+//! | `room` | a class's room code (`K7Q2XZ`, six of `ABCDEFGHJKLMNPQRSTUVWXYZ23456789`): the student follows the teacher of that room on the page's own broker |
 //!
 //! Each lesson adds keys of its own settings, written only where they
 //! differ from the defaults: `transpose=1` and `elementary=z,30` (matrix),
@@ -52,7 +53,7 @@ pub const KEYS: [&str; 8] = [
 
 /// The frame's keys written only when set: a link without `lang` speaks
 /// its reader's language.
-pub const OPTIONAL_KEYS: [&str; 3] = ["lang", "exercise", "seed"];
+pub const OPTIONAL_KEYS: [&str; 4] = ["lang", "exercise", "seed", "room"];
 
 /// What is wrong with one part of a link.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -121,7 +122,8 @@ pub fn to_fragment(state: &State) -> String {
         .lang
         .map(|lang| ("lang", lang.code().to_owned()))
         .into_iter()
-        .chain(exercise);
+        .chain(exercise)
+        .chain(state.room.map(|room| ("room", room.to_string())));
     // Then the lessons' own settings, where they differ from the defaults.
     let lesson_keys = crate::lessons::LESSONS
         .iter()
@@ -312,6 +314,13 @@ fn apply_key(state: &mut State, key: &str, value: &str) -> Result<(), String> {
                 .as_mut()
                 .ok_or_else(|| t.link_seed_alone.to_owned())?;
             choice.seed = Some(seed);
+        }
+        "room" => {
+            use crate::class::room::{ROOM_ALPHABET, RoomCode, RoomError};
+            state.room = Some(RoomCode::parse(value).map_err(|e| match e {
+                RoomError::Length(n) => fill(t.link_room_length, &[&n.to_string()]),
+                RoomError::Character(c) => fill(t.link_room_char, &[&c.to_string(), ROOM_ALPHABET]),
+            })?);
         }
         _ => {
             for lesson in crate::lessons::LESSONS {

@@ -183,6 +183,10 @@ pub struct State {
     pub lessons: crate::lessons::Settings,
     /// The exercise open, if one is.
     pub exercise: Option<ExerciseChoice>,
+    /// The class room this Gimbal follows as a student's (`room=K7Q2XZ`);
+    /// not kept by the desktop, whose next start is a lesson of its own.
+    #[serde(skip)]
+    pub room: Option<crate::class::room::RoomCode>,
 }
 
 /// An exercise as a link names it: `exercise=ID&seed=N`.
@@ -210,6 +214,7 @@ impl Default for State {
             lang: None,
             lessons: crate::lessons::Settings::default(),
             exercise: None,
+            room: None,
         }
     }
 }

@@ -167,7 +167,18 @@ impl GimbalApp {
             &mut self.save,
             layout,
             (&self.written_fragment, self.options.app_folder.as_deref()),
+            self.class
+                .available()
+                .then_some(&mut self.class.window.open),
         );
+        crate::class::panel::student_badge(ui, &mut self.class, &mut self.state);
+        if self.class.window.open {
+            let folder = self
+                .class
+                .students_folder()
+                .unwrap_or_else(|| self.app_folder());
+            crate::class::panel::teach_window(ui.ctx(), &mut self.class, &mut self.state, &folder);
+        }
         self.banner(ui);
         match layout {
             Layout::Stacked => {

@@ -1,0 +1,237 @@
+//! Class mode's UI: the teacher's "Teach a class" window (password, room,
+//! QR code, who is there, the question and its tally) and the student's
+//! badge (following, exploring, reconnecting).
+
+use super::broker::{LinkStatus, RefusedWhy};
+use super::{ClassMode, Role};
+use crate::link::state::{ExerciseChoice, State};
+use crate::words::{feedback, fill, tr};
+use gimbal_math::exercise::ExerciseId;
+
+/// The teacher's window's own state.
+#[derive(Debug, Default)]
+pub struct TeachWindow {
+    /// Shown.
+    pub open: bool,
+    /// The password typed (kept for the session, never in a link).
+    pub password: String,
+    /// One variant per student.
+    pub each: bool,
+    /// The exercise picked to ask.
+    pub picked: Option<ExerciseId>,
+}
+
+/// Why a connection is not up, in words; `None` when it is.
+fn status_words(status: &LinkStatus) -> Option<String> {
+    let t = tr();
+    match status {
+        LinkStatus::Connected => None,
+        LinkStatus::Connecting => Some(t.class_connecting.into()),
+        LinkStatus::Reconnecting => Some(t.class_reconnecting.into()),
+        LinkStatus::Refused(RefusedWhy::BadPassword) => Some(t.class_bad_password.into()),
+        LinkStatus::Refused(RefusedWhy::NoBroker(why)) => Some(fill(t.class_no_broker, &[why])),
+        LinkStatus::Refused(RefusedWhy::Other(why)) => Some(fill(t.class_refused, &[why])),
+    }
+}
+
+/// The "Teach a class" window, while open.
+pub fn teach_window(
+    ctx: &egui::Context,
+    class: &mut ClassMode,
+    state: &mut State,
+    students_folder: &str,
+) {
+    let t = tr();
+    let mut open = class.window.open;
+    egui::Window::new(t.class_window)
+        .open(&mut open)
+        .resizable(false)
+        .vscroll(true)
+        .default_width(380.0)
+        .show(ctx, |ui| match &class.role {
+            Some(Role::Teacher(_)) => teaching(ui, class, state, students_folder),
+            _ => login(ui, class),
+        });
+    class.window.open = open;
+}
+
+/// The password and "Open a room".
+fn login(ui: &mut egui::Ui, class: &mut ClassMode) {
+    let t = tr();
+    ui.label(t.class_intro);
+    ui.horizontal(|ui| {
+        ui.label(t.class_password);
+        let field = ui.add(
+            egui::TextEdit::singleline(&mut class.window.password)
+                .password(true)
+                .desired_width(160.0),
+        );
+        crate::widgets::named(field.clone(), t.class_password);
+        let enter = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        let start = ui.button(t.class_start).clicked();
+        if (start || enter) && !class.window.password.is_empty() {
+            let password = class.window.password.clone();
+            class.teach(&password, ui.ctx());
+        }
+    });
+    ui.weak(t.class_password_hint);
+}
+
+/// The room, its link and QR code, who is there, the question.
+fn teaching(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State, students_folder: &str) {
+    let t = tr();
+    let Some(Role::Teacher(teacher)) = &mut class.role else {
+        return;
+    };
+    if let Some(words) = status_words(&teacher.status) {
+        ui.colored_label(ui.visuals().warn_fg_color, words);
+        if matches!(teacher.status, LinkStatus::Refused(_)) {
+            if ui.button(t.class_try_again).clicked() {
+                class.role = None;
+            }
+            return;
+        }
+    }
+    let link =
+        crate::share::snippet::full_app_url(students_folder, &format!("room={}", teacher.room));
+    ui.horizontal(|ui| {
+        ui.label(t.class_room);
+        ui.label(
+            egui::RichText::new(teacher.room.as_str())
+                .monospace()
+                .size(44.0)
+                .strong(),
+        );
+    });
+    ui.horizontal_wrapped(|ui| {
+        ui.label(t.class_student_link);
+        ui.monospace(&link);
+        if ui.button(t.class_copy_link).clicked() {
+            ui.ctx().copy_text(link.clone());
+        }
+    });
+    super::qr::show(ui, &link, 280.0);
+    let count = teacher.students.len();
+    let present = if count == 1 {
+        t.class_students_one.to_owned()
+    } else {
+        fill(t.class_students_many, &[&count.to_string()])
+    };
+    ui.strong(present);
+    let (back, end) = ui
+        .horizontal_wrapped(|ui| {
+            (
+                ui.button(t.class_back).clicked(),
+                ui.button(t.class_end).clicked(),
+            )
+        })
+        .inner;
+    if back {
+        teacher.call_back();
+    }
+    if end {
+        class.end();
+        state.exercise = None;
+        return;
+    }
+    ui.separator();
+    ui.heading(t.class_ask);
+    let offered: Vec<ExerciseId> = ExerciseId::of_lesson(&state.lesson).collect();
+    if offered.is_empty() {
+        ui.weak(t.class_no_exercises);
+        return;
+    }
+    let picked = class
+        .window
+        .picked
+        .filter(|id| offered.contains(id))
+        .unwrap_or(offered[0]);
+    egui::ComboBox::from_id_salt("class-exercise")
+        .selected_text(crate::words::exercises::text(picked).title)
+        .show_ui(ui, |ui| {
+            for id in &offered {
+                let mut chosen = picked;
+                if ui
+                    .selectable_value(&mut chosen, *id, crate::words::exercises::text(*id).title)
+                    .clicked()
+                {
+                    class.window.picked = Some(*id);
+                }
+            }
+        });
+    ui.checkbox(&mut class.window.each, t.class_each);
+    if ui.button(t.class_ask_button).clicked() {
+        teacher.ask(picked, class.window.each);
+        if let Some(ask) = teacher.ask {
+            // The teacher sees the class's variant, and the cloud about it.
+            state.exercise = Some(ExerciseChoice {
+                id: ask.exercise,
+                seed: Some(ask.seed),
+            });
+        }
+    }
+    let Some(ask) = teacher.ask else {
+        return;
+    };
+    ui.separator();
+    ui.strong(crate::words::exercises::text(ask.exercise).title);
+    let tally = teacher.tally();
+    ui.label(fill(
+        t.class_answered,
+        &[
+            &tally.answered.to_string(),
+            &teacher.students.len().to_string(),
+            &tally.correct.to_string(),
+        ],
+    ));
+    for (diagnosis, n) in tally.diagnoses.iter().take(3) {
+        ui.label(format!("{n} × {}", feedback::diagnosis(diagnosis)));
+    }
+    if tally.answered > 0 {
+        ui.weak(t.class_cloud_note);
+    }
+    ui.horizontal_wrapped(|ui| {
+        if !ask.reveal && ui.button(t.class_reveal).clicked() {
+            teacher.reveal();
+        }
+        if ui.button(t.class_close_question).clicked() {
+            teacher.close_question();
+            state.exercise = None;
+        }
+    });
+}
+
+/// The student's badge across the top: following, or exploring with the
+/// way back, and the connection's trouble if it has any.
+pub fn student_badge(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State) {
+    let Some(Role::Student(student)) = &mut class.role else {
+        return;
+    };
+    let t = tr();
+    let mut rejoin = false;
+    student.rejoin_button = None;
+    egui::Panel::top("class-badge").show(ui, |ui| {
+        ui.horizontal_wrapped(|ui| {
+            ui.weak(fill(t.class_room_badge, &[student.room.as_str()]));
+            if let Some(words) = status_words(&student.status) {
+                ui.colored_label(ui.visuals().warn_fg_color, words);
+            }
+            if !student.has_teacher() {
+                ui.label(t.class_waiting);
+            } else if student.exploring {
+                ui.label(t.class_exploring);
+                let button = ui.button(t.class_back_to_teacher);
+                student.rejoin_button = Some(button.rect);
+                rejoin = button.clicked();
+            } else {
+                ui.colored_label(
+                    ui.visuals().hyperlink_color,
+                    format!("● {}", t.class_following),
+                );
+            }
+        });
+    });
+    if rejoin {
+        class.rejoin(state);
+    }
+}

@@ -1,0 +1,326 @@
+//! Class mode's network in the browser: the broker named by `class.json`
+//! beside the page (never by a link, so that a link cannot send a class to
+//! another broker), reached through `class.js` and mqtt.js, which are
+//! loaded only when a room is joined or opened.
+
+use crate::class::broker::{BrokerEvent, BrokerLink, ClassNetwork, LinkStatus, Login, RefusedWhy};
+use std::cell::RefCell;
+use std::rc::Rc;
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen(inline_js = "
+export function gimbal_import(url) { return import(url); }
+export async function gimbal_fetch_text(url) {
+  try {
+    const response = await fetch(url, { cache: 'no-store' });
+    return response.ok ? await response.text() : null;
+  } catch {
+    return null;
+  }
+}
+")]
+extern "C" {
+    /// `import(url)`: the module's namespace, once loaded.
+    fn gimbal_import(url: &str) -> js_sys::Promise;
+    /// The text at `url`, or `null` if there is none.
+    fn gimbal_fetch_text(url: &str) -> js_sys::Promise;
+}
+
+/// What `class.json` says.
+#[derive(Clone, Debug, Default, serde::Deserialize)]
+struct ClassConfig {
+    /// `ws://…` or `wss://…`.
+    broker: String,
+    /// The folder students open, if not the teacher's page's.
+    #[serde(default)]
+    students: Option<String>,
+}
+
+/// The page's class configuration, as it arrives.
+#[derive(Default)]
+enum Config {
+    #[default]
+    Loading,
+    Ready(ClassConfig),
+    Missing(String),
+}
+
+/// The page's broker, from `class.json`.
+pub struct WebNetwork {
+    config: Rc<RefCell<Config>>,
+    folder: String,
+}
+
+impl WebNetwork {
+    /// Starts reading `class.json` beside the page; `ctx` repaints once
+    /// it is read (the Share menu then offers "Teach a class").
+    pub fn new(ctx: egui::Context) -> Self {
+        let folder = super::page_folder();
+        let config = Rc::new(RefCell::new(Config::Loading));
+        let sink = Rc::clone(&config);
+        let url = format!("{folder}class.json");
+        wasm_bindgen_futures::spawn_local(async move {
+            let text = wasm_bindgen_futures::JsFuture::from(gimbal_fetch_text(&url))
+                .await
+                .ok()
+                .and_then(|v| v.as_string());
+            *sink.borrow_mut() = match text {
+                None => Config::Missing(format!("{url} not found")),
+                Some(text) => match serde_json::from_str::<ClassConfig>(&text) {
+                    Ok(config) if is_websocket(&config.broker) => Config::Ready(config),
+                    Ok(config) => Config::Missing(format!(
+                        "`broker` must be a ws:// or wss:// address, not `{}`",
+                        config.broker
+                    )),
+                    Err(err) => Config::Missing(format!("class.json: {err}")),
+                },
+            };
+            ctx.request_repaint();
+        });
+        Self { config, folder }
+    }
+}
+
+fn is_websocket(url: &str) -> bool {
+    url.starts_with("ws://") || url.starts_with("wss://")
+}
+
+impl ClassNetwork for WebNetwork {
+    fn connect(&mut self, login: Login, wake: egui::Context) -> Box<dyn BrokerLink> {
+        let shared = Rc::new(RefCell::new(Shared::default()));
+        let link = WebLink {
+            shared: Rc::clone(&shared),
+        };
+        let config = Rc::clone(&self.config);
+        let module_url = format!("{}class.js", self.folder);
+        wasm_bindgen_futures::spawn_local(async move {
+            // The page may still be reading class.json.
+            let config = loop {
+                match &*config.borrow() {
+                    Config::Ready(c) => break Ok(c.clone()),
+                    Config::Missing(why) => break Err(why.clone()),
+                    Config::Loading => {}
+                }
+                sleep_ms(50).await;
+            };
+            let config = match config {
+                Ok(config) => config,
+                Err(why) => {
+                    shared
+                        .borrow_mut()
+                        .status(LinkStatus::Refused(RefusedWhy::NoBroker(why)));
+                    wake.request_repaint();
+                    return;
+                }
+            };
+            match open(&module_url, &config.broker, &login, &shared, &wake).await {
+                Ok(client) => shared.borrow_mut().started(client),
+                Err(why) => shared
+                    .borrow_mut()
+                    .status(LinkStatus::Refused(RefusedWhy::Other(why))),
+            }
+            wake.request_repaint();
+        });
+        Box::new(link)
+    }
+
+    fn has_broker(&self) -> bool {
+        matches!(&*self.config.borrow(), Config::Ready(_))
+    }
+
+    fn students_folder(&self) -> Option<String> {
+        match &*self.config.borrow() {
+            Config::Ready(c) => c
+                .students
+                .clone()
+                .map(|s| if s.ends_with('/') { s } else { format!("{s}/") }),
+            _ => None,
+        }
+    }
+}
+
+/// A pause of `ms` milliseconds.
+async fn sleep_ms(ms: i32) {
+    let promise = js_sys::Promise::new(&mut |resolve, _| {
+        if let Some(window) = web_sys::window() {
+            let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(&resolve, ms);
+        }
+    });
+    let _ = wasm_bindgen_futures::JsFuture::from(promise).await;
+}
+
+/// Loads `class.js` and connects; the JS client object.
+async fn open(
+    module_url: &str,
+    broker: &str,
+    login: &Login,
+    shared: &Rc<RefCell<Shared>>,
+    wake: &egui::Context,
+) -> Result<JsValue, String> {
+    let module = wasm_bindgen_futures::JsFuture::from(gimbal_import(module_url))
+        .await
+        .map_err(|e| format!("class.js: {}", describe(&e)))?;
+    let connect: js_sys::Function = js_sys::Reflect::get(&module, &"connect".into())
+        .ok()
+        .and_then(|f| f.dyn_into().ok())
+        .ok_or("class.js has no connect()")?;
+    let options = js_sys::Object::new();
+    let set = |key: &str, value: JsValue| {
+        let _ = js_sys::Reflect::set(&options, &key.into(), &value);
+    };
+    set("clientId", login.client_id.as_str().into());
+    set(
+        "username",
+        login
+            .username
+            .as_deref()
+            .map_or(JsValue::NULL, JsValue::from),
+    );
+    set(
+        "password",
+        login
+            .password
+            .as_deref()
+            .map_or(JsValue::NULL, JsValue::from),
+    );
+    set(
+        "will",
+        login
+            .will
+            .as_ref()
+            .map_or(JsValue::NULL, |(topic, payload)| {
+                js_sys::Array::of2(&topic.as_str().into(), &payload.as_str().into()).into()
+            }),
+    );
+    set(
+        "subscriptions",
+        login
+            .subscriptions
+            .iter()
+            .map(|s| JsValue::from(s.as_str()))
+            .collect::<js_sys::Array>()
+            .into(),
+    );
+    let (status_sink, status_wake) = (Rc::clone(shared), wake.clone());
+    let on_status =
+        Closure::<dyn FnMut(String, String)>::new(move |kind: String, detail: String| {
+            let status = match kind.as_str() {
+                "connected" => LinkStatus::Connected,
+                "reconnecting" => LinkStatus::Reconnecting,
+                "bad-password" => LinkStatus::Refused(RefusedWhy::BadPassword),
+                _ => LinkStatus::Refused(RefusedWhy::Other(detail)),
+            };
+            status_sink.borrow_mut().status(status);
+            status_wake.request_repaint();
+        });
+    let (message_sink, message_wake) = (Rc::clone(shared), wake.clone());
+    let on_message = Closure::<dyn FnMut(String, js_sys::Uint8Array, bool)>::new(
+        move |topic: String, payload: js_sys::Uint8Array, retained: bool| {
+            message_sink.borrow_mut().events.push(BrokerEvent::Message {
+                topic,
+                payload: payload.to_vec(),
+                retained,
+            });
+            message_wake.request_repaint();
+        },
+    );
+    let args = js_sys::Array::of4(
+        &broker.into(),
+        &options,
+        on_status.as_ref(),
+        on_message.as_ref(),
+    );
+    let client = connect
+        .apply(&JsValue::NULL, &args)
+        .map_err(|e| describe(&e))?;
+    // The callbacks live as long as the connection, which ends with the room.
+    shared.borrow_mut().callbacks = Some((on_status, on_message));
+    Ok(client)
+}
+
+fn describe(error: &JsValue) -> String {
+    js_sys::Reflect::get(error, &"message".into())
+        .ok()
+        .and_then(|m| m.as_string())
+        .or_else(|| error.as_string())
+        .unwrap_or_else(|| "failed".into())
+}
+
+type Callbacks = (
+    Closure<dyn FnMut(String, String)>,
+    Closure<dyn FnMut(String, js_sys::Uint8Array, bool)>,
+);
+
+/// A connection's state, shared with its callbacks.
+#[derive(Default)]
+struct Shared {
+    client: Option<JsValue>,
+    events: Vec<BrokerEvent>,
+    /// Published before the client was loaded: sent once it is.
+    waiting: Vec<(String, String, bool)>,
+    closed: bool,
+    callbacks: Option<Callbacks>,
+}
+
+impl Shared {
+    fn status(&mut self, status: LinkStatus) {
+        self.events.push(BrokerEvent::Status(status));
+    }
+
+    fn started(&mut self, client: JsValue) {
+        if self.closed {
+            call(&client, "end", &[]);
+            return;
+        }
+        for (topic, payload, retain) in std::mem::take(&mut self.waiting) {
+            publish(&client, &topic, &payload, retain);
+        }
+        self.client = Some(client);
+    }
+}
+
+fn call(object: &JsValue, method: &str, args: &[JsValue]) {
+    if let Some(function) = js_sys::Reflect::get(object, &method.into())
+        .ok()
+        .and_then(|f| f.dyn_into::<js_sys::Function>().ok())
+    {
+        let _ = function.apply(object, &args.iter().collect::<js_sys::Array>());
+    }
+}
+
+fn publish(client: &JsValue, topic: &str, payload: &str, retain: bool) {
+    call(
+        client,
+        "publish",
+        &[topic.into(), payload.into(), JsValue::from_bool(retain)],
+    );
+}
+
+/// One connection through `class.js`.
+struct WebLink {
+    shared: Rc<RefCell<Shared>>,
+}
+
+impl BrokerLink for WebLink {
+    fn publish(&mut self, topic: &str, payload: &str, retain: bool) {
+        let mut shared = self.shared.borrow_mut();
+        match &shared.client {
+            Some(client) => publish(client, topic, payload, retain),
+            None => shared
+                .waiting
+                .push((topic.to_owned(), payload.to_owned(), retain)),
+        }
+    }
+
+    fn take_events(&mut self) -> Vec<BrokerEvent> {
+        std::mem::take(&mut self.shared.borrow_mut().events)
+    }
+
+    fn close(&mut self) {
+        let mut shared = self.shared.borrow_mut();
+        shared.closed = true;
+        if let Some(client) = shared.client.take() {
+            call(&client, "end", &[]);
+        }
+    }
+}

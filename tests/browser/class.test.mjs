@@ -1,0 +1,218 @@
+// Class mode over a real Mosquitto (started here on free ports, with the
+// shipped access control): student pages follow a teacher, explore and
+// rejoin, a late one catches up, a question reaches them, a restarted broker
+// brings them up to date; and the broker's access control holds. The
+// teacher here is an MQTT client speaking the documented protocol (as a
+// slide deck would); the teacher's own page is tested in the app's kittests.
+
+import assert from 'node:assert/strict';
+import { after, before, describe, it } from 'node:test';
+import mqtt from 'mqtt';
+import { startBroker } from './broker.mjs';
+import { launch } from './chromium.mjs';
+import { dist, screenshot, waitForFirstFrame } from './helpers.mjs';
+import { serveDirectory } from './static_server.mjs';
+
+const ROOM = 'K7Q2XZ';
+const topic = (rest) => `gimbal/v1/${ROOM}/${rest}`;
+
+let broker;
+let server;
+before(async () => {
+  broker = await startBroker();
+  server = await serveDirectory(dist, { files: { '/class.json': JSON.stringify({ broker: broker.ws }) } });
+});
+after(async () => {
+  await server?.close();
+  await broker?.close();
+});
+
+const teacherLogin = () => ({ username: 'teacher', password: broker.password, clientId: `t${Math.random().toString(36).slice(2, 10)}` });
+
+/// Publishes the teacher's view, retained, as the app does.
+async function teach(client, state) {
+  await client.publishAsync(topic('state'), state, { qos: 1, retain: true });
+}
+
+/// A screenshot of one of the browser's tabs: brought to the front first,
+/// since a tab behind the others draws no frames to capture.
+async function tabShot(page, name) {
+  await page.bringToFront();
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => resolve())));
+  return screenshot(page, name);
+}
+
+const hashOf = (page) => page.evaluate(() => decodeURIComponent(window.location.hash));
+const classOf = (page) => page.evaluate(() => window.__gimbal?.class);
+
+async function waitFor(page, predicate, arg, timeout = 20_000) {
+  await page.waitForFunction(predicate, arg, { timeout, polling: 20 });
+}
+
+/// A student's page in the room, following once the teacher's view came.
+async function studentPage(context) {
+  const page = await context.newPage();
+  await page.goto(`${server.url}/index.html#room=${ROOM}`);
+  await waitForFirstFrame(page);
+  return page;
+}
+
+describe('class mode: students follow the teacher over Mosquitto', () => {
+  let browser;
+  let teacher;
+  const students = [];
+  before(async () => {
+    teacher = await mqtt.connectAsync(broker.tcp, teacherLogin());
+    await teach(teacher, 'lesson=euler&rotation=euler:ZYX:30,20,10');
+    browser = await launch('webgpu', { width: 900, height: 600 });
+    for (let i = 0; i < 3; i++) students.push(await studentPage(browser.context));
+  });
+  after(async () => {
+    await teacher?.endAsync();
+    await browser?.close();
+  });
+
+  it('shows the teacher\'s view on every student, and each change within a second', async () => {
+    for (const page of students) {
+      await waitFor(page, () => window.__gimbal?.class === 'following');
+      assert.match(await hashOf(page), /rotation=euler:ZYX:30,20,10/);
+      assert.equal(await page.evaluate(() => window.__gimbal.lesson), 'euler');
+    }
+    const sent = Date.now();
+    await teach(teacher, 'lesson=quat&rotation=axis:0,0,1,45');
+    await Promise.all(students.map((page) => waitFor(page, () => window.location.hash.includes('axis:0,0,1,45'), null, 5_000)));
+    const took = Date.now() - sent;
+    assert.ok(took < 1000, `the last student showed the change after ${took} ms`);
+    await tabShot(students[0], 'class-student-following');
+  });
+
+  it('stops following a student who explores, until they rejoin', async () => {
+    const [explorer, other] = students;
+    const view = await explorer.evaluate(() => window.__gimbal.viewports[0]);
+    const [x, y] = [view[0] + view[2] / 2, view[1] + view[3] / 2];
+    await explorer.mouse.move(x, y);
+    await explorer.mouse.down();
+    await explorer.mouse.move(x + 80, y + 30, { steps: 6 });
+    await explorer.mouse.up();
+    await waitFor(explorer, () => window.__gimbal?.class === 'exploring');
+    await teach(teacher, 'lesson=quat&rotation=axis:1,0,0,60');
+    await waitFor(other, () => window.location.hash.includes('axis:1,0,0,60'));
+    await new Promise((resolve) => setTimeout(resolve, 500));
+    assert.doesNotMatch(await hashOf(explorer), /axis:1,0,0,60/);
+    await tabShot(explorer, 'class-student-exploring');
+    const back = await explorer.evaluate(() => window.__gimbal.classRejoin);
+    assert.ok(back, 'the badge offers the way back');
+    await explorer.mouse.click(back[0] + back[2] / 2, back[1] + back[3] / 2);
+    await waitFor(explorer, () => window.__gimbal?.class === 'following' && window.location.hash.includes('axis:1,0,0,60'));
+  });
+
+  it('gives a student late to the room the current view at once', async () => {
+    const late = await studentPage(browser.context);
+    await waitFor(late, () => window.location.hash.includes('axis:1,0,0,60'), null, 5_000);
+    assert.equal(await classOf(late), 'following');
+    await late.close();
+  });
+
+  it('opens the exercise asked of the class on every phone, exploring or not', async () => {
+    const ask = { round: 1, exercise: 'euler-angles', seed: 4711, each: false, reveal: false };
+    await teacher.publishAsync(topic('ask'), JSON.stringify(ask), { qos: 1, retain: true });
+    for (const page of students) {
+      await waitFor(page, () => window.__gimbal?.exercise?.id === 'euler-angles' && window.__gimbal.exercise.seed === 4711);
+    }
+    await tabShot(students[1], 'class-student-asked');
+    await teacher.publishAsync(topic('ask'), '', { qos: 1, retain: true });
+    for (const page of students) await waitFor(page, () => window.__gimbal?.exercise === null);
+  });
+
+  it('refuses an oversized or malformed state, keeping the view', async () => {
+    const [page] = students;
+    const before = await hashOf(page);
+    await teach(teacher, `lesson=quat&decimals=99`);
+    await waitFor(page, () => window.__gimbal?.linkIssues > 0);
+    await teach(teacher, `lesson=matrix&x=${'a'.repeat(5000)}`);
+    await new Promise((resolve) => setTimeout(resolve, 500));
+    assert.equal(await hashOf(page), before);
+    const frames = await page.evaluate(() => window.__gimbal.frames);
+    await teach(teacher, 'lesson=quat&rotation=axis:1,0,0,60');
+    await waitFor(page, (n) => window.__gimbal.frames > n, frames);
+  });
+
+  it('reconnects students after the broker restarts, and catches them up', async () => {
+    await broker.stop();
+    for (const page of students) await waitFor(page, () => window.__gimbal?.class === 'reconnecting');
+    await tabShot(students[2], 'class-student-reconnecting');
+    await broker.start();
+    // The broker kept nothing: the teacher publishes again once back.
+    teacher = await mqtt.connectAsync(broker.tcp, teacherLogin());
+    await teach(teacher, 'lesson=rodrigues&rotation=axis:0,1,0,30');
+    for (const page of students) {
+      await waitFor(page, () => window.__gimbal?.class === 'following' && window.location.hash.includes('axis:0,1,0,30'), null, 40_000);
+    }
+  });
+});
+
+describe('class mode: the broker\'s access control', () => {
+  const clients = [];
+  const connect = async (options = {}) => {
+    const client = await mqtt.connectAsync(broker.tcp, { protocolVersion: 5, reconnectPeriod: 0, ...options });
+    clients.push(client);
+    return client;
+  };
+  /// Messages `client` receives on `filter` over `ms`.
+  async function heard(client, filter, act, ms = 600) {
+    const got = [];
+    client.on('message', (t, payload) => got.push([t, payload.toString()]));
+    await client.subscribeAsync(filter, { qos: 1 });
+    await act();
+    await new Promise((resolve) => setTimeout(resolve, ms));
+    return got;
+  }
+  after(async () => {
+    for (const client of clients) await client.endAsync(true);
+  });
+
+  it('lets no student publish the state: no view changes, the teacher hears nothing', async () => {
+    const teacher = await connect(teacherLogin());
+    await teacher.publishAsync(topic('state'), 'lesson=euler', { qos: 1, retain: true });
+    const student = await connect({ clientId: 'sWATCHER' });
+    const forger = await connect({ clientId: 'sFORGER' });
+    const got = await heard(student, topic('state'), async () => {
+      await forger.publishAsync(topic('state'), 'lesson=quat', { qos: 1, retain: true }).catch(() => {});
+    });
+    // The retained state is the teacher's, as it was.
+    assert.deepEqual(got, [[topic('state'), 'lesson=euler']]);
+  });
+
+  it('refuses an answer on another student\'s topic', async () => {
+    const teacher = await connect(teacherLogin());
+    const forger = await connect({ clientId: 'sFORGER2' });
+    const answer = JSON.stringify({ round: 1, exercise: 'euler-angles', seed: 1, answer: '1, 2, 3', correct: true, diagnosis: null });
+    let refused = null;
+    const got = await heard(teacher, topic('answers/+'), async () => {
+      const packet = await forger.publishAsync(topic('answers/sVICTIM'), answer, { qos: 1 }).catch((error) => ({ error }));
+      refused = packet?.reasonCode ?? packet?.error?.code;
+      await forger.publishAsync(topic('answers/sFORGER2'), answer, { qos: 1 });
+    });
+    assert.equal(refused, 135, 'MQTT 5: not authorized');
+    assert.deepEqual(got.map(([t]) => t), [topic('answers/sFORGER2')]);
+  });
+
+  it('delivers nothing to a student who subscribes to every answer', async () => {
+    const snoop = await connect({ clientId: 'sSNOOP' });
+    const honest = await connect({ clientId: 'sHONEST' });
+    const got = await heard(snoop, topic('answers/#'), async () => {
+      await honest.publishAsync(topic('answers/sHONEST'), '{}', { qos: 1 });
+    });
+    assert.deepEqual(got, []);
+  });
+
+  it('passes no packet over 8 KiB', async () => {
+    const teacher = await connect(teacherLogin());
+    // MQTT 3.1.1: the client sends it, and the broker drops the connection.
+    const student = await connect({ clientId: 'sBIG', protocolVersion: 4 });
+    const got = await heard(teacher, topic('answers/+'), async () => {
+      student.publish(topic('answers/sBIG'), 'x'.repeat(9000), { qos: 1 }, () => {});
+    });
+    assert.deepEqual(got, []);
+  });
+});

@@ -1,0 +1,188 @@
+//! Class mode's broker for `cargo xtask serve --class`: Mosquitto (Debian's
+//! `mosquitto`, installed by `setup`) with the committed access control
+//! (`web/broker/acl`) and configuration (`web/broker/mosquitto.conf.template`),
+//! the teacher's password made once and kept in `target/class/`, and the
+//! page's `class.json`, which tells it the broker.
+
+use crate::process::{self, root, target_dir};
+use std::net::{TcpListener, TcpStream, UdpSocket};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// The WebSocket port tried first (Mosquitto's usual one).
+const WS_PORT: u16 = 9001;
+
+/// A running broker; stopped when dropped.
+pub struct Broker {
+    child: Child,
+    /// Where students' browsers reach it: `ws://HOST:PORT`.
+    pub url: String,
+    /// The teacher's password.
+    pub password: String,
+    /// Where the password is kept.
+    pub password_file: PathBuf,
+}
+
+impl Drop for Broker {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// The folder of the broker's files.
+fn class_dir() -> PathBuf {
+    target_dir().join("class")
+}
+
+/// The address of this machine on the network students are on (the
+/// interface of the default route; no packet is sent), else loopback.
+pub fn lan_address() -> String {
+    UdpSocket::bind("0.0.0.0:0")
+        .and_then(|socket| {
+            socket.connect("192.0.2.1:80")?;
+            socket.local_addr()
+        })
+        .ok()
+        .map(|a| a.ip())
+        .filter(|ip| !ip.is_loopback() && !ip.is_unspecified())
+        .map_or_else(|| "127.0.0.1".to_owned(), |ip| ip.to_string())
+}
+
+/// `preferred` if it is free on all interfaces, else a free port.
+fn free_port(preferred: u16) -> Result<u16, String> {
+    if TcpListener::bind(("0.0.0.0", preferred)).is_ok() {
+        return Ok(preferred);
+    }
+    TcpListener::bind(("127.0.0.1", 0))
+        .and_then(|l| l.local_addr())
+        .map(|a| a.port())
+        .map_err(|err| format!("no free port for the broker: {err}"))
+}
+
+/// The teacher's password: kept in `target/class/teacher-password` (mode
+/// 0600) once made, from the system's randomness.
+fn teacher_password(file: &Path) -> Result<String, String> {
+    if let Ok(kept) = std::fs::read_to_string(file)
+        && !kept.trim().is_empty()
+    {
+        return Ok(kept.trim().to_owned());
+    }
+    let mut bytes = [0_u8; 12];
+    use std::io::Read as _;
+    std::fs::File::open("/dev/urandom")
+        .and_then(|mut f| f.read_exact(&mut bytes))
+        .map_err(|err| format!("reading /dev/urandom: {err}"))?;
+    // Letters and digits without look-alikes, easy to type from a screen.
+    const ALPHABET: &[u8] = b"abcdefghjkmnpqrstuvwxyz23456789";
+    let password: String = bytes
+        .iter()
+        .map(|b| char::from(ALPHABET[usize::from(*b) % ALPHABET.len()]))
+        .collect();
+    std::fs::write(file, format!("{password}\n"))
+        .map_err(|err| format!("writing {}: {err}", file.display()))?;
+    set_private(file)?;
+    Ok(password)
+}
+
+fn set_private(file: &Path) -> Result<(), String> {
+    use std::os::unix::fs::PermissionsExt as _;
+    std::fs::set_permissions(file, std::fs::Permissions::from_mode(0o600))
+        .map_err(|err| format!("chmod 600 {}: {err}", file.display()))
+}
+
+/// Mosquitto started as root reads its files as the user `mosquitto`:
+/// the password file (hashes only) is given to that user.
+fn readable_by_broker(file: &Path) -> Result<(), String> {
+    let is_root = Command::new("id")
+        .arg("-u")
+        .output()
+        .is_ok_and(|o| o.stdout.starts_with(b"0\n"));
+    if !is_root {
+        return Ok(());
+    }
+    process::run(Command::new("chown").arg("mosquitto").arg(file))
+}
+
+/// Where Debian puts a program that may not be on a user's PATH.
+fn program(name: &str) -> String {
+    ["/usr/sbin", "/usr/bin"]
+        .iter()
+        .map(|dir| format!("{dir}/{name}"))
+        .find(|p| Path::new(p).exists())
+        .unwrap_or_else(|| name.to_owned())
+}
+
+/// Starts Mosquitto for a class on `host` (the WebSocket listener's
+/// address: `0.0.0.0` for the hall's network), with the teacher's user.
+pub fn start_broker(host: &str) -> Result<Broker, String> {
+    let dir = class_dir();
+    std::fs::create_dir_all(&dir).map_err(|err| format!("creating {}: {err}", dir.display()))?;
+    let password_file = dir.join("teacher-password");
+    let password = teacher_password(&password_file)?;
+    let passwd = dir.join("passwd");
+    let _ = std::fs::remove_file(&passwd);
+    process::run(
+        Command::new(program("mosquitto_passwd"))
+            .arg("-c")
+            .arg("-b")
+            .arg(&passwd)
+            .args(["teacher", &password])
+            .stdout(Stdio::null()),
+    )?;
+    set_private(&passwd)?;
+    readable_by_broker(&passwd)?;
+    let ws_port = free_port(WS_PORT)?;
+    let tcp_port = free_port(0)?;
+    let config = include_str!("../../web/broker/mosquitto.conf.template")
+        .replace("@DIR@", &dir.display().to_string())
+        .replace(
+            "@ACL@",
+            &root().join("web/broker/acl").display().to_string(),
+        )
+        .replace("@TCP_PORT@", &tcp_port.to_string())
+        .replace("@WS_PORT@", &ws_port.to_string())
+        .replace("@WS_HOST@", host);
+    let config_file = dir.join("mosquitto.conf");
+    std::fs::write(&config_file, config)
+        .map_err(|err| format!("writing {}: {err}", config_file.display()))?;
+    let child = Command::new(program("mosquitto"))
+        .arg("-c")
+        .arg(&config_file)
+        .spawn()
+        .map_err(|err| format!("starting mosquitto: {err} (apt-get install mosquitto)"))?;
+    let started = Instant::now();
+    while TcpStream::connect(("127.0.0.1", ws_port)).is_err() {
+        if started.elapsed() > Duration::from_secs(10) {
+            return Err(format!(
+                "mosquitto did not listen on port {ws_port} within 10 s"
+            ));
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let shown_host = if host == "0.0.0.0" {
+        lan_address()
+    } else {
+        host.to_owned()
+    };
+    Ok(Broker {
+        child,
+        url: format!("ws://{shown_host}:{ws_port}"),
+        password,
+        password_file,
+    })
+}
+
+/// Writes `class.json` into `dist`: the broker, and the folder students
+/// open if it is not the teacher's page's.
+pub fn write_class_json(dist: &Path, broker: &str, students: Option<&str>) -> Result<(), String> {
+    let json = |s: &str| s.replace('\\', "\\\\").replace('"', "\\\"");
+    let mut text = format!("{{ \"broker\": \"{}\"", json(broker));
+    if let Some(students) = students {
+        text.push_str(&format!(", \"students\": \"{}\"", json(students)));
+    }
+    text.push_str(" }\n");
+    let file = dist.join("class.json");
+    std::fs::write(&file, text).map_err(|err| format!("writing {}: {err}", file.display()))
+}
