@@ -95,11 +95,7 @@ fn set_private(file: &Path) -> Result<(), String> {
 /// Mosquitto started as root reads its files as the user `mosquitto`:
 /// the password file (hashes only) is given to that user.
 fn readable_by_broker(file: &Path) -> Result<(), String> {
-    let is_root = Command::new("id")
-        .arg("-u")
-        .output()
-        .is_ok_and(|o| o.stdout.starts_with(b"0\n"));
-    if !is_root {
+    if !process::is_root() {
         return Ok(());
     }
     process::run(Command::new("chown").arg("mosquitto").arg(file))

@@ -123,11 +123,7 @@ pub fn ensure_apt_packages() -> Result<(), String> {
             "missing system packages: {list}; install them with your package manager"
         ));
     }
-    let is_root = Command::new("id")
-        .arg("-u")
-        .output()
-        .is_ok_and(|o| o.stdout.starts_with(b"0\n"));
-    let sudo = if is_root {
+    let sudo = if process::is_root() {
         None
     } else if process::have("sudo") {
         Some("sudo")

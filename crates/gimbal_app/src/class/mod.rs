@@ -102,12 +102,7 @@ impl ClassMode {
             if let (Some(room), Some(network), None) =
                 (state.room, self.network.as_deref_mut(), &self.role)
             {
-                self.role = Some(Role::Student(Student::join(
-                    room,
-                    None,
-                    network,
-                    ctx.clone(),
-                )));
+                self.role = Some(Role::Student(Student::join(room, network, ctx.clone())));
             }
         }
         if let Some(Role::Student(student)) = &mut self.role {
@@ -133,18 +128,18 @@ impl ClassMode {
         self.network.as_ref().and_then(|n| n.students_folder())
     }
 
-    /// After the frame: a student who changed the view explores; the
-    /// teacher's view goes out.
-    pub fn end_frame(&mut self, state: &State, ctx: &egui::Context) {
+    /// After the frame, whose state `link` is: a student who changed the
+    /// view explores; the teacher's view goes out.
+    pub fn end_frame(&mut self, link: &str, ctx: &egui::Context) {
         match &mut self.role {
             Some(Role::Student(student))
-                if !student.exploring && view::shared_fragment(state) != self.view_at_start =>
+                if !student.exploring && view::shared_of(link) != self.view_at_start =>
             {
                 student.touched();
             }
             Some(Role::Teacher(teacher)) => {
                 let now = ctx.input(|i| i.time);
-                if let Some(wait) = teacher.update(state, now) {
+                if let Some(wait) = teacher.update(&view::shared_of(link), now) {
                     ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait));
                 }
             }

@@ -149,13 +149,10 @@ fn teaching(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State, student
     egui::ComboBox::from_id_salt("class-exercise")
         .selected_text(crate::words::exercises::text(picked).title)
         .show_ui(ui, |ui| {
-            for id in &offered {
-                let mut chosen = picked;
-                if ui
-                    .selectable_value(&mut chosen, *id, crate::words::exercises::text(*id).title)
-                    .clicked()
-                {
-                    class.window.picked = Some(*id);
+            for &id in &offered {
+                let title = crate::words::exercises::text(id).title;
+                if ui.selectable_label(id == picked, title).clicked() {
+                    class.window.picked = Some(id);
                 }
             }
         });

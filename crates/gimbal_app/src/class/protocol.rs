@@ -144,19 +144,6 @@ impl Ask {
             self.seed
         }
     }
-
-    /// The retained payload.
-    #[must_use]
-    pub fn to_json(&self) -> String {
-        to_json(self)
-    }
-
-    /// A payload read as a question; `None` for an empty one (no question)
-    /// or one that is not.
-    #[must_use]
-    pub fn from_json(payload: &str) -> Option<Self> {
-        from_json(payload)
-    }
 }
 
 /// The seed of `client`'s own variant of the class's `seed`: FNV-1a of the
@@ -193,20 +180,6 @@ pub struct AnswerMessage {
     pub nickname: Option<String>,
 }
 
-impl AnswerMessage {
-    /// The payload.
-    #[must_use]
-    pub fn to_json(&self) -> String {
-        to_json(self)
-    }
-
-    /// A payload read as an answer, if it is one.
-    #[must_use]
-    pub fn from_json(payload: &str) -> Option<Self> {
-        from_json(payload)
-    }
-}
-
 /// A student's presence (`presence/CLIENT`).
 #[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Presence {
@@ -215,25 +188,28 @@ pub struct Presence {
     pub nickname: Option<String>,
 }
 
-impl Presence {
+/// A JSON payload of the protocol ([`Ask`], [`AnswerMessage`], [`Presence`]).
+pub trait Payload: Serialize + serde::de::DeserializeOwned {
     /// The payload.
     #[must_use]
-    pub fn to_json(&self) -> String {
-        to_json(self)
+    fn to_json(&self) -> String {
+        // These types always serialise.
+        serde_json::to_string(self).unwrap_or_default()
+    }
+
+    /// `payload` read as one, if it is one and no larger than a packet;
+    /// `None` too for an empty one (no question, a student gone).
+    #[must_use]
+    fn from_json(payload: &str) -> Option<Self> {
+        (payload.len() <= MAX_PACKET_BYTES)
+            .then(|| serde_json::from_str(payload).ok())
+            .flatten()
     }
 }
 
-/// `value` as JSON (these types always serialise).
-fn to_json(value: &impl Serialize) -> String {
-    serde_json::to_string(value).unwrap_or_default()
-}
-
-/// `payload` read as a `T`, if it is one and no larger than a packet.
-fn from_json<T: serde::de::DeserializeOwned>(payload: &str) -> Option<T> {
-    (payload.len() <= MAX_PACKET_BYTES)
-        .then(|| serde_json::from_str(payload).ok())
-        .flatten()
-}
+impl Payload for Ask {}
+impl Payload for AnswerMessage {}
+impl Payload for Presence {}
 
 /// A nickname as sent: trimmed, without control characters, at most
 /// [`MAX_NICKNAME_CHARS`]; `None` when nothing is left.

@@ -2,7 +2,7 @@
 //! touches something, the question asked of the class, the answers sent.
 
 use super::broker::{BrokerEvent, BrokerLink, ClassNetwork, LinkStatus, Login};
-use super::protocol::{AnswerMessage, Ask, Presence, Topic, Topics};
+use super::protocol::{AnswerMessage, Ask, Payload as _, Presence, Topic, Topics};
 use super::room::{RoomCode, client_id, random_bits};
 use crate::exercises::AnswerEvent;
 use crate::link::fragment::LinkIssue;
@@ -42,12 +42,7 @@ pub struct StudentNews {
 
 impl Student {
     /// Joins `room` (anonymously), announcing the student's presence.
-    pub fn join(
-        room: RoomCode,
-        nickname: Option<String>,
-        network: &mut dyn ClassNetwork,
-        wake: egui::Context,
-    ) -> Self {
+    pub fn join(room: RoomCode, network: &mut dyn ClassNetwork, wake: egui::Context) -> Self {
         let topics = Topics(room);
         let client_id = client_id('s', random_bits());
         let login = Login {
@@ -67,7 +62,7 @@ impl Student {
             exploring: false,
             teacher_view: None,
             ask: None,
-            nickname,
+            nickname: None,
             rejoin_button: None,
         }
     }

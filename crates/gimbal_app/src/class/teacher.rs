@@ -3,9 +3,8 @@
 //! judged again and tallied.
 
 use super::broker::{BrokerEvent, BrokerLink, ClassNetwork, LinkStatus, Login};
-use super::protocol::{AnswerMessage, Ask, Topic, Topics};
+use super::protocol::{AnswerMessage, Ask, Payload as _, Presence, Topic, Topics, tidy_nickname};
 use super::room::{RoomCode, client_id, random_bits};
-use crate::link::state::State;
 use gimbal_math::exercise::{Diagnosis, Exercise, ExerciseId, Verdict};
 use gimbal_math::rotation::Rotation;
 use std::collections::BTreeMap;
@@ -82,10 +81,10 @@ impl Teacher {
         }
     }
 
-    /// Reads what arrived, and publishes the view if it changed and the
-    /// last state went out long enough ago; else says in how many seconds
-    /// to look again.
-    pub fn update(&mut self, state: &State, now: f64) -> Option<f64> {
+    /// Reads what arrived, and publishes `view` (the shared part of the
+    /// teacher's link) if it changed and the last state went out long
+    /// enough ago; else says in how many seconds to look again.
+    pub fn update(&mut self, view: &str, now: f64) -> Option<f64> {
         for event in self.link.take_events() {
             match event {
                 BrokerEvent::Status(status) => {
@@ -107,15 +106,14 @@ impl Teacher {
         if self.status != LinkStatus::Connected {
             return None;
         }
-        let view = super::view::shared_fragment(state);
         match &self.published {
-            Some((last, _)) if *last == view => None,
+            Some((last, _)) if last == view => None,
             Some((_, at)) if now - at < MIN_PUBLISH_INTERVAL_S => {
                 Some(MIN_PUBLISH_INTERVAL_S - (now - at))
             }
             _ => {
-                self.link.publish(&self.topics.state(), &view, true);
-                self.published = Some((view, now));
+                self.link.publish(&self.topics.state(), view, true);
+                self.published = Some((view.to_owned(), now));
                 None
             }
         }
@@ -128,13 +126,8 @@ impl Teacher {
                 if payload.is_empty() {
                     self.students.remove(&client);
                 } else {
-                    let nickname = serde_json::from_str::<super::protocol::Presence>(text)
-                        .ok()
-                        .and_then(|p| {
-                            p.nickname
-                                .as_deref()
-                                .and_then(super::protocol::tidy_nickname)
-                        });
+                    let nickname = Presence::from_json(text)
+                        .and_then(|p| p.nickname.as_deref().and_then(tidy_nickname));
                     self.students.insert(client, nickname);
                 }
             }
@@ -173,10 +166,7 @@ impl Teacher {
             }
             _ => None,
         };
-        let nickname = message
-            .nickname
-            .as_deref()
-            .and_then(super::protocol::tidy_nickname);
+        let nickname = message.nickname.as_deref().and_then(tidy_nickname);
         self.answers.insert(
             client,
             ClassAnswer {

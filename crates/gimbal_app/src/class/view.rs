@@ -3,7 +3,6 @@
 //! room) or to each student (the exercise open, which comes by `ask`).
 
 use crate::link::fragment::{LinkIssue, state_from_fragment, to_fragment};
-use crate::link::port::check_whole;
 use crate::link::state::State;
 
 /// The keys a teacher's state never carries to a student.
@@ -13,8 +12,13 @@ pub const PERSONAL_KEYS: [&str; 6] = ["lang", "present", "theme", "room", "exerc
 /// [`PERSONAL_KEYS`].
 #[must_use]
 pub fn shared_fragment(state: &State) -> String {
-    to_fragment(state)
-        .split('&')
+    shared_of(&to_fragment(state))
+}
+
+/// The shared part of `link` (a link as [`to_fragment`] writes it).
+#[must_use]
+pub fn shared_of(link: &str) -> String {
+    link.split('&')
         .filter(|pair| {
             let key = pair.split('=').next().unwrap_or_default();
             !PERSONAL_KEYS.contains(&key)
@@ -36,8 +40,13 @@ pub fn follow(current: &State, payload: &[u8]) -> Result<State, Vec<LinkIssue>> 
             message: crate::words::tr().link_bad_utf8.into(),
         }]
     })?;
-    check_whole(fragment)?;
-    let (mut next, _) = state_from_fragment(current, fragment);
+    // Applied whole or not at all, as `link::port::check_whole` does for
+    // a script's state: the keys' issues do not depend on the state they
+    // start from, which keeps only the screen's own settings.
+    let (mut next, issues) = state_from_fragment(current, fragment);
+    if !issues.is_empty() {
+        return Err(issues);
+    }
     next.lang = current.lang;
     next.theme = current.theme;
     next.present = current.present;

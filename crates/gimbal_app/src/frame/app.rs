@@ -397,9 +397,7 @@ impl GimbalApp {
     /// The current lesson's viewports in `rect`; camera moves go to the state.
     fn views_ui(&mut self, ui: &mut egui::Ui, rect: egui::Rect) {
         let lesson = by_id(&self.state.lesson);
-        let mut views = lesson.views(&self.state, &self.live, ui.visuals().dark_mode);
-        crate::exercises::decorate(&mut views, &self.state, &self.exercise);
-        crate::class::decorate(&mut views, &self.class);
+        let views = self.views(ui.visuals().dark_mode);
         let mut camera = self.state.camera.orbit();
         let before = camera;
         let rects = split(rect, views.len());
@@ -432,10 +430,9 @@ impl GimbalApp {
         }
     }
 
-    /// Hands the link to the port (the address bar, the host page) when it
-    /// changed.
-    fn publish_link(&mut self) {
-        let fragment = to_fragment(&self.state);
+    /// Hands the state's link, `fragment`, to the port (the address bar,
+    /// the host page) when it changed.
+    fn publish_link(&mut self, fragment: String) {
         if fragment != self.written_fragment {
             if let Some(port) = &mut self.port {
                 port.publish(&fragment);
@@ -523,8 +520,9 @@ impl eframe::App for GimbalApp {
         if self.state != state_before {
             ctx.request_repaint();
         }
-        self.class.end_frame(&self.state, &ctx);
-        self.publish_link();
+        let link = to_fragment(&self.state);
+        self.class.end_frame(&link, &ctx);
+        self.publish_link(link);
         self.probe.lesson = self.state.lesson.clone();
         self.probe.slider_rails = self.live.slider_rails.clone();
         self.probe.link_issues = self.link_issues.len();
