@@ -33,7 +33,7 @@ async function listening(port, timeoutMs = 10_000) {
 }
 
 /// Starts a broker: { ws (its WebSocket URL), tcp (mqtt://…), password,
-/// stop(), start() (again, on the same ports), close() }.
+/// pid(), stop(), start() (again, on the same ports), close() }.
 export async function startBroker() {
   const dir = mkdtempSync(join(tmpdir(), 'gimbal-broker-'));
   const password = `pw-${Math.random().toString(36).slice(2, 12)}`;
@@ -59,6 +59,8 @@ export async function startBroker() {
     ws: `ws://127.0.0.1:${wsPort}`,
     tcp: `mqtt://127.0.0.1:${tcpPort}`,
     password,
+    /// The broker's process id (for its CPU time).
+    pid: () => child?.pid,
     async start() {
       child = spawn(program('mosquitto'), ['-c', configFile], { stdio: ['ignore', 'inherit', 'inherit'] });
       await listening(wsPort);

@@ -138,6 +138,9 @@ describe('class mode: students follow the teacher over Mosquitto', () => {
   });
 
   it('reconnects students after the broker restarts, and catches them up', async () => {
+    // This teacher leaves for good (a client left reconnecting would keep the
+    // test's process alive); a new one publishes once the broker is back.
+    await teacher.endAsync(true);
     await broker.stop();
     for (const page of students) await waitFor(page, () => window.__gimbal?.class === 'reconnecting');
     await tabShot(students[2], 'class-student-reconnecting');

@@ -14,7 +14,20 @@ use std::process::Command;
 /// WebGPU-first bundles and the font subsets (one bundle, egui's fonts).
 const BASELINE_REV: &str = "bec4f0d";
 
-const USAGE: &str = "cargo xtask bench [--baseline REV|none] [--runs N]";
+const USAGE: &str = "cargo xtask bench [--baseline REV|none] [--runs N] | cargo xtask bench class";
+
+/// `bench class`: 300 students on one Mosquitto, a teacher at 30 states a
+/// second (`tests/browser/class_bench.mjs`).
+fn class() -> Result<(), String> {
+    setup::ensure_apt_packages()?;
+    setup::ensure_npm_packages()?;
+    println!("xtask: class mode, 300 students on one Mosquitto…");
+    process::run(
+        Command::new("node")
+            .arg("class_bench.mjs")
+            .current_dir(setup::browser_tests_dir()),
+    )
+}
 
 /// What `bench` was asked to compare.
 struct Options {
@@ -54,6 +67,9 @@ fn parse(args: &[String]) -> Result<Options, String> {
 }
 
 pub fn run(args: &[String]) -> Result<(), String> {
+    if args.first().is_some_and(|a| a == "class") {
+        return class();
+    }
     let options = parse(args)?;
     println!("xtask: criterion benchmarks of gimbal_math against glam…");
     process::run(cargo().args([

@@ -27,6 +27,8 @@ Usage: cargo xtask <command>
                      print the benchmarks: speed ratios, bundle sizes, and the
                      first frame of N cold loads (default 5) beside REV's
                      (default bec4f0d, built once into target/bench-baseline/)
+  bench class        300 students on one Mosquitto: every state to every student,
+                     latency p50/p99, 300 answers counted, the broker's CPU
   help               print this help
 ";
 

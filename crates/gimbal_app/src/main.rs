@@ -13,6 +13,16 @@ fn main() -> std::process::ExitCode {
             return ExitCode::from(u8::try_from(err.exit_code()).unwrap_or(2));
         }
     };
+    let network = match cli
+        .broker
+        .as_deref()
+        .map(|url| gimbal_app::class::native::NativeNetwork::new(url, cli.students.clone()))
+    {
+        Some(Err(message)) => return text_exit(Err(message)),
+        Some(Ok(network)) => Some(network),
+        None => None,
+    };
+    let run_app = |options| run_app(options, network);
     match cli.command {
         None => run_app(gimbal_app::AppOptions::default()),
         Some(Command::Open { link }) => match gimbal_app::cli::link_or_scene(&link) {
@@ -88,7 +98,10 @@ fn text_exit(result: Result<String, String>) -> std::process::ExitCode {
 }
 
 #[cfg(not(target_arch = "wasm32"))]
-fn run_app(mut app_options: gimbal_app::AppOptions) -> std::process::ExitCode {
+fn run_app(
+    mut app_options: gimbal_app::AppOptions,
+    network: Option<gimbal_app::class::native::NativeNetwork>,
+) -> std::process::ExitCode {
     // The desktop's languages, best first; the saved state may override.
     let locales: Vec<String> = sys_locale::get_locales().collect();
     app_options.lang = gimbal_app::words::Lang::preferred(locales.iter().map(String::as_str));
@@ -104,7 +117,13 @@ fn run_app(mut app_options: gimbal_app::AppOptions) -> std::process::ExitCode {
     let result = eframe::run_native(
         "Gimbal",
         options,
-        Box::new(|cc| Ok(Box::new(gimbal_app::GimbalApp::new(cc, app_options)))),
+        Box::new(|cc| {
+            let mut app = gimbal_app::GimbalApp::new(cc, app_options);
+            if let Some(network) = network {
+                app.set_class_network(Box::new(network));
+            }
+            Ok(Box::new(app))
+        }),
     );
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

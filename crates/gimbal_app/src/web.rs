@@ -66,7 +66,7 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, controls: String) -> Resu
                 app.set_port(Box::new(PagePort {
                     arrived: listen_for_links(cc.egui_ctx.clone()),
                 }));
-                app.set_class_network(Box::new(class::WebNetwork::new(cc.egui_ctx.clone())));
+                app.set_class_network(Box::new(class::WebNetwork::new()));
                 // Pipelines, fonts and state are set up.
                 mark("app-ready");
                 Ok(Box::new(app))

@@ -250,3 +250,17 @@ fn students_catch_up_after_the_broker_restarts() {
     run_all(&mut [&mut t, &mut a]);
     assert_eq!(spec_of(&a), "euler:ZYX:20,0,0");
 }
+
+#[test]
+fn a_nickname_reaches_the_teacher_tidied() {
+    let network = network();
+    let (mut t, room) = teacher(&network);
+    let mut s = student(&network, room);
+    if let Some(gimbal_app::class::Role::Student(student)) = &mut s.state_mut().class_mut().role {
+        student.set_nickname("  Ada\u{7} Lovelace  ");
+    }
+    run_all(&mut [&mut t, &mut s]);
+    let teacher = t.state().class().teacher().expect("teaching");
+    let names: Vec<_> = teacher.students.values().cloned().collect();
+    assert_eq!(names, [Some("Ada Lovelace".to_owned())]);
+}

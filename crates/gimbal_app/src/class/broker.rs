@@ -80,8 +80,9 @@ pub trait ClassNetwork {
     /// something arrives.
     fn connect(&mut self, login: Login, wake: egui::Context) -> Box<dyn BrokerLink>;
 
-    /// Whether the app was told of a broker at all (class mode is offered
-    /// only then).
+    /// Whether class mode is offered ("Teach a class"): where a broker
+    /// may be (the lab's page, whose `class.json` is read on first use) or
+    /// was named (the desktop's `--broker`).
     fn has_broker(&self) -> bool;
 
     /// The folder (ending in `/`) students open `index.html#room=…` in,

@@ -7,6 +7,7 @@
 //! | [`room`] | room codes and client ids |
 //! | [`protocol`] | the topics and their payloads (the README documents them) |
 //! | [`broker`] | the connection as the app sees it, whatever carries it, and a broker in memory for the tests |
+//! | `native` | the desktop's connection (rumqttc, `gimbal --broker`) |
 //! | [`view`] | what of a view the class shares, and a student's following of it |
 //! | [`student`] | a student: following, exploring, the question asked, the answers sent |
 //! | [`teacher`] | the teacher: the view published, who is there, the question and its tally |
@@ -14,6 +15,8 @@
 //! | [`qr`] | the room's QR code, drawn |
 
 pub mod broker;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod native;
 pub mod panel;
 pub mod protocol;
 pub mod qr;

@@ -8,9 +8,11 @@ use crate::link::state::{ExerciseChoice, State};
 use crate::words::{feedback, fill, tr};
 use gimbal_math::exercise::ExerciseId;
 
-/// The teacher's window's own state.
+/// The teacher's window's own state, and the student's nickname as typed.
 #[derive(Debug, Default)]
 pub struct TeachWindow {
+    /// The nickname a student is typing (sent once the field is left).
+    pub nickname: String,
     /// Shown.
     pub open: bool,
     /// The password typed (kept for the session, never in a link).

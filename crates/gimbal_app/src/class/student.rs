@@ -81,14 +81,7 @@ impl Student {
             match event {
                 BrokerEvent::Status(status) => {
                     if status == LinkStatus::Connected {
-                        let presence = Presence {
-                            nickname: self.nickname.clone(),
-                        };
-                        self.link.publish(
-                            &self.topics.presence(&self.client_id),
-                            &presence.to_json(),
-                            true,
-                        );
+                        self.announce();
                     }
                     self.status = status;
                 }
@@ -148,6 +141,30 @@ impl Student {
             }
             (None, None) => {}
         }
+    }
+
+    /// Gives the nickname sent with answers (tidied; empty: none), and
+    /// tells the teacher.
+    pub fn set_nickname(&mut self, text: &str) {
+        let nickname = super::protocol::tidy_nickname(text);
+        if nickname != self.nickname {
+            self.nickname = nickname;
+            if self.status == LinkStatus::Connected {
+                self.announce();
+            }
+        }
+    }
+
+    /// Publishes the student's presence (retained; the will clears it).
+    fn announce(&mut self) {
+        let presence = Presence {
+            nickname: self.nickname.clone(),
+        };
+        self.link.publish(
+            &self.topics.presence(&self.client_id),
+            &presence.to_json(),
+            true,
+        );
     }
 
     /// Back to the teacher's view, following again.

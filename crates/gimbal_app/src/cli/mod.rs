@@ -46,6 +46,14 @@ pub struct Cli {
     /// What to do; none opens the desktop app.
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// Teach a class through this MQTT broker, `mqtt://HOST:PORT` (its TCP
+    /// listener; `cargo xtask serve --class` prints it): Share → Teach a class
+    #[arg(long, global = true, value_name = "URL")]
+    pub broker: Option<String>,
+    /// Where the students open Gimbal, for the room's link and QR code: the
+    /// folder of its index.html, e.g. http://192.168.1.20:8080/
+    #[arg(long, global = true, value_name = "URL", requires = "broker")]
+    pub students: Option<String>,
 }
 
 /// The subcommands.

@@ -1,6 +1,6 @@
 //! Class mode's network in the browser: the broker named by `class.json`
 //! beside the page (never by a link, so that a link cannot send a class to
-//! another broker), reached through `class.js` and mqtt.js, which are
+//! another broker), reached through `class.js` and mqtt.js. All three are
 //! loaded only when a room is joined or opened.
 
 use crate::class::broker::{BrokerEvent, BrokerLink, ClassNetwork, LinkStatus, Login, RefusedWhy};
@@ -39,7 +39,10 @@ struct ClassConfig {
 /// The page's class configuration, as it arrives.
 #[derive(Default)]
 enum Config {
+    /// Not asked for: a page read only when class mode is used, so that
+    /// no other visitor fetches it (or sees a 404 in the console).
     #[default]
+    NotAsked,
     Loading,
     Ready(ClassConfig),
     Missing(String),
@@ -52,13 +55,23 @@ pub struct WebNetwork {
 }
 
 impl WebNetwork {
-    /// Starts reading `class.json` beside the page; `ctx` repaints once
-    /// it is read (the Share menu then offers "Teach a class").
-    pub fn new(ctx: egui::Context) -> Self {
-        let folder = super::page_folder();
-        let config = Rc::new(RefCell::new(Config::Loading));
-        let sink = Rc::clone(&config);
-        let url = format!("{folder}class.json");
+    /// Class mode on the lab's page; `class.json` is read on first use.
+    #[must_use]
+    pub fn new() -> Self {
+        Self {
+            config: Rc::default(),
+            folder: super::page_folder(),
+        }
+    }
+
+    /// Starts reading `class.json` beside the page, once.
+    fn load_config(&self) {
+        if !matches!(*self.config.borrow(), Config::NotAsked) {
+            return;
+        }
+        *self.config.borrow_mut() = Config::Loading;
+        let sink = Rc::clone(&self.config);
+        let url = format!("{}class.json", self.folder);
         wasm_bindgen_futures::spawn_local(async move {
             let text = wasm_bindgen_futures::JsFuture::from(gimbal_fetch_text(&url))
                 .await
@@ -75,9 +88,13 @@ impl WebNetwork {
                     Err(err) => Config::Missing(format!("class.json: {err}")),
                 },
             };
-            ctx.request_repaint();
         });
-        Self { config, folder }
+    }
+}
+
+impl Default for WebNetwork {
+    fn default() -> Self {
+        Self::new()
     }
 }
 
@@ -87,6 +104,7 @@ fn is_websocket(url: &str) -> bool {
 
 impl ClassNetwork for WebNetwork {
     fn connect(&mut self, login: Login, wake: egui::Context) -> Box<dyn BrokerLink> {
+        self.load_config();
         let shared = Rc::new(RefCell::new(Shared::default()));
         let link = WebLink {
             shared: Rc::clone(&shared),
@@ -99,7 +117,7 @@ impl ClassNetwork for WebNetwork {
                 match &*config.borrow() {
                     Config::Ready(c) => break Ok(c.clone()),
                     Config::Missing(why) => break Err(why.clone()),
-                    Config::Loading => {}
+                    Config::NotAsked | Config::Loading => {}
                 }
                 sleep_ms(50).await;
             };
@@ -125,7 +143,9 @@ impl ClassNetwork for WebNetwork {
     }
 
     fn has_broker(&self) -> bool {
-        matches!(&*self.config.borrow(), Config::Ready(_))
+        // The lab's page offers class mode; "Teach a class" says so if the
+        // page has no `class.json`.
+        true
     }
 
     fn students_folder(&self) -> Option<String> {

@@ -390,6 +390,7 @@ pub static DE: Catalog = Catalog {
     class_waiting: "Warte auf die Lehrkraft…",
     class_following: "Folgt der Lehrkraft",
     class_exploring: "Auf eigene Faust ·",
+    class_nickname: "Spitzname (freiwillig)",
     class_back_to_teacher: "zurück zur Ansicht der Lehrkraft",
     link_room_length: "ein Raumcode hat 6 Zeichen, nicht {}",
     link_room_char: "`{}` kommt in keinem Raumcode vor: er besteht aus den Buchstaben und Ziffern {}",
