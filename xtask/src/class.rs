@@ -18,6 +18,8 @@ pub struct Broker {
     child: Child,
     /// Where students' browsers reach it: `ws://HOST:PORT`.
     pub url: String,
+    /// Where the desktop app reaches it on this machine: `mqtt://127.0.0.1:PORT`.
+    pub tcp_url: String,
     /// The teacher's password.
     pub password: String,
     /// Where the password is kept.
@@ -165,6 +167,7 @@ pub fn start_broker(host: &str) -> Result<Broker, String> {
     Ok(Broker {
         child,
         url: format!("ws://{shown_host}:{ws_port}"),
+        tcp_url: format!("mqtt://127.0.0.1:{tcp_port}"),
         password,
         password_file,
     })

@@ -47,10 +47,12 @@ pub fn run(args: &[String]) -> Result<(), String> {
         crate::class::write_class_json(&dist, &broker.url, Some(&students))?;
         println!(
             "\nClass mode: the broker is at {} (Mosquitto). Teacher's password: {}\n\
-             (kept in {}). Share → Teach a class opens a room; students open {students}index.html#room=…",
+             (kept in {}). Share → Teach a class opens a room; students open {students}index.html#room=…\n\
+             To teach from the desktop app: cargo run --release -p gimbal_app -- --broker {} --students {students}",
             broker.url,
             broker.password,
-            broker.password_file.display()
+            broker.password_file.display(),
+            broker.tcp_url,
         );
         Some(broker)
     } else {

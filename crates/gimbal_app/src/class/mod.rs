@@ -186,11 +186,25 @@ impl ClassMode {
         }
     }
 
-    /// Opens a room as its teacher.
+    /// Opens a new room, drawn at random, as its teacher.
     pub fn teach(&mut self, password: &str, ctx: &egui::Context) {
+        self.teach_room(
+            room::RoomCode::from_bits(room::random_bits()),
+            password,
+            ctx,
+        );
+    }
+
+    /// Opens `room` as its teacher (tests name theirs).
+    pub fn teach_room(&mut self, room: room::RoomCode, password: &str, ctx: &egui::Context) {
         self.end();
         if let Some(network) = self.network.as_deref_mut() {
-            self.role = Some(Role::Teacher(Teacher::open(password, network, ctx.clone())));
+            self.role = Some(Role::Teacher(Teacher::open(
+                room,
+                password,
+                network,
+                ctx.clone(),
+            )));
         }
     }
 
@@ -216,7 +230,12 @@ pub fn decorate(views: &mut [crate::lessons::View], class: &ClassMode) {
     let (Some(teacher), Some(view)) = (class.teacher(), views.first_mut()) else {
         return;
     };
-    for answer in teacher.answers.values() {
+    // In the order of the answers' texts, not of the random client ids:
+    // translucent ghosts blend in the order drawn, and the same class
+    // should draw the same cloud.
+    let mut answers: Vec<&teacher::ClassAnswer> = teacher.answers.values().collect();
+    answers.sort_by(|a, b| a.answer.cmp(&b.answer));
+    for answer in answers {
         if let Some(rotation) = answer.cloud {
             view.scene.ghosts.push(gimbal_render::Ghost {
                 world_from_object: glam::DMat4::from_mat3(rotation.matrix()),

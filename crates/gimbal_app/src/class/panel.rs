@@ -23,6 +23,13 @@ pub struct TeachWindow {
     pub picked: Option<ExerciseId>,
 }
 
+/// Below this width (points) the badge leaves out the room's code.
+const NARROW_BADGE: f32 = 480.0;
+/// The QR code's side, in points (with its quiet zone).
+const QR_SIZE: f32 = 240.0;
+/// The teacher's window's width, in points: the QR code and its words.
+const WINDOW_WIDTH: f32 = 520.0;
+
 /// Why a connection is not up, in words; `None` when it is.
 fn status_words(status: &LinkStatus) -> Option<String> {
     let t = tr();
@@ -45,11 +52,19 @@ pub fn teach_window(
 ) {
     let t = tr();
     let mut open = class.window.open;
+    // At the right, over the view's far side: the lesson's panel stays in
+    // sight, and the object at the view's centre too.
+    let screen = ctx.content_rect();
+    let width = WINDOW_WIDTH.min(screen.width() - 16.0);
     egui::Window::new(t.class_window)
         .open(&mut open)
         .resizable(false)
         .vscroll(true)
-        .default_width(380.0)
+        .default_width(width)
+        .max_width(width)
+        // Tall enough for the tally without scrolling, where the screen is.
+        .default_height((screen.height() - 60.0).min(720.0))
+        .default_pos(egui::pos2(screen.max.x - width - 12.0, screen.min.y + 40.0))
         .show(ctx, |ui| match &class.role {
             Some(Role::Teacher(_)) => teaching(ui, class, state, students_folder),
             _ => login(ui, class),
@@ -96,36 +111,38 @@ fn teaching(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State, student
     }
     let link =
         crate::share::snippet::full_app_url(students_folder, &format!("room={}", teacher.room));
-    ui.horizontal(|ui| {
-        ui.label(t.class_room);
-        ui.label(
-            egui::RichText::new(teacher.room.as_str())
-                .monospace()
-                .size(44.0)
-                .strong(),
-        );
-    });
-    ui.horizontal_wrapped(|ui| {
-        ui.label(t.class_student_link);
-        ui.monospace(&link);
-        if ui.button(t.class_copy_link).clicked() {
-            ui.ctx().copy_text(link.clone());
-        }
-    });
-    super::qr::show(ui, &link, 280.0);
     let count = teacher.students.len();
     let present = if count == 1 {
         t.class_students_one.to_owned()
     } else {
         fill(t.class_students_many, &[&count.to_string()])
     };
-    ui.strong(present);
+    // The code beside what it says, so that the window leaves the view
+    // room on a laptop and the code reads from the back of a hall.
     let (back, end) = ui
-        .horizontal_wrapped(|ui| {
-            (
-                ui.button(t.class_back).clicked(),
-                ui.button(t.class_end).clicked(),
-            )
+        .horizontal_top(|ui| {
+            super::qr::show(ui, &link, QR_SIZE);
+            ui.vertical(|ui| {
+                ui.label(t.class_room);
+                ui.label(
+                    egui::RichText::new(teacher.room.as_str())
+                        .monospace()
+                        .size(44.0)
+                        .strong(),
+                );
+                ui.label(t.class_student_link);
+                ui.add(egui::Label::new(egui::RichText::new(&link).monospace()).wrap());
+                if ui.button(t.class_copy_link).clicked() {
+                    ui.ctx().copy_text(link.clone());
+                }
+                ui.add_space(8.0);
+                ui.strong(present);
+                (
+                    ui.button(t.class_back).clicked(),
+                    ui.button(t.class_end).clicked(),
+                )
+            })
+            .inner
         })
         .inner;
     if back {
@@ -148,7 +165,7 @@ fn teaching(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State, student
         .picked
         .filter(|id| offered.contains(id))
         .unwrap_or(offered[0]);
-    egui::ComboBox::from_id_salt("class-exercise")
+    let picker = egui::ComboBox::from_id_salt("class-exercise")
         .selected_text(crate::words::exercises::text(picked).title)
         .show_ui(ui, |ui| {
             for &id in &offered {
@@ -158,6 +175,7 @@ fn teaching(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State, student
                 }
             }
         });
+    crate::widgets::named(picker.response, t.class_ask);
     ui.checkbox(&mut class.window.each, t.class_each);
     if ui.button(t.class_ask_button).clicked() {
         teacher.ask(picked, class.window.each);
@@ -209,9 +227,13 @@ pub fn student_badge(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State
     let t = tr();
     let mut rejoin = false;
     student.rejoin_button = None;
+    let nickname = &mut class.window.nickname;
     egui::Panel::top("class-badge").show(ui, |ui| {
         ui.horizontal_wrapped(|ui| {
-            ui.weak(fill(t.class_room_badge, &[student.room.as_str()]));
+            // A phone keeps the row for what the student does next.
+            if ui.available_width() > NARROW_BADGE {
+                ui.weak(fill(t.class_room_badge, &[student.room.as_str()]));
+            }
             if let Some(words) = status_words(&student.status) {
                 ui.colored_label(ui.visuals().warn_fg_color, words);
             }
@@ -228,6 +250,18 @@ pub fn student_badge(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State
                     format!("● {}", t.class_following),
                 );
             }
+            ui.menu_button(t.class_name_menu, |ui| {
+                let field = ui.add(
+                    egui::TextEdit::singleline(nickname)
+                        .hint_text(t.class_nickname)
+                        .char_limit(super::protocol::MAX_NICKNAME_CHARS)
+                        .desired_width(180.0),
+                );
+                let field = crate::widgets::named(field, t.class_nickname);
+                if field.lost_focus() || field.changed() {
+                    student.set_nickname(nickname);
+                }
+            });
         });
     });
     if rejoin {

@@ -57,9 +57,13 @@ pub struct Teacher {
 }
 
 impl Teacher {
-    /// Opens a new room, logging in as `teacher` with `password`.
-    pub fn open(password: &str, network: &mut dyn ClassNetwork, wake: egui::Context) -> Self {
-        let room = RoomCode::from_bits(random_bits());
+    /// Opens `room`, logging in as `teacher` with `password`.
+    pub fn open(
+        room: RoomCode,
+        password: &str,
+        network: &mut dyn ClassNetwork,
+        wake: egui::Context,
+    ) -> Self {
         let topics = Topics(room);
         let login = Login {
             client_id: client_id('t', random_bits()),
@@ -178,13 +182,20 @@ impl Teacher {
         );
     }
 
-    /// Asks `exercise` of the class: one variant for all, or one each.
+    /// Asks `exercise` of the class: one variant for all, or one each,
+    /// from a fresh seed.
     pub fn ask(&mut self, exercise: ExerciseId, each: bool) {
+        let seed = crate::exercises::fresh_seed(self.ask.map(|a| a.seed));
+        self.ask_seeded(exercise, each, seed);
+    }
+
+    /// Asks `exercise` of the class with the class's `seed`.
+    pub fn ask_seeded(&mut self, exercise: ExerciseId, each: bool, seed: u32) {
         self.rounds += 1;
         let ask = Ask {
             round: self.rounds,
             exercise,
-            seed: crate::exercises::fresh_seed(self.ask.map(|a| a.seed)),
+            seed,
             each,
             reveal: false,
         };
@@ -223,8 +234,9 @@ impl Teacher {
                 None => counts.push((diagnosis, 1)),
             }
         }
-        // Commonest first; ties in the order they came (a stable sort).
-        counts.sort_by_key(|(_, n)| std::cmp::Reverse(*n));
+        // Commonest first; ties by their codes, so that the same answers
+        // give the same list whichever students sent them.
+        counts.sort_by(|(a, m), (b, n)| n.cmp(m).then_with(|| a.code().cmp(b.code())));
         Tally {
             answered: self.answers.len(),
             correct: self.answers.values().filter(|a| a.verdict.correct).count(),

@@ -389,6 +389,7 @@ catalog! {
     class_waiting: "Waiting for the teacher…",
     class_following: "Following the teacher",
     class_exploring: "Exploring ·",
+    class_name_menu: "Name",
     class_nickname: "Nickname (optional)",
     class_back_to_teacher: "back to the teacher's view",
     link_room_length: "a room code has 6 characters, not {}",
