@@ -1,9 +1,10 @@
 // Class mode over a real Mosquitto (started here on free ports, with the
 // shipped access control): student pages follow a teacher, explore and
 // rejoin, a late one catches up, a question reaches them, a restarted broker
-// brings them up to date; and the broker's access control holds. The
-// teacher here is an MQTT client speaking the documented protocol (as a
-// slide deck would); the teacher's own page is tested in the app's kittests.
+// brings them up to date (the teacher an MQTT client speaking the documented
+// protocol, as a slide deck would); a teacher's own page opens a room, leads
+// student pages and tallies their typed answers; and the broker's access
+// control holds.
 
 import assert from 'node:assert/strict';
 import { after, before, describe, it } from 'node:test';
@@ -151,6 +152,102 @@ describe('class mode: students follow the teacher over Mosquitto', () => {
     for (const page of students) {
       await waitFor(page, () => window.__gimbal?.class === 'following' && window.location.hash.includes('axis:0,1,0,30'), null, 40_000);
     }
+  });
+});
+
+/// Clicks the middle of `rect` ([x, y, width, height], CSS pixels).
+const clickRect = (page, [x, y, w, h]) => page.mouse.click(x + w / 2, y + h / 2);
+/// Waits for two more frames: a popup just opened takes no click in its
+/// first frame.
+async function twoFrames(page) {
+  const frames = await page.evaluate(() => window.__gimbal.frames);
+  await page.evaluate(() => new Promise((resolve) => setTimeout(resolve, 100)));
+  await page.waitForFunction((n) => window.__gimbal.frames >= n + 2 || document.hidden, frames, { timeout: 5_000 }).catch(() => {});
+}
+/// The teacher's window as the page's probe tells it.
+const teacherProbe = (page) => page.evaluate(() => window.__gimbal?.classTeacher);
+const camOf = (hash) => /cam=([^&]*)/.exec(hash)?.[1];
+
+describe('class mode: a teacher\'s page leads student pages', () => {
+  let teacherBrowser;
+  let studentBrowser;
+  before(async () => {
+    teacherBrowser = await launch('webgpu', { width: 1280, height: 800 });
+    studentBrowser = await launch('webgpu', { width: 900, height: 600 });
+  });
+  after(async () => {
+    await teacherBrowser?.close();
+    await studentBrowser?.close();
+  });
+
+  it('opens a room, follows the teacher on every student, and tallies the answers typed', async () => {
+    const teacher = teacherBrowser.page;
+    await teacher.goto(`${server.url}/index.html#lesson=euler&theme=light`);
+    await waitForFirstFrame(teacher);
+    // Share → Teach a class…, the password, Enter.
+    await clickRect(teacher, await teacher.evaluate(() => window.__gimbal.share));
+    await waitFor(teacher, () => window.__gimbal?.classTeacher?.teach);
+    await twoFrames(teacher);
+    await clickRect(teacher, (await teacherProbe(teacher)).teach);
+    await waitFor(teacher, () => window.__gimbal?.classTeacher?.password);
+    await twoFrames(teacher);
+    await clickRect(teacher, (await teacherProbe(teacher)).password);
+    await teacher.keyboard.insertText(broker.password);
+    await teacher.keyboard.press('Enter');
+    await waitFor(teacher, () => window.__gimbal?.class === 'teaching');
+    const { room } = await teacherProbe(teacher);
+    assert.match(room, /^[A-HJ-NP-Z2-9]{6}$/);
+    assert.doesNotMatch(await hashOf(teacher), /room=|password/, 'the link carries no room and no password');
+
+    const students = [];
+    for (let i = 0; i < 3; i++) {
+      const page = await studentBrowser.context.newPage();
+      await page.goto(`${server.url}/index.html#room=${room}`);
+      await waitForFirstFrame(page);
+      students.push(page);
+    }
+    await waitFor(teacher, () => window.__gimbal.classTeacher.students === 3);
+    for (const page of students) {
+      await waitFor(page, () => window.__gimbal?.class === 'following' && window.__gimbal.lesson === 'euler');
+    }
+
+    // The teacher turns the camera: every student sees the same view.
+    const view = await teacher.evaluate(() => window.__gimbal.viewports[0]);
+    // Low in the view, clear of the teacher's window, which sits at the left.
+    const [x, y] = [view[0] + view[2] - 200, view[1] + view[3] - 120];
+    await teacher.mouse.move(x, y);
+    await teacher.mouse.down();
+    await teacher.mouse.move(x - 90, y - 30, { steps: 8 });
+    await teacher.mouse.up();
+    // The view the drag ended on, once the link has stopped changing.
+    let cam = null;
+    for (let last = undefined; cam !== last; ) {
+      last = cam;
+      await new Promise((resolve) => setTimeout(resolve, 300));
+      cam = camOf(await hashOf(teacher));
+    }
+    assert.notEqual(cam, '-55,22,6.6', 'the drag turned the camera');
+    for (const page of students) {
+      await waitFor(page, (c) => decodeURIComponent(window.location.hash).includes(`cam=${c}`), cam, 5_000);
+    }
+
+    // Ask the class the lesson's first exercise; two answer right, one not.
+    await clickRect(teacher, (await teacherProbe(teacher)).ask);
+    for (const page of students) {
+      await waitFor(page, () => window.__gimbal?.exercise?.id === 'euler-angles' && window.__gimbal.exercise.field);
+    }
+    for (const [i, page] of students.entries()) {
+      await page.bringToFront();
+      const exercise = await page.evaluate(() => window.__gimbal.exercise);
+      await clickRect(page, exercise.field);
+      await page.keyboard.insertText(i < 2 ? exercise.answer : '1, 2, 3');
+      await page.keyboard.press('Enter');
+      await waitFor(page, () => window.__gimbal.answers === 1);
+    }
+    await waitFor(teacher, () => window.__gimbal.classTeacher.answered === 3);
+    const tally = await teacherProbe(teacher);
+    assert.equal(tally.correct, 2);
+    await tabShot(teacher, 'class-teacher-cloud');
   });
 });
 

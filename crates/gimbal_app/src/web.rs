@@ -178,6 +178,28 @@ pub(crate) fn publish_probe(probe: &mut FrameProbe) {
     set("lang", probe.lang.into());
     set("answers", JsValue::from_f64(probe.answers as f64));
     set("class", probe.class.into());
+    let rect_or_null = |rect: Option<egui::Rect>| {
+        rect.map_or(JsValue::NULL, |r| rect_array(&r, probe.zoom).into())
+    };
+    set("share", rect_or_null(probe.share));
+    set(
+        "classTeacher",
+        probe.class_teacher.as_ref().map_or(JsValue::NULL, |c| {
+            let teacher = js_sys::Object::new();
+            for (key, value) in [
+                ("room", JsValue::from_str(&c.room)),
+                ("students", JsValue::from_f64(c.students as f64)),
+                ("answered", JsValue::from_f64(c.answered as f64)),
+                ("correct", JsValue::from_f64(c.correct as f64)),
+                ("teach", rect_or_null(c.teach)),
+                ("password", rect_or_null(c.password)),
+                ("ask", rect_or_null(c.ask)),
+            ] {
+                let _ = js_sys::Reflect::set(&teacher, &key.into(), &value);
+            }
+            teacher.into()
+        }),
+    );
     set(
         "classRejoin",
         probe
@@ -198,6 +220,11 @@ pub(crate) fn publish_probe(probe: &mut FrameProbe) {
                 (
                     "check",
                     e.check
+                        .map_or(JsValue::NULL, |r| rect_array(&r, probe.zoom).into()),
+                ),
+                (
+                    "field",
+                    e.field
                         .map_or(JsValue::NULL, |r| rect_array(&r, probe.zoom).into()),
                 ),
             ] {

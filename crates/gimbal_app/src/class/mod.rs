@@ -186,6 +186,29 @@ impl ClassMode {
         }
     }
 
+    /// The teacher's window as the browser tests read it; `None` unless
+    /// the window is open or a room is led.
+    #[must_use]
+    pub fn teacher_probe(&self) -> Option<crate::frame::probe::ClassTeacherProbe> {
+        let window = &self.window;
+        if !window.open && self.teacher().is_none() && window.menu_item.is_none() {
+            return None;
+        }
+        let mut probe = crate::frame::probe::ClassTeacherProbe {
+            teach: window.menu_item,
+            password: window.password_field,
+            ask: window.ask_button,
+            ..Default::default()
+        };
+        if let Some(teacher) = self.teacher() {
+            let tally = teacher.tally();
+            probe.room = teacher.room.to_string();
+            probe.students = teacher.students.len();
+            (probe.answered, probe.correct) = (tally.answered, tally.correct);
+        }
+        Some(probe)
+    }
+
     /// Opens a new room, drawn at random, as its teacher.
     pub fn teach(&mut self, password: &str, ctx: &egui::Context) {
         self.teach_room(

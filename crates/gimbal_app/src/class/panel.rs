@@ -21,6 +21,12 @@ pub struct TeachWindow {
     pub each: bool,
     /// The exercise picked to ask.
     pub picked: Option<ExerciseId>,
+    /// Where "Teach a class…" was drawn in the Share menu (browser tests).
+    pub menu_item: Option<egui::Rect>,
+    /// Where the password field was drawn (ditto).
+    pub password_field: Option<egui::Rect>,
+    /// Where "Ask" was drawn (ditto).
+    pub ask_button: Option<egui::Rect>,
 }
 
 /// Below this width (points) the badge leaves out the room's code.
@@ -52,19 +58,18 @@ pub fn teach_window(
 ) {
     let t = tr();
     let mut open = class.window.open;
-    // At the right, over the view's far side: the lesson's panel stays in
-    // sight, and the object at the view's centre too.
+    // At the left, over the lesson's panel: the view's centre, where the
+    // object and the class cloud are, stays in sight of the hall.
     let screen = ctx.content_rect();
     let width = WINDOW_WIDTH.min(screen.width() - 16.0);
     egui::Window::new(t.class_window)
         .open(&mut open)
-        .resizable(false)
-        .vscroll(true)
+        // As tall as its contents, which grow with the question and its
+        // tally (a window that scrolled would keep its first frame's height).
+        .auto_sized()
         .default_width(width)
         .max_width(width)
-        // Tall enough for the tally without scrolling, where the screen is.
-        .default_height((screen.height() - 60.0).min(720.0))
-        .default_pos(egui::pos2(screen.max.x - width - 12.0, screen.min.y + 40.0))
+        .default_pos(egui::pos2(screen.min.x + 8.0, screen.min.y + 40.0))
         .show(ctx, |ui| match &class.role {
             Some(Role::Teacher(_)) => teaching(ui, class, state, students_folder),
             _ => login(ui, class),
@@ -84,6 +89,7 @@ fn login(ui: &mut egui::Ui, class: &mut ClassMode) {
                 .desired_width(160.0),
         );
         crate::widgets::named(field.clone(), t.class_password);
+        class.window.password_field = Some(field.rect);
         let enter = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
         let start = ui.button(t.class_start).clicked();
         if (start || enter) && !class.window.password.is_empty() {
@@ -121,7 +127,14 @@ fn teaching(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State, student
     // room on a laptop and the code reads from the back of a hall.
     let (back, end) = ui
         .horizontal_top(|ui| {
-            super::qr::show(ui, &link, QR_SIZE);
+            // Smaller while a question is open: the tally needs the room,
+            // and latecomers can still scan it.
+            let side = if teacher.ask.is_some() {
+                QR_SIZE / 2.0
+            } else {
+                QR_SIZE
+            };
+            super::qr::show(ui, &link, side);
             ui.vertical(|ui| {
                 ui.label(t.class_room);
                 ui.label(
@@ -177,7 +190,9 @@ fn teaching(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State, student
         });
     crate::widgets::named(picker.response, t.class_ask);
     ui.checkbox(&mut class.window.each, t.class_each);
-    if ui.button(t.class_ask_button).clicked() {
+    let ask = ui.button(t.class_ask_button);
+    class.window.ask_button = Some(ask.rect);
+    if ask.clicked() {
         teacher.ask(picked, class.window.each);
         if let Some(ask) = teacher.ask {
             // The teacher sees the class's variant, and the cloud about it.

@@ -73,8 +73,14 @@ pub fn answer_text(fields: &[String], form: NumbersForm) -> Result<String, Strin
 }
 
 /// The answer fields of `form`, a row of the answer's shape at a time;
-/// true when Enter was pressed in one.
-pub fn numbers_ui(ui: &mut egui::Ui, fields: &mut Vec<String>, form: NumbersForm) -> bool {
+/// true when Enter was pressed in one. `first` is where the first field
+/// was drawn (the browser tests type there).
+pub fn numbers_ui(
+    ui: &mut egui::Ui,
+    fields: &mut Vec<String>,
+    form: NumbersForm,
+    first: &mut Option<egui::Rect>,
+) -> bool {
     let (names, columns) = layout(form);
     fields.resize(names.len(), String::new());
     let spacing = ui.spacing().item_spacing.x;
@@ -101,6 +107,7 @@ pub fn numbers_ui(ui: &mut egui::Ui, fields: &mut Vec<String>, form: NumbersForm
                 }
                 let response = ui.add_sized([width, height], egui::TextEdit::singleline(text));
                 let response = crate::widgets::named(response, &fill(tr().ex_field_name, &[name]));
+                first.get_or_insert(response.rect);
                 if response.changed()
                     && let Some(parts) = pasted(text, names.len())
                 {

@@ -166,7 +166,15 @@ fn card_ui(
         given_ui(ui, &given, state, has_picture);
         ui.add_space(4.0);
         let entered = match form {
-            AnswerForm::Numbers(numbers_form) => numbers_ui(ui, &mut session.fields, numbers_form),
+            AnswerForm::Numbers(numbers_form) => {
+                session.first_field = None;
+                numbers_ui(
+                    ui,
+                    &mut session.fields,
+                    numbers_form,
+                    &mut session.first_field,
+                )
+            }
             AnswerForm::Choice(choices) => {
                 choice_ui(ui, &mut session.choice, choices);
                 false

@@ -55,6 +55,8 @@ pub struct Session {
     pub solution: bool,
     /// Where the Check button was drawn last, in points (for the browser tests).
     pub check_button: Option<egui::Rect>,
+    /// Where the first answer field was drawn last, in points (ditto).
+    pub first_field: Option<egui::Rect>,
 }
 
 /// A seed for a new variant: short, so that links stay short; from the

@@ -534,6 +534,7 @@ impl eframe::App for GimbalApp {
             self.probe.exercise = crate::frame::probe::ExerciseProbe::of(&self.exercise);
             self.probe.class = self.class.probe_word();
             self.probe.class_rejoin = self.class.student().and_then(|s| s.rejoin_button);
+            self.probe.class_teacher = self.class.teacher_probe();
         }
         if let Some(port) = &mut self.port {
             port.drawn(&mut self.probe);

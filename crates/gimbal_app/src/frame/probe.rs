@@ -18,6 +18,8 @@ pub struct ExerciseProbe {
     pub correct: bool,
     /// Where the Check button is, in points, if it was drawn.
     pub check: Option<egui::Rect>,
+    /// Where the first answer field is, in points, if it was drawn.
+    pub field: Option<egui::Rect>,
 }
 
 impl ExerciseProbe {
@@ -39,8 +41,29 @@ impl ExerciseProbe {
             diagnosis: verdict.and_then(|v| v.diagnosis).map_or("", |d| d.code()),
             correct: verdict.is_some_and(|v| v.correct),
             check: session.check_button,
+            field: session.first_field,
         })
     }
+}
+
+/// The teacher's window as the browser tests read and drive it.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ClassTeacherProbe {
+    /// The room's code (empty until a room is open).
+    pub room: String,
+    /// Students connected.
+    pub students: usize,
+    /// Students who answered the question open, and of them right.
+    pub answered: usize,
+    /// Of them, right.
+    pub correct: usize,
+    /// Where "Teach a class…" (in the Share menu), the password field and
+    /// "Ask" were drawn last, in points.
+    pub teach: Option<egui::Rect>,
+    /// The password field.
+    pub password: Option<egui::Rect>,
+    /// "Ask".
+    pub ask: Option<egui::Rect>,
 }
 
 /// What the browser tests read.
@@ -77,6 +100,10 @@ pub struct FrameProbe {
     pub class: &'static str,
     /// The student's "back to the teacher's view", where it was drawn.
     pub class_rejoin: Option<egui::Rect>,
+    /// The teacher's side, where this Gimbal leads a room.
+    pub class_teacher: Option<ClassTeacherProbe>,
+    /// Where the Share menu's button was drawn.
+    pub share: Option<egui::Rect>,
     /// When the first frame was drawn (`performance.now()`, ms).
     #[cfg(target_arch = "wasm32")]
     pub first_frame_ms: Option<f64>,
@@ -101,6 +128,8 @@ impl FrameProbe {
             exercise: None,
             class: "",
             class_rejoin: None,
+            class_teacher: None,
+            share: None,
             #[cfg(target_arch = "wasm32")]
             first_frame_ms: None,
         }

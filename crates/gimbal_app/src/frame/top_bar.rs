@@ -7,7 +7,8 @@ use crate::words::{Lang, fill, tr};
 
 /// The lesson bar and the settings; `fragment` is the current link,
 /// `app_folder` the app's folder when it runs inside another page, and
-/// `teach` opens "Teach a class" where a class broker is known.
+/// `teach` opens "Teach a class" where class mode is offered. The Share
+/// button's rectangle, for the browser tests.
 pub fn top_bar(
     ui: &mut egui::Ui,
     (state, system_lang): (&mut State, Lang),
@@ -15,9 +16,10 @@ pub fn top_bar(
     save: &mut crate::share::export::SaveDialog,
     layout: Layout,
     (fragment, app_folder): (&str, Option<&str>),
-    teach: Option<&mut bool>,
-) {
+    teach: Option<&mut crate::class::panel::TeachWindow>,
+) -> egui::Rect {
     let t = tr();
+    let mut share = egui::Rect::NOTHING;
     egui::Panel::top("top-bar").show(ui, |ui| {
         // The lessons as a row of buttons when the whole bar fits on one
         // line, else as a drop-down: a wrapped bar would eat the viewport,
@@ -49,43 +51,46 @@ pub fn top_bar(
             ui.toggle_value(&mut state.present, t.present)
                 .on_hover_text(t.present_hint);
             ui.menu_button(t.settings, |ui| settings_menu(ui, state, system_lang));
-            ui.menu_button(t.share, |ui| {
-                if ui
-                    .button(t.copy_link)
-                    .on_hover_text(t.copy_link_hint)
-                    .clicked()
-                {
-                    ui.ctx()
-                        .copy_text(crate::share::snippet::link_text(app_folder, fragment));
-                }
-                if ui
-                    .button(t.copy_embed)
-                    .on_hover_text(t.copy_embed_hint)
-                    .clicked()
-                {
-                    ui.ctx().copy_text(crate::share::snippet::embed_snippet(
-                        &app_folder.map_or_else(crate::share::snippet::page_folder, str::to_owned),
-                        fragment,
-                    ));
-                }
-                if let Some(teach) = teach
-                    && ui
-                        .button(t.class_teach)
-                        .on_hover_text(t.class_teach_hint)
+            let share_menu = ui
+                .menu_button(t.share, |ui| {
+                    if ui
+                        .button(t.copy_link)
+                        .on_hover_text(t.copy_link_hint)
                         .clicked()
-                {
-                    *teach = true;
-                }
-                ui.separator();
-                crate::share::export::save_menu(ui, save);
-            })
-            .response
-            .on_hover_text(t.share_hint);
+                    {
+                        ui.ctx()
+                            .copy_text(crate::share::snippet::link_text(app_folder, fragment));
+                    }
+                    if ui
+                        .button(t.copy_embed)
+                        .on_hover_text(t.copy_embed_hint)
+                        .clicked()
+                    {
+                        ui.ctx().copy_text(crate::share::snippet::embed_snippet(
+                            &app_folder
+                                .map_or_else(crate::share::snippet::page_folder, str::to_owned),
+                            fragment,
+                        ));
+                    }
+                    if let Some(window) = teach {
+                        let item = ui.button(t.class_teach).on_hover_text(t.class_teach_hint);
+                        window.menu_item = Some(item.rect);
+                        if item.clicked() {
+                            window.open = true;
+                        }
+                    }
+                    ui.separator();
+                    crate::share::export::save_menu(ui, save);
+                })
+                .response
+                .on_hover_text(t.share_hint);
+            share = share_menu.rect;
             if ui.button("?").on_hover_text(t.help_title).clicked() {
                 *help_open = true;
             }
         });
     });
+    share
 }
 
 /// The width of the bar on one line with a button per lesson, in points.

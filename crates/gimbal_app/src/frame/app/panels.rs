@@ -160,17 +160,18 @@ impl GimbalApp {
         let layout = Layout::of(size, self.state.present);
         let touched = ui.input(egui::InputState::has_touch_screen);
         Layout::apply_style(ui.ctx(), layout.is_touch(size, self.state.present, touched));
-        crate::frame::top_bar::top_bar(
+        // Drawn anew each frame (the browser tests click them).
+        let window = &mut self.class.window;
+        (window.menu_item, window.password_field, window.ask_button) = (None, None, None);
+        self.probe.share = Some(crate::frame::top_bar::top_bar(
             ui,
             (&mut self.state, self.options.lang),
             (&mut self.help_open, &mut self.panel_open),
             &mut self.save,
             layout,
             (&self.written_fragment, self.options.app_folder.as_deref()),
-            self.class
-                .available()
-                .then_some(&mut self.class.window.open),
-        );
+            self.class.available().then_some(&mut self.class.window),
+        ));
         crate::class::panel::student_badge(ui, &mut self.class, &mut self.state);
         if self.class.window.open {
             let folder = self
