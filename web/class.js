@@ -1,9 +1,11 @@
 // Class mode's connection in the browser: mqtt.js (a maintained MQTT
-// client, in vendor/), loaded only when a room is joined or opened, so that
-// no other visitor downloads it. The app (`src/web/class.rs`) speaks to it
-// through `connect`; the protocol itself is the app's (`src/class/`).
+// client) and lean-qr (the room's QR code), both in vendor/, loaded only
+// when a room is joined or opened, so that no other visitor downloads them.
+// The app (`src/web/class.rs`) speaks to it through `connect` and `qr`; the
+// protocol itself is the app's (`src/class/`).
 
 import mqtt from './vendor/mqtt.esm.js';
+import { correction, generate } from './vendor/lean-qr.mjs';
 
 // Reconnection waits this long at first, then twice as long each time.
 const FIRST_RETRY_MS = 500;
@@ -74,4 +76,15 @@ export function connect(url, login, onStatus, onMessage) {
       client.end();
     },
   };
+}
+
+/// The QR code of `text` at error correction level M or better:
+/// { size, modules } with `modules[y * size + x]` 1 for dark.
+export function qr(text) {
+  const code = generate(text, { minCorrectionLevel: correction.M });
+  const modules = new Uint8Array(code.size * code.size);
+  for (let y = 0; y < code.size; y++) {
+    for (let x = 0; x < code.size; x++) modules[y * code.size + x] = code.get(x, y) ? 1 : 0;
+  }
+  return { size: code.size, modules };
 }

@@ -152,12 +152,16 @@ pub fn ensure_apt_packages() -> Result<(), String> {
         .map_err(|err| format!("{err}\nInstall by hand: apt-get install {list}"))
 }
 
-/// `npm ci` in `web/vendor` unless mqtt.js is there: class mode's client,
-/// which the page loads only when a room is joined or opened.
+/// `npm ci` in `web/vendor` unless mqtt.js and lean-qr are there: class
+/// mode's client and QR encoder, which the page loads only when a room is
+/// joined or opened.
 pub fn ensure_web_vendor() -> Result<std::path::PathBuf, String> {
     let dir = root().join("web/vendor");
-    let module = dir.join("node_modules/mqtt/dist/mqtt.esm.js");
-    if module.is_file() {
+    let modules = ["mqtt/dist/mqtt.esm.js", "lean-qr/index.mjs"];
+    if modules
+        .iter()
+        .all(|m| dir.join("node_modules").join(m).is_file())
+    {
         return Ok(dir);
     }
     if !process::have("npm") {

@@ -84,16 +84,19 @@ pub fn build() -> Result<PathBuf, String> {
         }
         std::fs::copy(root().join(from), &to).map_err(|err| format!("copying {from}: {err}"))?;
     }
-    // mqtt.js, with its licence, loaded only by class mode (`class.js`).
-    let vendor = setup::ensure_web_vendor()?.join("node_modules/mqtt");
+    // mqtt.js and lean-qr, with their licences, loaded only by class mode
+    // (`class.js`).
+    let vendor = setup::ensure_web_vendor()?.join("node_modules");
     std::fs::create_dir_all(dist.join("vendor"))
         .map_err(|err| format!("creating dist/vendor: {err}"))?;
     for (from, to) in [
-        ("dist/mqtt.esm.js", "vendor/mqtt.esm.js"),
-        ("LICENSE.md", "vendor/mqtt.LICENSE.md"),
+        ("mqtt/dist/mqtt.esm.js", "vendor/mqtt.esm.js"),
+        ("mqtt/LICENSE.md", "vendor/mqtt.LICENSE.md"),
+        ("lean-qr/index.mjs", "vendor/lean-qr.mjs"),
+        ("lean-qr/LICENSE", "vendor/lean-qr.LICENSE"),
     ] {
         std::fs::copy(vendor.join(from), dist.join(to))
-            .map_err(|err| format!("copying mqtt's {from}: {err}"))?;
+            .map_err(|err| format!("copying {from}: {err}"))?;
     }
     Ok(dist)
 }

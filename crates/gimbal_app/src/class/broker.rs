@@ -85,6 +85,9 @@ pub trait ClassNetwork {
     /// was named (the desktop's `--broker`).
     fn has_broker(&self) -> bool;
 
+    /// The QR code of `text` (the students' link).
+    fn qr_code(&self, text: &str) -> Option<super::qr::QrModules>;
+
     /// The folder (ending in `/`) students open `index.html#room=…` in,
     /// where it differs from the teacher's page (a laptop's address on the
     /// hall's network); `None`: the teacher's page's own.
@@ -283,6 +286,10 @@ mod memory {
 
         fn has_broker(&self) -> bool {
             true
+        }
+
+        fn qr_code(&self, text: &str) -> Option<crate::class::qr::QrModules> {
+            crate::class::qr::encode(text)
         }
     }
 }

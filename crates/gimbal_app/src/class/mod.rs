@@ -6,6 +6,7 @@
 //! |---|---|
 //! | [`room`] | room codes and client ids |
 //! | [`protocol`] | the topics and their payloads (the README documents them) |
+//! | [`json`] | the payloads' flat JSON objects: serde_json natively, the page's `JSON` in the browser |
 //! | [`broker`] | the connection as the app sees it, whatever carries it, and a broker in memory for the tests |
 //! | `native` | the desktop's connection (rumqttc, `gimbal --broker`) |
 //! | [`view`] | what of a view the class shares, and a student's following of it |
@@ -15,6 +16,7 @@
 //! | [`qr`] | the room's QR code, drawn |
 
 pub mod broker;
+pub mod json;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod native;
 pub mod panel;
@@ -122,6 +124,16 @@ impl ClassMode {
         if self.student().is_some() {
             self.view_at_start = view::shared_fragment(state);
         }
+    }
+
+    /// The QR code of `link`, made once per link (encoding is not a
+    /// frame's work).
+    pub fn qr_code(&mut self, link: &str) -> Option<&qr::QrModules> {
+        if self.window.qr.as_ref().is_none_or(|(l, _)| l != link) {
+            let code = self.network.as_ref().and_then(|n| n.qr_code(link));
+            self.window.qr = code.map(|code| (link.to_owned(), code));
+        }
+        self.window.qr.as_ref().map(|(_, code)| code)
     }
 
     /// The folder the students' link points to: the one the page's

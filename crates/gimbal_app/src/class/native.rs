@@ -137,6 +137,10 @@ impl ClassNetwork for NativeNetwork {
         true
     }
 
+    fn qr_code(&self, text: &str) -> Option<super::qr::QrModules> {
+        super::qr::encode(text)
+    }
+
     fn students_folder(&self) -> Option<String> {
         self.students.clone()
     }

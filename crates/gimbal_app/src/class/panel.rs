@@ -11,8 +11,10 @@ use gimbal_math::exercise::ExerciseId;
 /// The teacher's window's own state, and the student's nickname as typed.
 #[derive(Debug, Default)]
 pub struct TeachWindow {
-    /// The nickname a student is typing (sent once the field is left).
+    /// The nickname a student is typing (sent as it changes).
     pub nickname: String,
+    /// The student's nickname field is shown.
+    pub naming: bool,
     /// Shown.
     pub open: bool,
     /// The password typed (kept for the session, never in a link).
@@ -27,6 +29,8 @@ pub struct TeachWindow {
     pub password_field: Option<egui::Rect>,
     /// Where "Ask" was drawn (ditto).
     pub ask_button: Option<egui::Rect>,
+    /// The students' link's QR code, and the link it is of.
+    pub qr: Option<(String, super::qr::QrModules)>,
 }
 
 /// Below this width (points) the badge leaves out the room's code.
@@ -117,6 +121,10 @@ fn teaching(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State, student
     }
     let link =
         crate::share::snippet::full_app_url(students_folder, &format!("room={}", teacher.room));
+    let code = class.qr_code(&link).cloned();
+    let Some(Role::Teacher(teacher)) = &mut class.role else {
+        return;
+    };
     let count = teacher.students.len();
     let present = if count == 1 {
         t.class_students_one.to_owned()
@@ -134,7 +142,9 @@ fn teaching(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State, student
             } else {
                 QR_SIZE
             };
-            super::qr::show(ui, &link, side);
+            if let Some(code) = &code {
+                super::qr::show(ui, code, side);
+            }
             ui.vertical(|ui| {
                 ui.label(t.class_room);
                 ui.label(
@@ -265,18 +275,21 @@ pub fn student_badge(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State
                     format!("● {}", t.class_following),
                 );
             }
-            ui.menu_button(t.class_name_menu, |ui| {
+            // A toggle and the field in the row, not a menu: each menu
+            // button is its own 10 KB of the web bundle.
+            ui.toggle_value(&mut class.window.naming, t.class_name_menu);
+            if class.window.naming {
                 let field = ui.add(
                     egui::TextEdit::singleline(nickname)
                         .hint_text(t.class_nickname)
                         .char_limit(super::protocol::MAX_NICKNAME_CHARS)
-                        .desired_width(180.0),
+                        .desired_width(160.0),
                 );
                 let field = crate::widgets::named(field, t.class_nickname);
-                if field.lost_focus() || field.changed() {
+                if field.changed() {
                     student.set_nickname(nickname);
                 }
-            });
+            }
         });
     });
     if rejoin {

@@ -10,9 +10,9 @@
 //! | `presence/CLIENT` | that student | yes | JSON `{"nickname": …}` while connected; empty (the will) once gone |
 //! | `answers/CLIENT` | that student | no | JSON [`AnswerMessage`] |
 
+use super::json::{Field, Object};
 use super::room::RoomCode;
 use gimbal_math::exercise::ExerciseId;
-use serde::{Deserialize, Serialize};
 
 /// The protocol's version, the second level of every topic.
 pub const PREFIX: &str = "gimbal/v1";
@@ -116,21 +116,18 @@ pub enum Topic {
 }
 
 /// The exercise the teacher asked of the class (the retained `ask`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Ask {
     /// Counts the questions of a class, so that a late answer to the last
     /// one is not counted for this one.
     pub round: u32,
     /// Which exercise.
-    #[serde(with = "exercise_name")]
     pub exercise: ExerciseId,
     /// The class's seed: everyone's, or the root of each student's.
     pub seed: u32,
     /// One variant per student ([`seed_for`]) rather than one for all.
-    #[serde(default)]
     pub each: bool,
     /// The solution is shown on every phone.
-    #[serde(default)]
     pub reveal: bool,
 }
 
@@ -158,12 +155,11 @@ pub fn seed_for(seed: u32, client: &str) -> u32 {
 }
 
 /// A student's answer to the question asked (`answers/CLIENT`).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct AnswerMessage {
     /// The question's round.
     pub round: u32,
     /// Which exercise.
-    #[serde(with = "exercise_name")]
     pub exercise: ExerciseId,
     /// Its seed.
     pub seed: u32,
@@ -173,43 +169,106 @@ pub struct AnswerMessage {
     /// judges it again: a client's word is not proof).
     pub correct: bool,
     /// The diagnosis's code for a wrong answer.
-    #[serde(default)]
     pub diagnosis: Option<String>,
     /// The nickname the student gave, if any.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub nickname: Option<String>,
 }
 
 /// A student's presence (`presence/CLIENT`).
-#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Presence {
     /// The nickname the student gave, if any.
-    #[serde(default)]
     pub nickname: Option<String>,
 }
 
-/// A JSON payload of the protocol ([`Ask`], [`AnswerMessage`], [`Presence`]).
-pub trait Payload: Serialize + serde::de::DeserializeOwned {
+/// A JSON payload of the protocol ([`Ask`], [`AnswerMessage`], [`Presence`]):
+/// a flat object, read and written by [`super::json`].
+pub trait Payload: Sized {
+    /// The object's members, in the order written.
+    fn members(&self) -> Vec<(&'static str, Field)>;
+
+    /// The payload read from `object`, if it has the members it needs.
+    fn from_object(object: &Object) -> Option<Self>;
+
     /// The payload.
     #[must_use]
     fn to_json(&self) -> String {
-        // These types always serialise.
-        serde_json::to_string(self).unwrap_or_default()
+        super::json::write(&self.members())
     }
 
     /// `payload` read as one, if it is one and no larger than a packet;
     /// `None` too for an empty one (no question, a student gone).
     #[must_use]
     fn from_json(payload: &str) -> Option<Self> {
-        (payload.len() <= MAX_PACKET_BYTES)
-            .then(|| serde_json::from_str(payload).ok())
-            .flatten()
+        if payload.len() > MAX_PACKET_BYTES {
+            return None;
+        }
+        Self::from_object(&super::json::parse(payload)?)
     }
 }
 
-impl Payload for Ask {}
-impl Payload for AnswerMessage {}
-impl Payload for Presence {}
+impl Payload for Ask {
+    fn members(&self) -> Vec<(&'static str, Field)> {
+        vec![
+            ("round", self.round.into()),
+            ("exercise", self.exercise.name().into()),
+            ("seed", self.seed.into()),
+            ("each", self.each.into()),
+            ("reveal", self.reveal.into()),
+        ]
+    }
+
+    fn from_object(o: &Object) -> Option<Self> {
+        Some(Self {
+            round: o.u32("round")?,
+            exercise: ExerciseId::parse(o.str("exercise")?).ok()?,
+            seed: o.u32("seed")?,
+            each: o.bool_or("each", false)?,
+            reveal: o.bool_or("reveal", false)?,
+        })
+    }
+}
+
+impl Payload for AnswerMessage {
+    fn members(&self) -> Vec<(&'static str, Field)> {
+        let mut members = vec![
+            ("round", self.round.into()),
+            ("exercise", self.exercise.name().into()),
+            ("seed", self.seed.into()),
+            ("answer", self.answer.as_str().into()),
+            ("correct", self.correct.into()),
+            ("diagnosis", self.diagnosis.as_deref().into()),
+        ];
+        if let Some(nickname) = &self.nickname {
+            members.push(("nickname", nickname.as_str().into()));
+        }
+        members
+    }
+
+    fn from_object(o: &Object) -> Option<Self> {
+        Some(Self {
+            round: o.u32("round")?,
+            exercise: ExerciseId::parse(o.str("exercise")?).ok()?,
+            seed: o.u32("seed")?,
+            answer: o.str("answer")?.to_owned(),
+            correct: o.bool_or("correct", false)?,
+            diagnosis: o.optional_str("diagnosis")?.map(str::to_owned),
+            nickname: o.optional_str("nickname")?.map(str::to_owned),
+        })
+    }
+}
+
+impl Payload for Presence {
+    fn members(&self) -> Vec<(&'static str, Field)> {
+        vec![("nickname", self.nickname.as_deref().into())]
+    }
+
+    fn from_object(o: &Object) -> Option<Self> {
+        Some(Self {
+            nickname: o.optional_str("nickname")?.map(str::to_owned),
+        })
+    }
+}
 
 /// A nickname as sent: trimmed, without control characters, at most
 /// [`MAX_NICKNAME_CHARS`]; `None` when nothing is left.
@@ -222,21 +281,6 @@ pub fn tidy_nickname(text: &str) -> Option<String> {
         .collect();
     let tidy = tidy.trim();
     (!tidy.is_empty()).then(|| tidy.to_owned())
-}
-
-/// An exercise is written by its id's name (`zyx-angles`).
-mod exercise_name {
-    use gimbal_math::exercise::ExerciseId;
-    use serde::{Deserialize as _, Deserializer, Serializer};
-
-    pub fn serialize<S: Serializer>(id: &ExerciseId, serializer: S) -> Result<S::Ok, S::Error> {
-        serializer.serialize_str(id.name())
-    }
-
-    pub fn deserialize<'de, D: Deserializer<'de>>(deserializer: D) -> Result<ExerciseId, D::Error> {
-        let name = String::deserialize(deserializer)?;
-        ExerciseId::parse(&name).map_err(serde::de::Error::custom)
-    }
 }
 
 #[cfg(test)]

@@ -27,13 +27,34 @@ extern "C" {
 }
 
 /// What `class.json` says.
-#[derive(Clone, Debug, Default, serde::Deserialize)]
+#[derive(Clone, Debug, Default)]
 struct ClassConfig {
     /// `ws://…` or `wss://…`.
     broker: String,
     /// The folder students open, if not the teacher's page's.
-    #[serde(default)]
     students: Option<String>,
+}
+
+impl ClassConfig {
+    /// `class.json`'s text read, or why it is not a class configuration.
+    fn read(text: &str) -> Result<Self, String> {
+        let object = crate::class::json::parse(text).ok_or("class.json is not a JSON object")?;
+        let broker = object
+            .str("broker")
+            .ok_or("class.json has no \"broker\" address")?;
+        if !is_websocket(broker) {
+            return Err(format!(
+                "`broker` must be a ws:// or wss:// address, not `{broker}`"
+            ));
+        }
+        let students = object
+            .optional_str("students")
+            .ok_or("class.json's \"students\" must be an address")?;
+        Ok(Self {
+            broker: broker.to_owned(),
+            students: students.map(str::to_owned),
+        })
+    }
 }
 
 /// The page's class configuration, as it arrives.
@@ -52,6 +73,8 @@ enum Config {
 pub struct WebNetwork {
     config: Rc<RefCell<Config>>,
     folder: String,
+    /// `class.js`, once a connection has loaded it.
+    module: Rc<RefCell<Option<JsValue>>>,
 }
 
 impl WebNetwork {
@@ -61,6 +84,7 @@ impl WebNetwork {
         Self {
             config: Rc::default(),
             folder: super::page_folder(),
+            module: Rc::default(),
         }
     }
 
@@ -77,16 +101,10 @@ impl WebNetwork {
                 .await
                 .ok()
                 .and_then(|v| v.as_string());
-            *sink.borrow_mut() = match text {
+            *sink.borrow_mut() = match text.map(|text| ClassConfig::read(&text)) {
                 None => Config::Missing(format!("{url} not found")),
-                Some(text) => match serde_json::from_str::<ClassConfig>(&text) {
-                    Ok(config) if is_websocket(&config.broker) => Config::Ready(config),
-                    Ok(config) => Config::Missing(format!(
-                        "`broker` must be a ws:// or wss:// address, not `{}`",
-                        config.broker
-                    )),
-                    Err(err) => Config::Missing(format!("class.json: {err}")),
-                },
+                Some(Ok(config)) => Config::Ready(config),
+                Some(Err(why)) => Config::Missing(why),
             };
         });
     }
@@ -110,6 +128,7 @@ impl ClassNetwork for WebNetwork {
             shared: Rc::clone(&shared),
         };
         let config = Rc::clone(&self.config);
+        let module = Rc::clone(&self.module);
         let module_url = format!("{}class.js", self.folder);
         wasm_bindgen_futures::spawn_local(async move {
             // The page may still be reading class.json.
@@ -131,7 +150,7 @@ impl ClassNetwork for WebNetwork {
                     return;
                 }
             };
-            match open(&module_url, &config.broker, &login, &shared, &wake).await {
+            match open(&module_url, &module, &config.broker, &login, &shared, &wake).await {
                 Ok(client) => shared.borrow_mut().started(client),
                 Err(why) => shared
                     .borrow_mut()
@@ -146,6 +165,22 @@ impl ClassNetwork for WebNetwork {
         // The lab's page offers class mode; "Teach a class" says so if the
         // page has no `class.json`.
         true
+    }
+
+    fn qr_code(&self, text: &str) -> Option<crate::class::qr::QrModules> {
+        let module = self.module.borrow();
+        let qr: js_sys::Function = js_sys::Reflect::get(module.as_ref()?, &"qr".into())
+            .ok()?
+            .dyn_into()
+            .ok()?;
+        let code = qr.call1(&JsValue::NULL, &text.into()).ok()?;
+        let side = js_sys::Reflect::get(&code, &"size".into()).ok()?.as_f64()? as usize;
+        let modules: js_sys::Uint8Array = js_sys::Reflect::get(&code, &"modules".into())
+            .ok()?
+            .dyn_into()
+            .ok()?;
+        let dark: Vec<bool> = modules.to_vec().into_iter().map(|m| m != 0).collect();
+        (dark.len() == side * side).then_some(crate::class::qr::QrModules { side, dark })
     }
 
     fn students_folder(&self) -> Option<String> {
@@ -172,6 +207,7 @@ async fn sleep_ms(ms: i32) {
 /// Loads `class.js` and connects; the JS client object.
 async fn open(
     module_url: &str,
+    loaded: &Rc<RefCell<Option<JsValue>>>,
     broker: &str,
     login: &Login,
     shared: &Rc<RefCell<Shared>>,
@@ -180,6 +216,7 @@ async fn open(
     let module = wasm_bindgen_futures::JsFuture::from(gimbal_import(module_url))
         .await
         .map_err(|e| format!("class.js: {}", describe(&e)))?;
+    *loaded.borrow_mut() = Some(module.clone());
     let connect: js_sys::Function = js_sys::Reflect::get(&module, &"connect".into())
         .ok()
         .and_then(|f| f.dyn_into().ok())
