@@ -1,11 +1,12 @@
 // Class mode's connection in the browser: mqtt.js (a maintained MQTT
 // client) and lean-qr (the room's QR code), both in vendor/, loaded only
 // when a room is joined or opened, so that no other visitor downloads them.
-// The app (`src/web/class.rs`) speaks to it through `connect` and `qr`; the
+// The app (`src/web/class.rs`) adds it to the page as a module script and
+// speaks to it through `window.gimbalClass`'s `connect` and `qr`; the
 // protocol itself is the app's (`src/class/`).
 
 import mqtt from './vendor/mqtt.esm.js';
-import { correction, generate } from './vendor/lean-qr.mjs';
+import { correction, generate } from './vendor/lean-qr.js';
 
 // Reconnection waits this long at first, then twice as long each time.
 const FIRST_RETRY_MS = 500;
@@ -88,3 +89,5 @@ export function qr(text) {
   }
   return { size: code.size, modules };
 }
+
+window.gimbalClass = { connect, qr };

@@ -143,9 +143,13 @@ describe('class mode: students follow the teacher over Mosquitto', () => {
     // test's process alive); a new one publishes once the broker is back.
     await teacher.endAsync(true);
     await broker.stop();
-    for (const page of students) await waitFor(page, () => window.__gimbal?.class === 'reconnecting');
-    await tabShot(students[2], 'class-student-reconnecting');
-    await broker.start();
+    try {
+      for (const page of students) await waitFor(page, () => window.__gimbal?.class === 'reconnecting');
+      await tabShot(students[2], 'class-student-reconnecting');
+    } finally {
+      // Back whatever happened: the suites after this one need it.
+      await broker.start();
+    }
     // The broker kept nothing: the teacher publishes again once back.
     teacher = await mqtt.connectAsync(broker.tcp, teacherLogin());
     await teach(teacher, 'lesson=rodrigues&rotation=axis:0,1,0,30');
@@ -197,6 +201,8 @@ describe('class mode: a teacher\'s page leads student pages', () => {
     await waitFor(teacher, () => window.__gimbal?.class === 'teaching');
     const { room } = await teacherProbe(teacher);
     assert.match(room, /^[A-HJ-NP-Z2-9]{6}$/);
+    await waitFor(teacher, () => window.__gimbal.classTeacher.qr === true);
+    await tabShot(teacher, 'class-teacher-room');
     assert.doesNotMatch(await hashOf(teacher), /room=|password/, 'the link carries no room and no password');
 
     const students = [];

@@ -92,7 +92,9 @@ pub fn build() -> Result<PathBuf, String> {
     for (from, to) in [
         ("mqtt/dist/mqtt.esm.js", "vendor/mqtt.esm.js"),
         ("mqtt/LICENSE.md", "vendor/mqtt.LICENSE.md"),
-        ("lean-qr/index.mjs", "vendor/lean-qr.mjs"),
+        // `.js`, not `.mjs`: every static host sends `.js` as JavaScript,
+        // which a module script must be.
+        ("lean-qr/index.mjs", "vendor/lean-qr.js"),
         ("lean-qr/LICENSE", "vendor/lean-qr.LICENSE"),
     ] {
         std::fs::copy(vendor.join(from), dist.join(to))

@@ -191,6 +191,7 @@ pub(crate) fn publish_probe(probe: &mut FrameProbe) {
                 ("students", JsValue::from_f64(c.students as f64)),
                 ("answered", JsValue::from_f64(c.answered as f64)),
                 ("correct", JsValue::from_f64(c.correct as f64)),
+                ("qr", JsValue::from_bool(c.qr)),
                 ("teach", rect_or_null(c.teach)),
                 ("password", rect_or_null(c.password)),
                 ("ask", rect_or_null(c.ask)),

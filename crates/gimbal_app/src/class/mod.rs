@@ -210,6 +210,7 @@ impl ClassMode {
             teach: window.menu_item,
             password: window.password_field,
             ask: window.ask_button,
+            qr: window.qr.is_some(),
             ..Default::default()
         };
         if let Some(teacher) = self.teacher() {

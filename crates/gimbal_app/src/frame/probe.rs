@@ -57,6 +57,8 @@ pub struct ClassTeacherProbe {
     pub answered: usize,
     /// Of them, right.
     pub correct: usize,
+    /// Whether the room's QR code is drawn (the page's comes from lean-qr).
+    pub qr: bool,
     /// Where "Teach a class…" (in the Share menu), the password field and
     /// "Ask" were drawn last, in points.
     pub teach: Option<egui::Rect>,

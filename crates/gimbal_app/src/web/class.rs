@@ -8,23 +8,72 @@ use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
-#[wasm_bindgen(inline_js = "
-export function gimbal_import(url) { return import(url); }
-export async function gimbal_fetch_text(url) {
-  try {
-    const response = await fetch(url, { cache: 'no-store' });
-    return response.ok ? await response.text() : null;
-  } catch {
-    return null;
-  }
+/// The text at `url`, or `None` if there is none (the page's `fetch`).
+async fn fetch_text(url: &str) -> Option<String> {
+    let response = wasm_bindgen_futures::JsFuture::from(web_sys::window()?.fetch_with_str(url))
+        .await
+        .ok()?;
+    let ok = js_sys::Reflect::get(&response, &"ok".into())
+        .ok()?
+        .as_bool()?;
+    let text: js_sys::Function = js_sys::Reflect::get(&response, &"text".into())
+        .ok()?
+        .dyn_into()
+        .ok()?;
+    let text =
+        wasm_bindgen_futures::JsFuture::from(js_sys::Promise::from(text.call0(&response).ok()?))
+            .await
+            .ok()?;
+    ok.then(|| text.as_string()).flatten()
 }
-")]
-extern "C" {
-    /// `import(url)`: the module's namespace, once loaded.
-    fn gimbal_import(url: &str) -> js_sys::Promise;
-    /// The text at `url`, or `null` if there is none.
-    fn gimbal_fetch_text(url: &str) -> js_sys::Promise;
+
+/// `class.js`'s exports, which it puts on `window.gimbalClass`: the
+/// module is added to the page as a script the first time (a script
+/// element, not `import()` from the wasm's glue, which would cost every
+/// page a module of its own at start).
+async fn class_module(url: &str) -> Result<JsValue, String> {
+    let window = web_sys::window().ok_or("no window")?;
+    let loaded = || {
+        js_sys::Reflect::get(&window, &"gimbalClass".into())
+            .ok()
+            .filter(JsValue::is_object)
+    };
+    let failed = Rc::new(std::cell::Cell::new(false));
+    if loaded().is_none() {
+        let document = window.document().ok_or("no document")?;
+        if document.get_element_by_id(SCRIPT_ID).is_none() {
+            let script = document
+                .create_element("script")
+                .map_err(|e| describe(&e))?;
+            let _ = script.set_attribute("type", "module");
+            let _ = script.set_attribute("src", url);
+            script.set_id(SCRIPT_ID);
+            let flag = Rc::clone(&failed);
+            let on_error = Closure::<dyn FnMut()>::new(move || flag.set(true));
+            let _ =
+                script.add_event_listener_with_callback("error", on_error.as_ref().unchecked_ref());
+            // The listener lives as long as the script element.
+            on_error.forget();
+            let root = document.document_element().ok_or("no document element")?;
+            root.append_child(&script).map_err(|e| describe(&e))?;
+        }
+    }
+    for _ in 0..MODULE_WAITS {
+        if let Some(module) = loaded() {
+            return Ok(module);
+        }
+        if failed.get() {
+            return Err(format!("{url} could not be loaded"));
+        }
+        sleep_ms(50).await;
+    }
+    Err(format!("{url} did not load within 30 s"))
 }
+
+/// The id of `class.js`'s script element.
+const SCRIPT_ID: &str = "gimbal-class";
+/// How many 50 ms waits `class.js` gets to load (30 s: mqtt.js is 346 KB).
+const MODULE_WAITS: u32 = 600;
 
 /// What `class.json` says.
 #[derive(Clone, Debug, Default)]
@@ -97,10 +146,7 @@ impl WebNetwork {
         let sink = Rc::clone(&self.config);
         let url = format!("{}class.json", self.folder);
         wasm_bindgen_futures::spawn_local(async move {
-            let text = wasm_bindgen_futures::JsFuture::from(gimbal_fetch_text(&url))
-                .await
-                .ok()
-                .and_then(|v| v.as_string());
+            let text = fetch_text(&url).await;
             *sink.borrow_mut() = match text.map(|text| ClassConfig::read(&text)) {
                 None => Config::Missing(format!("{url} not found")),
                 Some(Ok(config)) => Config::Ready(config),
@@ -213,9 +259,7 @@ async fn open(
     shared: &Rc<RefCell<Shared>>,
     wake: &egui::Context,
 ) -> Result<JsValue, String> {
-    let module = wasm_bindgen_futures::JsFuture::from(gimbal_import(module_url))
-        .await
-        .map_err(|e| format!("class.js: {}", describe(&e)))?;
+    let module = class_module(module_url).await?;
     *loaded.borrow_mut() = Some(module.clone());
     let connect: js_sys::Function = js_sys::Reflect::get(&module, &"connect".into())
         .ok()
