@@ -264,3 +264,15 @@ fn a_nickname_reaches_the_teacher_tidied() {
     let names: Vec<_> = teacher.students.values().cloned().collect();
     assert_eq!(names, [Some("Ada Lovelace".to_owned())]);
 }
+
+#[test]
+fn a_room_link_without_a_broker_says_so() {
+    use egui_kittest::kittest::Queryable as _;
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .build_eframe(|cc| GimbalApp::new(cc, AppOptions::default()));
+    h.state_mut().open_link("room=K7Q2XZ");
+    h.run();
+    assert!(h.state().class().role.is_none());
+    let _ = h.get_by_label_contains("Room K7Q2XZ: this Gimbal knows no class broker");
+}

@@ -246,10 +246,21 @@ fn teaching(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State, student
 /// The student's badge across the top: following, or exploring with the
 /// way back, and the connection's trouble if it has any.
 pub fn student_badge(ui: &mut egui::Ui, class: &mut ClassMode, state: &mut State) {
+    let t = tr();
+    if let (None, Some(room), false) = (&class.role, state.room, class.available()) {
+        // A room link opened where no broker is known (the desktop app
+        // without --broker): say so, rather than wait in silence.
+        egui::Panel::top("class-badge").show(ui, |ui| {
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                fill(t.class_no_broker_here, &[room.as_str()]),
+            );
+        });
+        return;
+    }
     let Some(Role::Student(student)) = &mut class.role else {
         return;
     };
-    let t = tr();
     let mut rejoin = false;
     student.rejoin_button = None;
     let nickname = &mut class.window.nickname;

@@ -386,6 +386,7 @@ pub static DE: Catalog = Catalog {
     class_cloud_note: "Die Ansicht zeigt jede beantwortete Drehung als blasses Geisterbild um das Ziel.",
     class_reveal: "Auflösen",
     class_close_question: "Frage schließen",
+    class_no_broker_here: "Raum {}: Dieses Gimbal kennt keinen Broker für den Kurs. Öffnen Sie die Seite des Kurses oder starten Sie die Desktop-App mit --broker.",
     class_room_badge: "Raum {}",
     class_waiting: "Warte auf die Lehrkraft…",
     class_following: "Folgt der Lehrkraft",

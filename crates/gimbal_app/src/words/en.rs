@@ -385,6 +385,7 @@ catalog! {
     class_cloud_note: "The view shows every answered rotation as a faint ghost about the target.",
     class_reveal: "Reveal",
     class_close_question: "Close the question",
+    class_no_broker_here: "Room {}: this Gimbal knows no class broker. Open the class's page, or start the desktop app with --broker.",
     class_room_badge: "Room {}",
     class_waiting: "Waiting for the teacher…",
     class_following: "Following the teacher",
