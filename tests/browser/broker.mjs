@@ -3,7 +3,7 @@
 // --class` starts. The xtask installs Debian's `mosquitto`; the tests start it.
 
 import { spawn, execFileSync } from 'node:child_process';
-import { chownSync, existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { chownSync, copyFileSync, existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { createServer, connect as tcpConnect } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -45,10 +45,14 @@ export async function startBroker() {
     chownSync(passwd, uid, 0);
     chownSync(dir, uid, 0);
   }
+  // The access control is copied beside the password file: the broker's
+  // user may not reach the checkout (a clone under a private temporary folder).
+  const acl = join(dir, 'acl');
+  copyFileSync(join(brokerDir, 'acl'), acl);
   const [tcpPort, wsPort] = [await freePort(), await freePort()];
   const config = readFileSync(join(brokerDir, 'mosquitto.conf.template'), 'utf8')
     .replaceAll('@DIR@', dir)
-    .replaceAll('@ACL@', join(brokerDir, 'acl'))
+    .replaceAll('@ACL@', acl)
     .replaceAll('@TCP_PORT@', String(tcpPort))
     .replaceAll('@WS_PORT@', String(wsPort))
     .replaceAll('@WS_HOST@', '127.0.0.1');

@@ -131,14 +131,16 @@ pub fn start_broker(host: &str) -> Result<Broker, String> {
     )?;
     set_private(&passwd)?;
     readable_by_broker(&passwd)?;
+    // A copy beside the password file: the broker's user may not reach the
+    // checkout (a private home or temporary folder).
+    let acl = dir.join("acl");
+    std::fs::copy(root().join("web/broker/acl"), &acl)
+        .map_err(|err| format!("copying web/broker/acl: {err}"))?;
     let ws_port = free_port(WS_PORT)?;
     let tcp_port = free_port(0)?;
     let config = include_str!("../../web/broker/mosquitto.conf.template")
         .replace("@DIR@", &dir.display().to_string())
-        .replace(
-            "@ACL@",
-            &root().join("web/broker/acl").display().to_string(),
-        )
+        .replace("@ACL@", &acl.display().to_string())
         .replace("@TCP_PORT@", &tcp_port.to_string())
         .replace("@WS_PORT@", &ws_port.to_string())
         .replace("@WS_HOST@", host);

@@ -77,10 +77,14 @@ fn mosquitto() -> Mosquitto {
     }
     let (port, ws_port) = (free_port(), free_port());
     let web = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../web/broker");
+    // A copy beside the password file: the broker's user may not reach the
+    // checkout (a clone under a private temporary folder).
+    let acl = dir.join("acl");
+    std::fs::copy(web.join("acl"), &acl).expect("the access control");
     let config = std::fs::read_to_string(web.join("mosquitto.conf.template"))
         .expect("the template")
         .replace("@DIR@", &dir.display().to_string())
-        .replace("@ACL@", &web.join("acl").display().to_string())
+        .replace("@ACL@", &acl.display().to_string())
         .replace("@TCP_PORT@", &port.to_string())
         .replace("@WS_PORT@", &ws_port.to_string())
         .replace("@WS_HOST@", "127.0.0.1");
