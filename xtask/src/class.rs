@@ -52,9 +52,10 @@ pub fn lan_address() -> String {
         .map_or_else(|| "127.0.0.1".to_owned(), |ip| ip.to_string())
 }
 
-/// `preferred` if it is free on all interfaces, else a free port.
+/// `preferred` if it is free on all interfaces, else (or for 0) a free
+/// port the system picks: never 0, which Mosquitto reads as a Unix socket.
 fn free_port(preferred: u16) -> Result<u16, String> {
-    if TcpListener::bind(("0.0.0.0", preferred)).is_ok() {
+    if preferred != 0 && TcpListener::bind(("0.0.0.0", preferred)).is_ok() {
         return Ok(preferred);
     }
     TcpListener::bind(("127.0.0.1", 0))
