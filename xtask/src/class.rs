@@ -188,3 +188,49 @@ pub fn write_class_json(dist: &Path, broker: &str, students: Option<&str>) -> Re
     let file = dist.join("class.json");
     std::fs::write(&file, text).map_err(|err| format!("writing {}: {err}", file.display()))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn free_ports_are_never_zero() {
+        assert_ne!(free_port(0).expect("a port"), 0);
+    }
+
+    #[test]
+    fn the_class_broker_starts_and_takes_the_teacher() {
+        // `setup` installs Mosquitto before `cargo xtask test` runs this.
+        let broker = start_broker("127.0.0.1").expect("the broker starts");
+        assert!(broker.url.starts_with("ws://127.0.0.1:"), "{}", broker.url);
+        let port: u16 = broker
+            .tcp_url
+            .rsplit(':')
+            .next()
+            .and_then(|p| p.parse().ok())
+            .expect("a port");
+        assert_ne!(port, 0);
+        assert!(
+            TcpStream::connect(("127.0.0.1", port)).is_ok(),
+            "the TCP listener"
+        );
+        assert_eq!(
+            std::fs::read_to_string(&broker.password_file)
+                .expect("the password is kept")
+                .trim(),
+            broker.password
+        );
+        let dist = std::env::temp_dir().join(format!("gimbal-class-json-{port}"));
+        std::fs::create_dir_all(&dist).expect("a folder");
+        write_class_json(&dist, &broker.url, Some("http://10.0.0.5:8080/")).expect("class.json");
+        let json = std::fs::read_to_string(dist.join("class.json")).expect("class.json");
+        assert_eq!(
+            json.trim(),
+            format!(
+                r#"{{ "broker": "{}", "students": "http://10.0.0.5:8080/" }}"#,
+                broker.url
+            )
+        );
+        let _ = std::fs::remove_dir_all(dist);
+    }
+}
