@@ -1,5 +1,6 @@
 //! The desktop teaches over a real Mosquitto: `gimbal --broker`'s network
-//! (rumqttc, TCP) leads a student, and a wrong password opens no room. The
+//! (rumqttc, over TCP or the WebSocket the page uses) leads a student, and a
+//! wrong password opens no room. The
 //! broker runs on free ports with the shipped access control (`web/broker/`),
 //! as `tests/browser/broker.mjs` starts it for the page's tests.
 #![cfg(not(target_arch = "wasm32"))]
@@ -16,6 +17,7 @@ use std::time::{Duration, Instant};
 struct Mosquitto {
     child: Child,
     port: u16,
+    ws_port: u16,
     password: String,
     _dir: PathBuf,
 }
@@ -107,18 +109,29 @@ fn mosquitto() -> Mosquitto {
     Mosquitto {
         child,
         port,
+        ws_port,
         password,
         _dir: dir,
     }
 }
 
-fn gimbal(broker: &Mosquitto) -> Harness<'static, GimbalApp> {
-    let url = format!("mqtt://127.0.0.1:{}", broker.port);
+impl Mosquitto {
+    fn tcp(&self) -> String {
+        format!("mqtt://127.0.0.1:{}", self.port)
+    }
+
+    fn websocket(&self) -> String {
+        format!("ws://127.0.0.1:{}/", self.ws_port)
+    }
+}
+
+/// A desktop Gimbal whose class broker is at `url`.
+fn gimbal(url: &str) -> Harness<'static, GimbalApp> {
     let mut h = Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))
         .build_eframe(|cc| GimbalApp::new(cc, AppOptions::default()));
     h.state_mut()
-        .set_class_network(Box::new(NativeNetwork::new(&url, None).expect("a url")));
+        .set_class_network(Box::new(NativeNetwork::new(url, None).expect("a url")));
     h.run();
     h
 }
@@ -141,7 +154,19 @@ fn run_until(
 #[test]
 fn the_desktop_teaches_a_student_over_mosquitto() {
     let broker = mosquitto();
-    let mut teacher = gimbal(&broker);
+    teach_a_student(&broker, &broker.tcp(), &broker.tcp());
+}
+
+#[test]
+fn the_desktop_teaches_over_the_websocket() {
+    let broker = mosquitto();
+    teach_a_student(&broker, &broker.websocket(), &broker.tcp());
+}
+
+/// A teacher connected to `broker` at `teacher_url` leads a student
+/// connected at `student_url`, and counts them.
+fn teach_a_student(broker: &Mosquitto, teacher_url: &str, student_url: &str) {
+    let mut teacher = gimbal(teacher_url);
     let ctx = teacher.ctx.clone();
     let password = broker.password.clone();
     teacher.state_mut().class_mut().teach(&password, &ctx);
@@ -155,7 +180,7 @@ fn the_desktop_teaches_a_student_over_mosquitto() {
     teacher.state_mut().state_mut().rotation =
         CurrentRotation::from_spec("euler:ZYX:30,20,10".parse().expect("a spec"))
             .expect("a rotation");
-    let mut student = gimbal(&broker);
+    let mut student = gimbal(student_url);
     student.state_mut().open_link(&format!("room={room}"));
     run_until(&mut [&mut teacher, &mut student], |h| {
         h[1].state().state().rotation.spec().to_string() == "euler:ZYX:30,20,10"
@@ -170,7 +195,7 @@ fn the_desktop_teaches_a_student_over_mosquitto() {
 #[test]
 fn a_wrong_password_is_refused_by_mosquitto() {
     let broker = mosquitto();
-    let mut teacher = gimbal(&broker);
+    let mut teacher = gimbal(&broker.websocket());
     let ctx = teacher.ctx.clone();
     teacher
         .state_mut()

@@ -1,12 +1,13 @@
 //! Class mode's network on the desktop: rumqttc (a maintained MQTT client)
-//! to the broker `gimbal --broker mqtt://HOST:PORT` names, over TCP; each
+//! to the broker `gimbal --broker` names, over TCP (`mqtt://HOST:PORT`) or
+//! WebSocket (`ws://HOST:PORT/PATH`, the listener the page uses too); each
 //! connection's event loop runs on a thread of its own, which reconnects
 //! (waiting longer each time) and subscribes again after each connection.
 
 use super::broker::{BrokerEvent, BrokerLink, ClassNetwork, LinkStatus, Login, RefusedWhy};
 use rumqttc::{
     Client, ConnectReturnCode, ConnectionError, Event, LastWill, MqttOptions, Packet, QoS,
-    SubscribeFilter,
+    SubscribeFilter, Transport,
 };
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
@@ -15,10 +16,19 @@ use std::time::Duration;
 const FIRST_RETRY: Duration = Duration::from_millis(500);
 const LAST_RETRY: Duration = Duration::from_secs(15);
 
-/// The broker of `mqtt://HOST:PORT` (port 1883 if none).
+/// Where the broker listens.
+#[derive(Clone, Debug, PartialEq, Eq)]
+enum Listener {
+    /// MQTT over TCP at host and port.
+    Tcp { host: String, port: u16 },
+    /// MQTT over a WebSocket at this `ws://` URL.
+    WebSocket { url: String },
+}
+
+/// The broker of `mqtt://HOST[:PORT]` (port 1883 if none) or
+/// `ws://HOST[:PORT][/PATH]`.
 pub struct NativeNetwork {
-    host: String,
-    port: u16,
+    listener: Listener,
     students: Option<String>,
 }
 
@@ -27,30 +37,59 @@ impl NativeNetwork {
     /// with `index.html`), if given.
     ///
     /// # Errors
-    /// A URL that is not `mqtt://HOST[:PORT]`: the reason.
+    /// A URL that is neither `mqtt://HOST[:PORT]` nor `ws://HOST[:PORT][/PATH]`:
+    /// the reason.
     pub fn new(url: &str, students: Option<String>) -> Result<Self, String> {
-        let rest = url.strip_prefix("mqtt://").ok_or_else(|| {
-            format!("--broker takes mqtt://HOST:PORT (the broker's TCP listener), not `{url}`")
-        })?;
-        let rest = rest.trim_end_matches('/');
-        let (host, port) = match rest.rsplit_once(':') {
-            Some((host, port)) => (
-                host,
-                port.parse()
-                    .map_err(|_| format!("`{port}` in --broker is not a port number"))?,
-            ),
-            None => (rest, 1883),
+        let listener = if let Some(rest) = url.strip_prefix("mqtt://") {
+            let (host, port) = host_and_port(rest.trim_end_matches('/'), 1883, url)?;
+            Listener::Tcp { host, port }
+        } else if let Some(rest) = url.strip_prefix("ws://") {
+            let authority = rest.split('/').next().unwrap_or_default();
+            host_and_port(authority, 80, url)?;
+            Listener::WebSocket {
+                url: url.to_owned(),
+            }
+        } else if url.starts_with("wss://") || url.starts_with("mqtts://") {
+            return Err(format!(
+                "--broker: the desktop app speaks no TLS; give the broker's plain listener (mqtt://HOST:PORT or ws://HOST:PORT), not `{url}`"
+            ));
+        } else {
+            return Err(format!(
+                "--broker takes mqtt://HOST:PORT (the broker's TCP listener) or ws://HOST:PORT/PATH (its WebSocket), not `{url}`"
+            ));
         };
-        if host.is_empty() {
-            return Err(format!("--broker names no host: `{url}`"));
-        }
         let students = students.map(|s| if s.ends_with('/') { s } else { format!("{s}/") });
-        Ok(Self {
-            host: host.to_owned(),
-            port,
-            students,
-        })
+        Ok(Self { listener, students })
     }
+
+    /// The options for a connection to this broker as `client_id`.
+    fn options(&self, client_id: &str) -> MqttOptions {
+        match &self.listener {
+            Listener::Tcp { host, port } => MqttOptions::new(client_id, host, *port),
+            Listener::WebSocket { url } => {
+                // rumqttc takes the host and port from the URL itself.
+                let mut options = MqttOptions::new(client_id, url, 0);
+                options.set_transport(Transport::Ws);
+                options
+            }
+        }
+    }
+}
+
+/// `HOST[:PORT]` of `url` as host and port (`default_port` if none).
+fn host_and_port(authority: &str, default_port: u16, url: &str) -> Result<(String, u16), String> {
+    let (host, port) = match authority.rsplit_once(':') {
+        Some((host, port)) => (
+            host,
+            port.parse()
+                .map_err(|_| format!("`{port}` in --broker is not a port number"))?,
+        ),
+        None => (authority, default_port),
+    };
+    if host.is_empty() {
+        return Err(format!("--broker names no host: `{url}`"));
+    }
+    Ok((host.to_owned(), port))
 }
 
 /// What the connection's thread has heard, not yet taken.
@@ -63,7 +102,7 @@ struct NativeLink {
 
 impl ClassNetwork for NativeNetwork {
     fn connect(&mut self, login: Login, wake: egui::Context) -> Box<dyn BrokerLink> {
-        let mut options = MqttOptions::new(login.client_id.clone(), &self.host, self.port);
+        let mut options = self.options(&login.client_id);
         options
             .set_keep_alive(Duration::from_secs(20))
             .set_clean_session(true)
@@ -170,16 +209,40 @@ impl BrokerLink for NativeLink {
 mod tests {
     use super::*;
 
+    fn listener(url: &str) -> Result<Listener, String> {
+        NativeNetwork::new(url, None).map(|network| network.listener)
+    }
+
     #[test]
     fn broker_urls_are_read() {
-        let network = NativeNetwork::new("mqtt://10.0.0.5:18830/", None).expect("a url");
-        assert_eq!((network.host.as_str(), network.port), ("10.0.0.5", 18830));
+        let tcp = |host: &str, port| Listener::Tcp {
+            host: host.into(),
+            port,
+        };
+        assert_eq!(
+            listener("mqtt://10.0.0.5:18830/"),
+            Ok(tcp("10.0.0.5", 18830))
+        );
+        assert_eq!(listener("mqtt://broker"), Ok(tcp("broker", 1883)));
         let network =
             NativeNetwork::new("mqtt://broker", Some("http://h:8080".into())).expect("a url");
-        assert_eq!(network.port, 1883);
         assert_eq!(network.students_folder().as_deref(), Some("http://h:8080/"));
-        assert!(NativeNetwork::new("ws://broker:9001", None).is_err());
-        assert!(NativeNetwork::new("mqtt://broker:x", None).is_err());
-        assert!(NativeNetwork::new("mqtt://", None).is_err());
+        assert_eq!(
+            listener("ws://broker:9001/mqtt"),
+            Ok(Listener::WebSocket {
+                url: "ws://broker:9001/mqtt".into()
+            })
+        );
+        for bad in [
+            "mqtt://broker:x",
+            "mqtt://",
+            "ws://:9001",
+            "ws://b:port/",
+            "http://b",
+        ] {
+            assert!(listener(bad).is_err(), "{bad}");
+        }
+        let tls = listener("wss://mqtt.example.edu/mqtt").expect_err("no TLS");
+        assert!(tls.contains("no TLS"), "{tls}");
     }
 }

@@ -46,8 +46,9 @@ pub struct Cli {
     /// What to do; none opens the desktop app.
     #[command(subcommand)]
     pub command: Option<Command>,
-    /// Teach a class through this MQTT broker, `mqtt://HOST:PORT` (its TCP
-    /// listener; `cargo xtask serve --class` prints it): Share → Teach a class
+    /// Teach a class through this MQTT broker: `mqtt://HOST:PORT` (its TCP
+    /// listener; `cargo xtask serve --class` prints it) or
+    /// `ws://HOST:PORT/PATH` (its WebSocket): Share → Teach a class
     #[arg(long, global = true, value_name = "URL")]
     pub broker: Option<String>,
     /// Where the students open Gimbal, for the room's link and QR code: the
