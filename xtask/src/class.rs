@@ -8,6 +8,7 @@ use crate::process::{self, root, target_dir};
 use std::net::{TcpListener, TcpStream, UdpSocket};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
+use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::{Duration, Instant};
 
 /// The WebSocket port tried first (Mosquitto's usual one).
@@ -24,12 +25,18 @@ pub struct Broker {
     pub password: String,
     /// Where the password is kept.
     pub password_file: PathBuf,
+    /// The folder of the files Mosquitto reads as its own user, if it is
+    /// not the class folder (removed with the broker).
+    broker_dir: Option<PathBuf>,
 }
 
 impl Drop for Broker {
     fn drop(&mut self) {
         let _ = self.child.kill();
         let _ = self.child.wait();
+        if let Some(dir) = &self.broker_dir {
+            let _ = std::fs::remove_dir_all(dir);
+        }
     }
 }
 
@@ -90,18 +97,41 @@ fn teacher_password(file: &Path) -> Result<String, String> {
 }
 
 fn set_private(file: &Path) -> Result<(), String> {
-    use std::os::unix::fs::PermissionsExt as _;
-    std::fs::set_permissions(file, std::fs::Permissions::from_mode(0o600))
-        .map_err(|err| format!("chmod 600 {}: {err}", file.display()))
+    set_mode(file, 0o600)
 }
 
-/// Mosquitto started as root reads its files as the user `mosquitto`:
-/// the password file (hashes only) is given to that user.
-fn readable_by_broker(file: &Path) -> Result<(), String> {
+fn set_mode(path: &Path, mode: u32) -> Result<(), String> {
+    use std::os::unix::fs::PermissionsExt as _;
+    std::fs::set_permissions(path, std::fs::Permissions::from_mode(mode))
+        .map_err(|err| format!("chmod {mode:o} {}: {err}", path.display()))
+}
+
+/// The folder for the files Mosquitto reads once it runs: the password
+/// hashes and the access control. Started as root, it reads them as the
+/// user `mosquitto`, who may not reach the checkout (a private home, a
+/// clone in a 0700 folder), so they go to a folder of that user's own in
+/// the temporary folder, made for this broker. `None`: the broker runs as
+/// this user and reads them in the class folder.
+fn broker_dir() -> Result<Option<PathBuf>, String> {
     if !process::is_root() {
-        return Ok(());
+        return Ok(None);
     }
-    process::run(Command::new("chown").arg("mosquitto").arg(file))
+    static BROKERS: AtomicU32 = AtomicU32::new(0);
+    let dir = std::env::temp_dir().join(format!(
+        "gimbal-class-broker-{}-{}",
+        std::process::id(),
+        BROKERS.fetch_add(1, Ordering::Relaxed)
+    ));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir(&dir).map_err(|err| format!("creating {}: {err}", dir.display()))?;
+    set_mode(&dir, 0o700)?;
+    give_to_broker(&dir)?;
+    Ok(Some(dir))
+}
+
+/// Gives `path` to the user `mosquitto`, as whom a broker started by root reads.
+fn give_to_broker(path: &Path) -> Result<(), String> {
+    process::run(Command::new("chown").arg("mosquitto").arg(path))
 }
 
 /// Where Debian puts a program that may not be on a user's PATH.
@@ -116,11 +146,19 @@ fn program(name: &str) -> String {
 /// Starts Mosquitto for a class on `host` (the WebSocket listener's
 /// address: `0.0.0.0` for the hall's network), with the teacher's user.
 pub fn start_broker(host: &str) -> Result<Broker, String> {
-    let dir = class_dir();
-    std::fs::create_dir_all(&dir).map_err(|err| format!("creating {}: {err}", dir.display()))?;
+    start_broker_in(&class_dir(), host, WS_PORT)
+}
+
+/// [`start_broker`] with its files in `dir`: the teacher's password, the
+/// configuration, and (unless Mosquitto runs as another user) what the
+/// broker reads; its WebSocket on `ws_port` if that is free (0: any).
+fn start_broker_in(dir: &Path, host: &str, ws_port: u16) -> Result<Broker, String> {
+    std::fs::create_dir_all(dir).map_err(|err| format!("creating {}: {err}", dir.display()))?;
     let password_file = dir.join("teacher-password");
     let password = teacher_password(&password_file)?;
-    let passwd = dir.join("passwd");
+    let broker_dir = broker_dir()?;
+    let readable = broker_dir.as_deref().unwrap_or(dir);
+    let passwd = readable.join("passwd");
     let _ = std::fs::remove_file(&passwd);
     process::run(
         Command::new(program("mosquitto_passwd"))
@@ -131,16 +169,18 @@ pub fn start_broker(host: &str) -> Result<Broker, String> {
             .stdout(Stdio::null()),
     )?;
     set_private(&passwd)?;
-    readable_by_broker(&passwd)?;
-    // A copy beside the password file: the broker's user may not reach the
-    // checkout (a private home or temporary folder).
-    let acl = dir.join("acl");
+    // A copy beside the password file, for the same reason.
+    let acl = readable.join("acl");
     std::fs::copy(root().join("web/broker/acl"), &acl)
         .map_err(|err| format!("copying web/broker/acl: {err}"))?;
-    let ws_port = free_port(WS_PORT)?;
+    if broker_dir.is_some() {
+        give_to_broker(&passwd)?;
+        give_to_broker(&acl)?;
+    }
+    let ws_port = free_port(ws_port)?;
     let tcp_port = free_port(0)?;
     let config = include_str!("../../web/broker/mosquitto.conf.template")
-        .replace("@DIR@", &dir.display().to_string())
+        .replace("@DIR@", &readable.display().to_string())
         .replace("@ACL@", &acl.display().to_string())
         .replace("@TCP_PORT@", &tcp_port.to_string())
         .replace("@WS_PORT@", &ws_port.to_string())
@@ -153,8 +193,28 @@ pub fn start_broker(host: &str) -> Result<Broker, String> {
         .arg(&config_file)
         .spawn()
         .map_err(|err| format!("starting mosquitto: {err} (apt-get install mosquitto)"))?;
+    let shown_host = if host == "0.0.0.0" {
+        lan_address()
+    } else {
+        host.to_owned()
+    };
+    // Made at once, so that a broker that does not come up is stopped and
+    // its folder removed.
+    let mut broker = Broker {
+        child,
+        url: format!("ws://{shown_host}:{ws_port}"),
+        tcp_url: format!("mqtt://127.0.0.1:{tcp_port}"),
+        password,
+        password_file,
+        broker_dir,
+    };
     let started = Instant::now();
     while TcpStream::connect(("127.0.0.1", ws_port)).is_err() {
+        if let Ok(Some(status)) = broker.child.try_wait() {
+            return Err(format!(
+                "mosquitto stopped ({status}); its messages are above"
+            ));
+        }
         if started.elapsed() > Duration::from_secs(10) {
             return Err(format!(
                 "mosquitto did not listen on port {ws_port} within 10 s"
@@ -162,18 +222,7 @@ pub fn start_broker(host: &str) -> Result<Broker, String> {
         }
         std::thread::sleep(Duration::from_millis(50));
     }
-    let shown_host = if host == "0.0.0.0" {
-        lan_address()
-    } else {
-        host.to_owned()
-    };
-    Ok(Broker {
-        child,
-        url: format!("ws://{shown_host}:{ws_port}"),
-        tcp_url: format!("mqtt://127.0.0.1:{tcp_port}"),
-        password,
-        password_file,
-    })
+    Ok(broker)
 }
 
 /// Writes `class.json` into `dist`: the broker, and the folder students
@@ -199,9 +248,33 @@ mod tests {
     }
 
     #[test]
+    fn a_class_starts_from_a_private_checkout() {
+        // A clone in a folder only its owner may enter, as a home or a
+        // private temporary folder is: the broker, which runs as its own
+        // user when started by root, must still read its files.
+        let private = std::env::temp_dir().join(format!(
+            "gimbal-private-checkout-{}",
+            free_port(0).expect("a port")
+        ));
+        std::fs::create_dir_all(&private).expect("a folder");
+        set_mode(&private, 0o700).expect("chmod");
+        let broker = start_broker_in(&private.join("target/class"), "127.0.0.1", 0);
+        let broker = broker.expect("the broker starts");
+        assert!(broker.password_file.starts_with(&private));
+        let broker_dir = broker.broker_dir.clone();
+        drop(broker);
+        assert!(
+            broker_dir.is_none_or(|dir| !dir.exists()),
+            "the broker's folder is removed with it"
+        );
+        let _ = std::fs::remove_dir_all(private);
+    }
+
+    #[test]
     fn the_class_broker_starts_and_takes_the_teacher() {
         // `setup` installs Mosquitto before `cargo xtask test` runs this.
-        let broker = start_broker("127.0.0.1").expect("the broker starts");
+        // Any port: the tests run side by side.
+        let broker = start_broker_in(&class_dir(), "127.0.0.1", 0).expect("the broker starts");
         assert!(broker.url.starts_with("ws://127.0.0.1:"), "{}", broker.url);
         let port: u16 = broker
             .tcp_url
