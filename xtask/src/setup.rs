@@ -1,6 +1,7 @@
 //! Installs what the commands need, or says exactly what to install: the
-//! wasm target (rustup), Debian packages (apt) and the browser tests' npm
-//! packages (from their lockfile).
+//! wasm target and the standard library's source (rustup), Debian packages
+//! (apt) and the npm packages of the page and the browser tests (from their
+//! lockfiles).
 
 use crate::process::{self, root};
 use std::path::Path;
@@ -8,25 +9,41 @@ use std::process::Command;
 
 /// `rustup target add wasm32-unknown-unknown` unless it is there.
 pub fn ensure_wasm_target() -> Result<(), String> {
+    ensure_in_toolchain(
+        "lib/rustlib/wasm32-unknown-unknown",
+        "the wasm32-unknown-unknown target",
+        &["target", "add", "wasm32-unknown-unknown"],
+    )
+}
+
+/// `rustup component add rust-src` unless it is there: the standard
+/// library's source, which the web bundles are built with (`web.rs`).
+pub fn ensure_rust_src() -> Result<(), String> {
+    ensure_in_toolchain(
+        "lib/rustlib/src/rust/library/Cargo.lock",
+        "the rust-src component",
+        &["component", "add", "rust-src"],
+    )
+}
+
+/// `rustup ARGS` unless `part` (a path in the toolchain's folder) is there;
+/// `what` names it in messages.
+fn ensure_in_toolchain(part: &str, what: &str, rustup_args: &[&str]) -> Result<(), String> {
     let sysroot = Command::new("rustc")
         .args(["--print", "sysroot"])
         .output()
         .map_err(|err| format!("rustc: {err}"))?;
     let sysroot = String::from_utf8_lossy(&sysroot.stdout).trim().to_owned();
-    if Path::new(&sysroot)
-        .join("lib/rustlib/wasm32-unknown-unknown")
-        .is_dir()
-    {
+    if Path::new(&sysroot).join(part).exists() {
         return Ok(());
     }
     if !process::have("rustup") {
-        return Err(
-            "the wasm32-unknown-unknown target is missing and rustup is not installed to add it"
-                .into(),
-        );
+        return Err(format!(
+            "{what} is missing and rustup is not installed to add it"
+        ));
     }
-    println!("xtask: adding the wasm32-unknown-unknown target…");
-    process::run(Command::new("rustup").args(["target", "add", "wasm32-unknown-unknown"]))
+    println!("xtask: adding {what}…");
+    process::run(Command::new("rustup").args(rustup_args))
 }
 
 /// `rustup component add rustfmt clippy` unless `cargo fmt` and `cargo clippy` run.
@@ -100,16 +117,29 @@ const APT_NEEDS: &[AptNeed] = &[
             std::path::Path::new("/usr/sbin/mosquitto").exists() || process::have("mosquitto")
         },
     },
-    // Every bundle that ships is optimised: wasm-opt saves about 0.25 MB gzip.
-    AptNeed {
-        package: "binaryen",
-        present: || process::have("wasm-opt"),
-    },
+    BINARYEN,
 ];
+
+/// Every bundle that ships is optimised: wasm-opt saves about 0.25 MB gzip.
+const BINARYEN: AptNeed = AptNeed {
+    package: "binaryen",
+    present: || process::have("wasm-opt"),
+};
 
 /// Installs the missing Debian packages with apt-get (as root), or explains.
 pub fn ensure_apt_packages() -> Result<(), String> {
-    let missing: Vec<&str> = APT_NEEDS
+    install_missing(APT_NEEDS)
+}
+
+/// Installs `wasm-opt` (Debian's binaryen) if it is missing, as every web
+/// build needs it: `serve`'s first run too.
+pub fn ensure_wasm_opt() -> Result<(), String> {
+    install_missing(&[BINARYEN])
+}
+
+/// Installs those of `needs` that are missing with apt-get (as root), or explains.
+fn install_missing(needs: &[AptNeed]) -> Result<(), String> {
+    let missing: Vec<&str> = needs
         .iter()
         .filter(|n| !(n.present)())
         .map(|n| n.package)

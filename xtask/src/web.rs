@@ -1,6 +1,8 @@
 //! Builds the web bundles into `dist/`: for each, wasm (size-oriented `web`
-//! profile), its JS glue (wasm-bindgen, as a library) and `wasm-opt -Oz`
-//! (`GIMBAL_WASM_OPT=off` skips it, for quicker rebuilds); then the page's
+//! profile, with the standard library rebuilt for size unless
+//! `GIMBAL_LEAN_STD=off`), its JS glue (wasm-bindgen, as a library) and
+//! `wasm-opt -Oz` (`GIMBAL_WASM_OPT=off` skips it, for quicker rebuilds);
+//! then the page's
 //! files. `dist/` holds the bundle with WebGL2 (and WebGPU) and
 //! `dist/webgpu/` the smaller WebGPU-only one, which is also built with wasm
 //! SIMD.
@@ -52,6 +54,11 @@ const BUNDLES: [Bundle; 2] = [
 /// Builds everything into `dist/` and returns its path.
 pub fn build() -> Result<PathBuf, String> {
     setup::ensure_wasm_target()?;
+    if !wasm_opt_off()
+        && let Err(why) = setup::ensure_wasm_opt()
+    {
+        println!("xtask: WARNING: {why}");
+    }
     let dist = dist_dir();
     if dist.exists() {
         std::fs::remove_dir_all(&dist)
@@ -126,46 +133,25 @@ fn build_bundle(bundle: &Bundle, out: &std::path::Path) -> Result<(), String> {
     // neither relinks when only the other's inputs changed.
     let target = process::target_dir().join(format!("web-{}", bundle.name));
     build.arg("--target-dir").arg(&target);
+    let mut rustflags: Vec<&str> = Vec::new();
     if bundle.simd {
-        build.env("CARGO_ENCODED_RUSTFLAGS", with_simd_flag());
+        rustflags.push("-Ctarget-feature=+simd128");
     }
+    match lean_std() {
+        Ok(()) => {
+            build.args(LEAN_STD_ARGS).env("RUSTC_BOOTSTRAP", "1");
+            rustflags.extend(LEAN_STD_RUSTFLAGS);
+        }
+        Err(why) => println!(
+            "xtask: WARNING: {why}: the standard library is not rebuilt for the bundle, which is about 95 KB gzip larger"
+        ),
+    }
+    build.env("CARGO_ENCODED_RUSTFLAGS", with_rustflags(&rustflags));
     process::run(&mut build)?;
     let wasm = target.join("wasm32-unknown-unknown/web/gimbal_app.wasm");
     std::fs::create_dir_all(out).map_err(|err| format!("creating {}: {err}", out.display()))?;
-    // wasm-opt runs on rustc's output, before wasm-bindgen adds its externref
-    // table: Debian's binaryen 108 corrupts that table when it optimises
-    // after ("WebAssembly.Table.set(): Argument 1 is invalid for table").
-    let optimised = wasm.with_extension("opt.wasm");
-    let bindgen_input = if std::env::var("GIMBAL_WASM_OPT").is_ok_and(|v| v == "off") {
-        println!("xtask: GIMBAL_WASM_OPT=off, bundle left unoptimised");
-        &wasm
-    } else if is_newer(&optimised, &wasm) {
-        println!("xtask: wasm unchanged, reusing its wasm-opt output");
-        &optimised
-    } else if process::have("wasm-opt") {
-        println!("xtask: wasm-opt -Oz…");
-        let mut command = Command::new("wasm-opt");
-        command
-            .arg("-Oz")
-            .args(WASM_FEATURES)
-            .args(bundle.simd.then_some("--enable-simd"))
-            .arg(&wasm)
-            .arg("-o")
-            .arg(&optimised);
-        if let Err(err) = process::run(&mut command) {
-            // A partial output must not pass for a finished one next time.
-            let _ = std::fs::remove_file(&optimised);
-            return Err(err);
-        }
-        &optimised
-    } else {
-        println!(
-            "xtask: WARNING: wasm-opt not found: the bundle is left unoptimised, about 0.25 MB gzip larger (apt-get install binaryen)"
-        );
-        &wasm
-    };
     wasm_bindgen_cli_support::Bindgen::new()
-        .input_path(bindgen_input)
+        .input_path(&wasm)
         .out_name("gimbal")
         .web(true)
         .map_err(|err| format!("wasm-bindgen: {err}"))?
@@ -173,8 +159,10 @@ fn build_bundle(bundle: &Bundle, out: &std::path::Path) -> Result<(), String> {
         .omit_default_module_path(false)
         .typescript(false)
         .generate(out)
-        .map_err(|err| format!("wasm-bindgen on {}: {err}", bindgen_input.display()))?;
-    let size = std::fs::metadata(out.join("gimbal_bg.wasm"))
+        .map_err(|err| format!("wasm-bindgen on {}: {err}", wasm.display()))?;
+    let bundle_wasm = out.join("gimbal_bg.wasm");
+    optimise(&wasm, &bundle_wasm, bundle.simd)?;
+    let size = std::fs::metadata(&bundle_wasm)
         .map(|m| m.len())
         .unwrap_or(0);
     println!(
@@ -186,9 +174,128 @@ fn build_bundle(bundle: &Bundle, out: &std::path::Path) -> Result<(), String> {
     Ok(())
 }
 
-/// The rustflags of the environment with `-Ctarget-feature=+simd128` added,
-/// as `CARGO_ENCODED_RUSTFLAGS` (which takes precedence over `RUSTFLAGS`).
-fn with_simd_flag() -> String {
+/// The standard library rebuilt with the bundle (`-Zbuild-std`, from the
+/// `rust-src` component), so that it is optimised for size and linked with
+/// it like any crate; and with std's `optimize_for_size`, which picks its
+/// smaller sorts and formatting code (about 41 KB off the WebGPU bundle's
+/// gzip). Unstable cargo flags, which `RUSTC_BOOTSTRAP=1` allows on the
+/// stable toolchain for this build only; `GIMBAL_LEAN_STD=off` builds
+/// without them and [`LEAN_STD_RUSTFLAGS`], should a toolchain refuse them.
+const LEAN_STD_ARGS: [&str; 2] = [
+    "-Zbuild-std=std,panic_abort",
+    "-Zbuild-std-features=optimize_for_size",
+];
+
+/// Panics without their file, line and column (`-Zlocation-detail=none`,
+/// 33 KB gzip): every `unwrap` and index check otherwise carries a source
+/// path into the bundle; a panic still says what went wrong, in the console and on the
+/// page. And `#[derive(Debug)]` writing only the type's or variant's name
+/// (`-Zfmt-debug=shallow`, 20 KB gzip): nothing the page shows is a derived
+/// `Debug` (numbers are written with `Display`, or `f64`'s own `Debug`),
+/// only the console's messages lose fields. The desktop build keeps both.
+const LEAN_STD_RUSTFLAGS: [&str; 2] = ["-Zlocation-detail=none", "-Zfmt-debug=shallow"];
+
+/// `wasm-opt -Oz` on the bundle's wasm, after wasm-bindgen (which leaves the
+/// functions it no longer needs for wasm-opt to remove), unless
+/// `GIMBAL_WASM_OPT=off`. The result is kept beside `wasm` (rustc's output)
+/// and reused while that is unchanged.
+fn optimise(
+    wasm: &std::path::Path,
+    bundle_wasm: &std::path::Path,
+    simd: bool,
+) -> Result<(), String> {
+    let optimised = wasm.with_extension("opt.wasm");
+    if wasm_opt_off() {
+        println!("xtask: GIMBAL_WASM_OPT=off, bundle left unoptimised");
+        return Ok(());
+    }
+    if !is_newer(&optimised, wasm) {
+        if !process::have("wasm-opt") {
+            println!(
+                "xtask: WARNING: wasm-opt not found: the bundle is left unoptimised, about 0.25 MB gzip larger (apt-get install binaryen)"
+            );
+            return Ok(());
+        }
+        println!("xtask: wasm-opt -Oz, twice…");
+        let mut command = Command::new("wasm-opt");
+        // Twice: the second pass still takes 0.5 % off (5 KB gzip).
+        command
+            .args(["-Oz", "-Oz"])
+            .args(WASM_FEATURES)
+            .args(simd.then_some("--enable-simd"))
+            .arg(bundle_wasm)
+            .arg("-o")
+            .arg(&optimised);
+        let done = process::run(&mut command).and_then(|()| repair_externref_export(&optimised));
+        if let Err(err) = done {
+            // A partial output must not pass for a finished one next time.
+            let _ = std::fs::remove_file(&optimised);
+            return Err(err);
+        }
+    } else {
+        println!("xtask: wasm unchanged, reusing its wasm-opt output");
+    }
+    std::fs::copy(&optimised, bundle_wasm)
+        .map(drop)
+        .map_err(|err| format!("copying {}: {err}", optimised.display()))
+}
+
+/// Whether the standard library is rebuilt with the bundles: unless
+/// `GIMBAL_LEAN_STD=off`, when `rust-src` is there or rustup adds it.
+fn lean_std() -> Result<(), String> {
+    if std::env::var("GIMBAL_LEAN_STD").is_ok_and(|v| v == "off") {
+        return Err("GIMBAL_LEAN_STD=off".into());
+    }
+    setup::ensure_rust_src()
+}
+
+/// Whether `GIMBAL_WASM_OPT=off` asks for quicker, unoptimised bundles.
+fn wasm_opt_off() -> bool {
+    std::env::var("GIMBAL_WASM_OPT").is_ok_and(|v| v == "off")
+}
+
+/// Points wasm-bindgen's `__wbindgen_externrefs` export back at the table of
+/// `externref`s: Debian's binaryen 108 writes it as the first table (the
+/// functions'), so the page failed with
+/// "WebAssembly.Table.set(): Argument 1 is invalid for table". Rewritten
+/// with walrus (wasm-bindgen's own module library), with no names or
+/// producers section.
+fn repair_externref_export(path: &std::path::Path) -> Result<(), String> {
+    const EXPORT: &str = "__wbindgen_externrefs";
+    let mut config = walrus::ModuleConfig::new();
+    config
+        .generate_name_section(false)
+        .generate_producers_section(false);
+    let mut module = config
+        .parse_file(path)
+        .map_err(|err| format!("reading {}: {err}", path.display()))?;
+    let externref_tables: Vec<walrus::TableId> = module
+        .tables
+        .iter()
+        .filter(|table| table.element_ty == walrus::RefType::EXTERNREF)
+        .map(walrus::Table::id)
+        .collect();
+    let [table] = externref_tables[..] else {
+        return Err(format!(
+            "{}: {} tables of externrefs, not one",
+            path.display(),
+            externref_tables.len()
+        ));
+    };
+    let export = module
+        .exports
+        .iter_mut()
+        .find(|export| export.name == EXPORT)
+        .ok_or_else(|| format!("{}: no export {EXPORT}", path.display()))?;
+    export.item = walrus::ExportItem::Table(table);
+    module
+        .emit_wasm_file(path)
+        .map_err(|err| format!("writing {}: {err}", path.display()))
+}
+
+/// The rustflags of the environment with `extra` added, as
+/// `CARGO_ENCODED_RUSTFLAGS` (which takes precedence over `RUSTFLAGS`).
+fn with_rustflags(extra: &[&str]) -> String {
     let mut flags: Vec<String> = match std::env::var("CARGO_ENCODED_RUSTFLAGS") {
         Ok(encoded) if !encoded.is_empty() => encoded.split('\x1f').map(str::to_owned).collect(),
         _ => std::env::var("RUSTFLAGS")
@@ -197,7 +304,7 @@ fn with_simd_flag() -> String {
             .map(str::to_owned)
             .collect(),
     };
-    flags.push("-Ctarget-feature=+simd128".to_owned());
+    flags.extend(extra.iter().map(|flag| (*flag).to_owned()));
     flags.join("\x1f")
 }
 
