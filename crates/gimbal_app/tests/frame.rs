@@ -275,6 +275,15 @@ fn embed_mode_is_all_viewport() {
     let view = h.state().viewport_rects().0[0];
     assert!(view.width() >= 399.0 && view.height() >= 299.0);
     h.snapshot_options("embed_400x300", &snapshot_options());
+    // A click on the pill's name, not only its arrow, unfolds the controls,
+    // and one more folds them.
+    h.get_by_label("▶ Rotation matrices").click();
+    h.run();
+    let panel = "Columns are the images of the basis";
+    assert!(h.query_by_label(panel).is_some(), "unfolded");
+    h.get_by_label("▼ Rotation matrices").click();
+    h.run();
+    assert!(h.query_by_label(panel).is_none(), "folded again");
     // "Open in Gimbal" opens the full app on the same view, in a new tab.
     h.get_by_label("Open in Gimbal ↗").click();
     h.step();

@@ -94,6 +94,9 @@ pub struct GimbalApp {
     help_open: bool,
     /// The side panel, where the layout lets it fold away.
     panel_open: bool,
+    /// An embed's folded controls, open or not as the reader left them;
+    /// until then (`None`) open only for an exercise.
+    folded_open: Option<bool>,
     /// The Save window: a picture, or (desktop) the scene.
     save: crate::share::export::SaveDialog,
     gpu_available: bool,
@@ -165,6 +168,7 @@ impl GimbalApp {
             issues_refused: false,
             help_open: false,
             panel_open: true,
+            folded_open: None,
             save: crate::share::export::SaveDialog::default(),
             gpu_available: backend.is_some(),
             probe: FrameProbe::new(backend),

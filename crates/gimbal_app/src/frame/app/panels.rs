@@ -117,12 +117,30 @@ impl GimbalApp {
         // still shows (and only it), so that the figure can be answered.
         let exercise = self.state.exercise.is_some();
         if self.options.controls == Controls::Compact || exercise {
-            egui::Window::new(by_id(&self.state.lesson).title())
-                .default_open(exercise)
+            let mut open = self.folded_open.unwrap_or(exercise);
+            let title = by_id(&self.state.lesson).title();
+            egui::Window::new(title)
+                .id(egui::Id::unique("folded-controls"))
+                .title_bar(false)
                 .resizable(false)
-                .vscroll(true)
+                // Folded, the window is the pill alone.
+                .vscroll(open)
                 .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(6.0, -6.0))
                 .show(&ctx, |ui| {
+                    // The whole "▶ Lesson" pill folds and unfolds, not
+                    // only its arrow: readers click the name.
+                    let arrow = if open { "▼" } else { "▶" };
+                    let pill =
+                        egui::Button::new(egui::RichText::new(format!("{arrow} {title}")).strong())
+                            .frame(false);
+                    if ui.add(pill).clicked() {
+                        open = !open;
+                        self.folded_open = Some(open);
+                    }
+                    if !open {
+                        return;
+                    }
+                    ui.separator();
                     if self.options.controls == Controls::Compact {
                         self.lesson_panel(ui);
                     } else {
