@@ -26,17 +26,24 @@ pub struct Broker {
     /// Where the password is kept.
     pub password_file: PathBuf,
     /// The folder of the files Mosquitto reads as its own user, if it is
-    /// not the class folder (removed with the broker).
-    broker_dir: Option<PathBuf>,
+    /// not the class folder; held to be removed after the broker has stopped.
+    _broker_dir: Option<BrokerDir>,
 }
 
 impl Drop for Broker {
     fn drop(&mut self) {
         let _ = self.child.kill();
         let _ = self.child.wait();
-        if let Some(dir) = &self.broker_dir {
-            let _ = std::fs::remove_dir_all(dir);
-        }
+    }
+}
+
+/// A folder of the broker's own, removed when dropped (also when the
+/// broker fails to start).
+struct BrokerDir(PathBuf);
+
+impl Drop for BrokerDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
     }
 }
 
@@ -112,7 +119,7 @@ fn set_mode(path: &Path, mode: u32) -> Result<(), String> {
 /// clone in a 0700 folder), so they go to a folder of that user's own in
 /// the temporary folder, made for this broker. `None`: the broker runs as
 /// this user and reads them in the class folder.
-fn broker_dir() -> Result<Option<PathBuf>, String> {
+fn broker_dir() -> Result<Option<BrokerDir>, String> {
     if !process::is_root() {
         return Ok(None);
     }
@@ -124,8 +131,9 @@ fn broker_dir() -> Result<Option<PathBuf>, String> {
     ));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir(&dir).map_err(|err| format!("creating {}: {err}", dir.display()))?;
-    set_mode(&dir, 0o700)?;
-    give_to_broker(&dir)?;
+    let dir = BrokerDir(dir);
+    set_mode(&dir.0, 0o700)?;
+    give_to_broker(&dir.0)?;
     Ok(Some(dir))
 }
 
@@ -157,7 +165,7 @@ fn start_broker_in(dir: &Path, host: &str, ws_port: u16) -> Result<Broker, Strin
     let password_file = dir.join("teacher-password");
     let password = teacher_password(&password_file)?;
     let broker_dir = broker_dir()?;
-    let readable = broker_dir.as_deref().unwrap_or(dir);
+    let readable = broker_dir.as_ref().map_or(dir, |own| own.0.as_path());
     let passwd = readable.join("passwd");
     let _ = std::fs::remove_file(&passwd);
     process::run(
@@ -206,7 +214,7 @@ fn start_broker_in(dir: &Path, host: &str, ws_port: u16) -> Result<Broker, Strin
         tcp_url: format!("mqtt://127.0.0.1:{tcp_port}"),
         password,
         password_file,
-        broker_dir,
+        _broker_dir: broker_dir,
     };
     let started = Instant::now();
     while TcpStream::connect(("127.0.0.1", ws_port)).is_err() {
@@ -261,7 +269,7 @@ mod tests {
         let broker = start_broker_in(&private.join("target/class"), "127.0.0.1", 0);
         let broker = broker.expect("the broker starts");
         assert!(broker.password_file.starts_with(&private));
-        let broker_dir = broker.broker_dir.clone();
+        let broker_dir = broker._broker_dir.as_ref().map(|own| own.0.clone());
         drop(broker);
         assert!(
             broker_dir.is_none_or(|dir| !dir.exists()),
