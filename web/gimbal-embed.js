@@ -1,7 +1,8 @@
 // Gimbal inside any page: lecture notes, a course site, an LMS.
 //
 //   import { mount } from 'https://your.host/gimbal/gimbal-embed.js';
-//   const view = await mount(element, { state: 'lesson=euler&rotation=…', controls: 'compact' });
+//   const view = await mount(element, { state: 'lesson=euler&rotation=…', controls: 'compact',
+//                                       poster: 'notes.posters/euler.png', start: 'visible' });
 //   await view.set('lesson=euler&rotation=euler:ZYX:0,90,0');  // rejects a bad state, with why
 //   view.get();                                                // the link of what is shown
 //   view.on('change', (state) => …);                           // after a drag in the embed
@@ -11,25 +12,41 @@
 //   view.destroy();
 //
 // Or with no script of one's own (and under a strict Content-Security-Policy):
-//   <div data-gimbal="lesson=euler" data-controls="compact" style="height: 400px"></div>
+//   <div data-gimbal="lesson=euler" data-controls="compact" data-poster="notes.posters/euler.png"
+//        data-start="interaction" style="width: 640px; height: 400px"></div>
 //   <script type="module" src="https://your.host/gimbal/gimbal-embed.js"></script>
 //
 // Every embed of a page runs in one wasm instance, downloaded and compiled
 // once; on WebGPU they share one device. An embed starts only when it comes
-// near the viewport, draws nothing while out of view, and `destroy()` frees
-// what it holds on the GPU. Everything is found beside this file
+// near the viewport (`start: 'visible'`), or only when the reader touches,
+// clicks or focuses it (`start: 'interaction'`: no wasm is fetched before);
+// it draws nothing while out of view, and `destroy()` frees what it holds
+// on the GPU. A poster (`gimbal posters` makes them) shows the figure until
+// its first frame, and on paper if it never started; a live figure prints
+// what it shows. Everything is found beside this file
 // (`import.meta.url`), so the page may be on another host, which must then
 // send `Access-Control-Allow-Origin` (the hosting README says how).
 
 import { describe, hasWebGl2, instantiate, mayRunWebGpu, preload, webGpuAdapter } from './bundle.js';
+import {
+  afterFirstFrame, clearHint, onFirstInteraction, postersInSight, printStills, showHint, showPoster,
+} from './poster.js';
 import { languageOf, wordsIn } from './words.js';
+import { accessAsked, offerAccess } from './access.js';
 
 /// `controls` values: the whole lab, the view with the lesson's controls
 /// folded into a corner, or the view alone.
 const CONTROLS = ['full', 'compact', 'none'];
 
+/// `start` values: near the viewport, or at the reader's first touch.
+const STARTS = ['visible', 'interaction'];
+
 /// An embed starts when it comes this close to the viewport.
-const START_MARGIN = '200px';
+const START_PX = 200;
+const START_MARGIN = `${START_PX}px`;
+
+/// The longest the wasm waits for the posters in sight to arrive.
+const POSTERS_FIRST_MS = 2000;
 
 /// Where `index.html` is, for "Open in Gimbal".
 const APP_FOLDER = new URL('./', import.meta.url).href;
@@ -39,6 +56,7 @@ let glue = null;
 /// The page's one Gimbal wasm, loaded on the first embed's start.
 function gimbalWasm() {
   glue ??= (async () => {
+    await postersInSight(START_PX, POSTERS_FIRST_MS);
     const webGpu = mayRunWebGpu() && await webGpuAdapter();
     if (!webGpu && !hasWebGl2()) {
       throw new Error(wordsIn(languageOf()).noGpu);
@@ -70,37 +88,64 @@ export function mounted() {
 
 /// Mounts Gimbal on `element` (a box with a size; 320 × 240 or more reads
 /// well): `state` is a link (`lesson=…&…`), `controls` one of `full`,
-/// `compact` (the default) and `none`. `lazy: false` starts it at once.
-/// Resolves with the handle at once; the view starts when it is near the
-/// viewport. A bad `controls` rejects; a bad state is shown in the embed.
+/// `compact` (the default) and `none`; `poster` an image shown until the
+/// first frame (the box's `data-poster` if none is given), `posterDark`
+/// the one for a reader who prefers dark (`data-poster-dark`); `start` is
+/// `visible` (the default: when it nears the viewport) or `interaction`
+/// (at the first touch, click or focus). `lazy: false` starts it at once.
+/// Resolves with the handle at once. A bad `controls` or `start` rejects;
+/// a bad state is shown in the embed.
 /// (`page`: the embed is the whole page, `embed.html`.)
-export async function mount(element, { state = '', controls = 'compact', lazy = true, page = false } = {}) {
+export async function mount(element, {
+  state = '', controls = 'compact', poster = element?.dataset?.poster, posterDark = element?.dataset?.posterDark,
+  start = 'visible', lazy = true, page = false,
+} = {}) {
   if (!(element instanceof HTMLElement)) throw new TypeError('Gimbal.mount needs an element to draw in');
   if (!CONTROLS.includes(controls)) {
     throw new RangeError(`Gimbal.mount: controls is \`${controls}\`, not one of ${CONTROLS.map((c) => `\`${c}\``).join(', ')}`);
   }
+  if (!STARTS.includes(start)) {
+    throw new RangeError(`Gimbal.mount: start is \`${start}\`, not one of ${STARTS.map((s) => `\`${s}\``).join(', ')}`);
+  }
   if (typeof state !== 'string') throw new TypeError('Gimbal.mount: state is a link, a string such as "lesson=euler"');
+  for (const url of [poster, posterDark]) {
+    if (url !== undefined && typeof url !== 'string') throw new TypeError('Gimbal.mount: a poster is the URL of an image');
+  }
   if (views.has(element)) throw new Error('Gimbal.mount: this element already shows a Gimbal view; destroy() it first');
-  const view = new View(element, state, controls, page && !lazy);
+  const onInteraction = start === 'interaction' && lazy;
+  // The poster of the theme the figure will show: a dark one where the
+  // reader prefers dark and the page has one (the figure's link did not set its theme).
+  const prefersDark = matchMedia('(prefers-color-scheme: dark)').matches;
+  const shown = (prefersDark && posterDark) || poster || null;
+  const view = new View(element, state, controls, page && !lazy, shown, onInteraction);
   views.set(element, view);
-  if (lazy) observer.observe(element);
+  if (onInteraction) onFirstInteraction(element, () => view.touched());
+  else if (lazy) observer.observe(element);
   else view.seen(true);
   return view.handle;
 }
 
 class View {
-  constructor(element, state, controls, page) {
+  constructor(element, state, controls, page, poster, onInteraction) {
     this.element = element;
     this.state = state;
     this.controls = controls;
     this.page = page;
+    this.posterUrl = poster;
+    this.poster = null;
+    this.hint = null;
+    this.canvas = null;
     this.embed = null;
     this.started = null;
     this.listeners = new Set();
     this.answerListeners = new Set();
     this.visible = false;
     this.destroyed = false;
-    prepareBox(element, !page, state);
+    const words = wordsIn(languageOf(state));
+    prepareBox(element, !page && !poster, onInteraction ? words.waitingTouch : words.waiting);
+    if (poster) this.poster = showPoster(element, poster, element.getAttribute('aria-label') ?? words.figure);
+    // Without a poster, the words in the box say how it starts.
+    if (onInteraction) this.hint = showHint(element, poster ? words.interactive : null, words.startFigure);
     this.handle = Object.freeze({
       set: (next) => this.set(next),
       get: () => this.get(),
@@ -108,9 +153,11 @@ class View {
       off: (event, listener) => (event === 'answer' ? this.answerListeners : this.listeners).delete(listener),
       destroy: () => this.destroy(),
       saveImage: (options) => this.saveImage(options),
-      // Whether it has started, frames drawn, the backend, problems shown.
+      // Whether it has started, frames drawn, the backend, problems shown,
+      // and whether its poster still shows.
       status: () => ({
         started: this.embed !== null,
+        poster: this.poster !== null,
         frames: this.embed?.frames() ?? 0,
         backend: this.embed?.backend() ?? 'none',
         issues: this.embed?.issues() ?? 0,
@@ -125,6 +172,26 @@ class View {
     this.visible = visible;
     if (visible) this.start().catch(() => {});
     this.embed?.set_visible(visible);
+    this.watchFit();
+  }
+
+  /// Keeps the canvas fitted while the view is in sight.
+  watchFit() {
+    clearInterval(this.fitCheck);
+    this.fitCheck = undefined;
+    if (!this.visible || !this.fit) return;
+    this.fit();
+    this.fitCheck = setInterval(this.fit, FIT_CHECK_MS);
+  }
+
+  /// The reader touched a figure that starts on interaction: from now on
+  /// it starts and stops with the viewport as any other.
+  touched() {
+    if (this.destroyed) return;
+    clearHint(this.element, this.hint);
+    this.hint = null;
+    observer.observe(this.element);
+    this.seen(true);
   }
 
   /// Starts the embed once; resolves when it runs.
@@ -136,12 +203,15 @@ class View {
   async mountNow() {
     if (this.destroyed) return;
     try {
-      const { Embed } = await gimbalWasm();
+      const glue = await gimbalWasm();
+      const { Embed } = glue;
       const canvas = document.createElement('canvas');
       canvas.setAttribute('aria-label', 'Gimbal');
       // Orbit and pinch belong to the view, not to scrolling the page.
       Object.assign(canvas.style, { display: 'block', width: '100%', height: '100%', touchAction: 'none' });
-      this.element.replaceChildren(canvas);
+      // The poster stays over the canvas until the first frame is on screen.
+      this.element.replaceChildren(...[canvas, this.poster, this.hint?.hint].filter(Boolean));
+      this.canvas = canvas;
       const onChange = (link) => queueMicrotask(() => this.changed(link));
       const onAnswer = (answer) => queueMicrotask(() => this.answered(answer));
       const embed = await Embed.mount(canvas, this.state, this.controls, APP_FOLDER, this.page, onChange, onAnswer);
@@ -152,6 +222,28 @@ class View {
       }
       this.embed = embed;
       this.embed.set_visible(this.visible);
+      const words = wordsIn(languageOf(this.state));
+      this.access = offerAccess({
+        canvas,
+        glue,
+        label: `${words.figure}: ${embed.lesson_title()}`,
+        words,
+        descriptionOnly: this.controls === 'none',
+        now: accessAsked(this.state),
+      });
+      // The canvas's pixels are sized here, not by eframe's observer alone,
+      // which sees neither zoom nor transforms (and skips a resize while
+      // its runner is busy); this one runs after it.
+      this.fit = () => fitCanvas(canvas, embed);
+      this.resized = new ResizeObserver(this.fit);
+      this.resized.observe(canvas);
+      this.watchFit();
+      if (this.poster) {
+        afterFirstFrame(() => this.embed === null || this.embed.frames() > 0, () => {
+          this.poster?.remove();
+          this.poster = null;
+        });
+      }
     } catch (error) {
       const message = wordsIn(languageOf(this.state)).embedFailed(describe(error));
       showProblem(this.element, message);
@@ -225,26 +317,65 @@ class View {
     views.delete(this.element);
     this.listeners.clear();
     this.answerListeners.clear();
+    this.access?.off();
+    this.access = null;
     if (this.embed) {
       this.embed.destroy();
       this.embed = null;
     }
+    this.resized?.disconnect();
+    this.fit = null;
+    this.watchFit();
+    this.canvas = null;
+    this.poster = null;
+    clearHint(this.element, this.hint);
     this.element.replaceChildren();
   }
 }
 
 /// The box the view fills, with a height if the page gave it none, and
-/// (`waits`) a word on why it is empty, in the language of its `state`.
-function prepareBox(element, waits, state) {
+/// (`waits`) a word on why it is empty: `why`.
+function prepareBox(element, waits, why) {
   if (getComputedStyle(element).position === 'static') element.style.position = 'relative';
-  if (element.clientHeight === 0) element.style.height = '400px';
+  // A box given no height (a hidden one, on a slide not shown yet, has
+  // its own in its style, which stays).
+  const { height } = getComputedStyle(element);
+  if (element.clientHeight === 0 && (height === 'auto' || height === '0px')) element.style.height = '400px';
   element.style.overflow = 'hidden';
   if (!waits) return;
   const waiting = document.createElement('p');
-  waiting.textContent = wordsIn(languageOf(state)).waiting;
+  waiting.textContent = why;
   Object.assign(waiting.style, { margin: '0', padding: '1em', font: '14px system-ui, sans-serif', opacity: '0.7' });
   element.replaceChildren(waiting);
 }
+
+/// Sizes `canvas`'s pixels to what the screen shows of it and tells the
+/// embed how much larger that is than its layout: a slide deck (reveal.js)
+/// scales its slides with CSS `zoom` or a `transform`, which eframe, sizing
+/// the canvas from its layout, sees neither of; the view would be blurry
+/// and the pointer would land where the unscaled view would be.
+function fitCanvas(canvas, embed) {
+  const [width, height] = [canvas.offsetWidth, canvas.offsetHeight];
+  if (width === 0 || height === 0) return;
+  const seen = canvas.getBoundingClientRect();
+  const scale = seen.width / width;
+  if (!(scale > 0) || !Number.isFinite(scale)) return;
+  const pixels = [Math.round(seen.width * devicePixelRatio), Math.round(seen.height * devicePixelRatio)];
+  if (canvas.width !== pixels[0]) canvas.width = pixels[0];
+  if (canvas.height !== pixels[1]) canvas.height = pixels[1];
+  embed.set_visual_scale(scale);
+}
+
+/// How often a view in sight checks that its canvas still fits: a deck
+/// scales its slides when it starts and on its own events, which neither
+/// a resize nor a ResizeObserver reports.
+const FIT_CHECK_MS = 500;
+
+// A deck rescales its slides when the window changes size: measured once
+// every resize handler (the deck's own) has run.
+window.addEventListener('resize', () => requestAnimationFrame(() => {
+  for (const view of views.values()) view.fit?.();
+}));
 
 /// A message in place of the view.
 function showProblem(element, message) {
@@ -259,10 +390,15 @@ function showProblem(element, message) {
 function mountMarked() {
   for (const element of document.querySelectorAll('[data-gimbal]')) {
     if (views.has(element)) continue;
-    const controls = element.dataset.controls ?? 'compact';
-    mount(element, { state: element.dataset.gimbal, controls }).catch((error) => showProblem(element, describe(error)));
+    const { controls = 'compact', start = 'visible' } = element.dataset;
+    mount(element, { state: element.dataset.gimbal, controls, start }).catch((error) => showProblem(element, describe(error)));
   }
 }
+
+// On paper, each live figure prints what it shows (a canvas prints blank).
+printStills(() => [...views.values()].map((view) => ({
+  element: view.element, canvas: view.canvas, poster: view.posterUrl,
+})));
 
 if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', mountMarked);
 else mountMarked();

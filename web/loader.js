@@ -8,6 +8,7 @@
 // the app).
 import { describe, hasWebGl2, instantiate, mark, mayRunWebGpu, preload, webGpuAdapter } from './bundle.js';
 import { languageOf, wordsIn } from './words.js';
+import { accessAsked, offerAccess } from './access.js';
 
 mark('loader');
 
@@ -39,15 +40,19 @@ window.addEventListener('error', (event) => {
 
 /// Runs a preloaded bundle on `target`: `{ ok: true }`, or which part failed.
 async function attempt(loading, target) {
-  let start;
+  let glue;
   try {
-    ({ start } = await instantiate(loading));
+    glue = await instantiate(loading);
   } catch (error) {
     return { loadError: error };
   }
   window.__gimbalBundle = loading.bundle;
   try {
-    await start(target, controls);
+    await glue.start(target, controls);
+    const access = offerAccess({ canvas: target, glue, label: 'Gimbal', words, now: accessAsked(window.location.hash) });
+    window.addEventListener('hashchange', () => {
+      if (accessAsked(window.location.hash)) access.on();
+    });
     return { ok: true };
   } catch (error) {
     return { startError: error };

@@ -15,6 +15,12 @@ const WORDS = {
     noView: (why) => `Gimbal could not start its 3D view: ${why}. If hardware acceleration is off, turn it on and reload.`,
     embedFailed: (why) => `Gimbal could not start here: ${why}`,
     waiting: 'Gimbal starts when you scroll here.',
+    waitingTouch: 'Gimbal starts when you click here.',
+    interactive: '▶ Live figure: click to start',
+    startFigure: 'Start the live figure',
+    figure: 'A Gimbal figure',
+    accessOn: 'Turn on screen reader and keyboard access',
+    textAgent: 'Gimbal: text typed into a field',
   },
   de: {
     loading: 'Gimbal wird geladen …',
@@ -26,6 +32,12 @@ const WORDS = {
     noView: (why) => `Gimbal konnte seine 3D-Ansicht nicht starten: ${why}. Ist die Hardwarebeschleunigung aus, schalten Sie sie ein und laden Sie neu.`,
     embedFailed: (why) => `Gimbal konnte hier nicht starten: ${why}`,
     waiting: 'Gimbal startet, sobald Sie hierher scrollen.',
+    waitingTouch: 'Gimbal startet, sobald Sie hier klicken.',
+    interactive: '▶ Live-Abbildung: zum Starten klicken',
+    startFigure: 'Die Live-Abbildung starten',
+    figure: 'Eine Gimbal-Abbildung',
+    accessOn: 'Zugang für Screenreader und Tastatur einschalten',
+    textAgent: 'Gimbal: in ein Feld getippter Text',
   },
 };
 

@@ -48,6 +48,14 @@ export async function screenshot(page, name) {
   return PNG.sync.read(buffer);
 }
 
+/// `png` cut to `box` (CSS pixels; a screenshot at `dpr` pixels each).
+export function crop(png, box, dpr = 1) {
+  const [x, y, width, height] = [box.x, box.y, box.width, box.height].map((v) => Math.round(v * dpr));
+  const out = new PNG({ width, height });
+  PNG.bitblt(png, out, x, y, width, height, 0, 0);
+  return out;
+}
+
 /// Fraction of pixels in `region` (default: all) for which `predicate(r, g, b)` holds.
 export function share(png, predicate, region = { x: 0, y: 0, width: png.width, height: png.height }) {
   let hits = 0;
@@ -117,3 +125,14 @@ export async function settle(page, frames = appFrames) {
   }
 }
 
+
+/// Waits until `predicate(arg)`, run in `page` (or a frame), holds; it may
+/// be async (Playwright's `waitForFunction` takes a promise for true).
+export async function waitUntil(page, predicate, arg, { timeout = 90_000, what = 'the page' } = {}) {
+  const deadline = Date.now() + timeout;
+  for (;;) {
+    if (await page.evaluate(predicate, arg)) return;
+    assert.ok(Date.now() < deadline, `timed out waiting for ${what}`);
+    await page.waitForTimeout(100);
+  }
+}

@@ -9,6 +9,7 @@ import { extname, join, normalize } from 'node:path';
 const TYPES = {
   '.html': 'text/html; charset=utf-8',
   '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
   '.css': 'text/css; charset=utf-8',
   '.wasm': 'application/wasm',
   '.png': 'image/png',
@@ -19,12 +20,14 @@ const TYPES = {
 /// Serves `root` at `prefix` (default the top: `/course/gimbal` serves it
 /// from a sub-path, as a university's web space would), on `host`, with
 /// `headers` added to every answer (a Content-Security-Policy), and `files`
-/// served in place of the folder's (`{ '/class.json': text }`).
-export async function serveDirectory(root, { prefix = '', host = '127.0.0.1', headers = {}, files = {} } = {}) {
+/// served in place of the folder's (`{ '/class.json': text }`). With
+/// `precompressed`, a file's `.br` copy (`cargo xtask dist` writes them)
+/// is sent to a browser that takes brotli, as a static host sends it.
+export async function serveDirectory(root, { prefix = '', host = '127.0.0.1', headers = {}, files = {}, precompressed = false } = {}) {
   const server = createServer(async (request, response) => {
     const full = decodeURIComponent(new URL(request.url, 'http://127.0.0.1').pathname);
     if (Object.hasOwn(files, full)) {
-      response.writeHead(200, { 'Content-Type': 'application/json', 'Cache-Control': 'no-store' });
+      response.writeHead(200, { 'Content-Type': TYPES[extname(full)] ?? 'application/json', 'Cache-Control': 'no-store' });
       response.end(files[full]);
       return;
     }
@@ -39,8 +42,15 @@ export async function serveDirectory(root, { prefix = '', host = '127.0.0.1', he
       return;
     }
     try {
-      const body = await readFile(join(root, relative));
+      let body;
+      const encoding = {};
+      if (precompressed && /\bbr\b/.test(request.headers['accept-encoding'] ?? '')) {
+        body = await readFile(join(root, `${relative}.br`)).catch(() => null);
+        if (body) encoding['Content-Encoding'] = 'br';
+      }
+      body ??= await readFile(join(root, relative));
       response.writeHead(200, {
+        ...encoding,
         'Content-Type': TYPES[extname(relative)] ?? 'application/octet-stream',
         'Cache-Control': 'no-store',
         'Access-Control-Allow-Origin': '*',

@@ -1,13 +1,11 @@
-// The Euler figure of the notes, mounted here and driven by the buttons
-// under it through the embedding API.
-import { mount } from '../gimbal-embed.js';
+// The Euler figure of the notes, a `data-gimbal` box that gimbal-embed.js
+// mounted as it loaded, driven by the buttons under it through the
+// embedding API. (`mount(element, { state, poster, … })` mounts a box
+// from a script.)
+import { viewOf } from '../gimbal-embed.js';
 
-const figure = document.getElementById('euler-figure');
 const shown = document.getElementById('euler-state');
-const view = await mount(figure, {
-  state: 'lesson=euler&convention=ZYX&rotation=euler:ZYX:30,45,20',
-  controls: 'compact',
-});
+const view = viewOf(document.getElementById('euler-figure'));
 
 /// The pitch of a link's `euler:ZYX:ψ,θ,φ` rotation, for the caption.
 function describe(state) {

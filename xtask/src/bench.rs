@@ -2,7 +2,10 @@
 //! printed as ratios), the interpolation lesson's frame time with 100, 1 000
 //! and 10 000 ghosts, the sizes of the web bundles (raw, gzip, brotli) and
 //! where their first frame's time goes in headless Chromium, side by side
-//! with a baseline build. Numbers to compare, never asserted.
+//! with a baseline build, what posters buy a page of six figures on a
+//! throttled network ([`crate::bench_posters`]), what the accessibility
+//! mirror costs a frame, and what embeds cost a page. Numbers to compare,
+//! never asserted.
 
 use crate::process::{self, cargo, root};
 use crate::{setup, web};
@@ -14,7 +17,7 @@ use std::process::Command;
 /// WebGPU-first bundles and the font subsets (one bundle, egui's fonts).
 const BASELINE_REV: &str = "bec4f0d";
 
-const USAGE: &str = "cargo xtask bench [--baseline REV|none] [--runs N] | cargo xtask bench class";
+const USAGE: &str = "cargo xtask bench [--baseline REV|none] [--runs N] | cargo xtask bench class | cargo xtask bench posters [--runs N] | cargo xtask bench access [--runs N]";
 
 /// `bench class`: 300 students on one Mosquitto, a teacher at 30 states a
 /// second (`tests/browser/class_bench.mjs`).
@@ -70,6 +73,16 @@ pub fn run(args: &[String]) -> Result<(), String> {
     if args.first().is_some_and(|a| a == "class") {
         return class();
     }
+    if args.first().is_some_and(|a| a == "access") {
+        let options = parse(&args[1..])?;
+        crate::dist::run(&[])?;
+        return access(&web::dist_dir(), options.runs);
+    }
+    if args.first().is_some_and(|a| a == "posters") {
+        let options = parse(&args[1..])?;
+        crate::dist::run(&[])?;
+        return crate::bench_posters::run(&web::dist_dir(), options.runs);
+    }
     let options = parse(args)?;
     println!("xtask: criterion benchmarks of gimbal_math against glam…");
     process::run(cargo().args([
@@ -90,7 +103,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
         "--bench",
         "ghost_frames",
     ]))?;
-    let dist = web::build()?;
+    // `dist`'s folder: the page as a host serves it, with brotli copies.
+    crate::dist::run(&[])?;
+    let dist = web::dist_dir();
     let baseline = options.baseline.as_deref().map(baseline_dist).transpose()?;
     println!("\nweb bundle sizes (bytes; the WebGPU bundle's budget is 1.15 MB gzip, wasm + JS):");
     println!(
@@ -127,7 +142,22 @@ pub fn run(args: &[String]) -> Result<(), String> {
     }
     let baseline = options.baseline.as_deref().zip(baseline.as_deref());
     first_frame(&dist, baseline, options.runs)?;
+    crate::bench_posters::run(&dist, options.runs)?;
+    access(&dist, options.runs)?;
     embed_memory(&dist)
+}
+
+/// Prints what the accessibility mirror costs a frame of a dragged view.
+fn access(dist: &std::path::Path, runs: u32) -> Result<(), String> {
+    println!("\nxtask: the accessibility mirror's frame time (tests/browser/access_bench.mjs)…");
+    process::run(
+        Command::new("node")
+            .arg("access_bench.mjs")
+            .arg("--runs")
+            .arg(runs.to_string())
+            .arg(dist)
+            .current_dir(setup::browser_tests_dir()),
+    )
 }
 
 /// Prints what 1 and 10 embeds cost a page: wasm fetches, bytes, JS heap and

@@ -1,6 +1,7 @@
 //! `cargo xtask`: Gimbal's build, serve, test and bench commands, one each.
 
 mod bench;
+mod bench_posters;
 mod class;
 mod desktop;
 mod dist;
@@ -29,6 +30,9 @@ Usage: cargo xtask <command>
                      (default bec4f0d, built once into target/bench-baseline/)
   bench class        300 students on one Mosquitto: every state to every student,
                      latency p50/p99, 300 answers counted, the broker's CPU
+  bench posters [--runs N]
+                     a notes page's six figures with and without posters, cold on a
+                     throttled network, and wasm fetched before the first touch
   help               print this help
 ";
 

@@ -117,6 +117,11 @@ const APT_NEEDS: &[AptNeed] = &[
             std::path::Path::new("/usr/sbin/mosquitto").exists() || process::have("mosquitto")
         },
     },
+    // `pdftoppm`: the print test looks at the notes page's PDF as pictures.
+    AptNeed {
+        package: "poppler-utils",
+        present: || process::have("pdftoppm"),
+    },
     BINARYEN,
 ];
 

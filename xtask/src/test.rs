@@ -135,6 +135,9 @@ pub fn run() -> Result<(), String> {
                 "e2e.test.mjs",
                 "embed.test.mjs",
                 "class.test.mjs",
+                "poster.test.mjs",
+                "slides.test.mjs",
+                "access.test.mjs",
             ])
             .current_dir(setup::browser_tests_dir())
             .env("GIMBAL_DIST", &dist)

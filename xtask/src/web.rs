@@ -74,6 +74,9 @@ pub fn build() -> Result<PathBuf, String> {
         ("web/bundle.js", "bundle.js"),
         ("web/words.js", "words.js"),
         ("web/gimbal-embed.js", "gimbal-embed.js"),
+        ("web/poster.js", "poster.js"),
+        ("web/access.js", "access.js"),
+        ("web/mirror.js", "mirror.js"),
         ("web/embed-page.js", "embed-page.js"),
         ("web/examples/notes.html", "examples/notes.html"),
         ("web/examples/notes.js", "examples/notes.js"),
@@ -90,6 +93,17 @@ pub fn build() -> Result<PathBuf, String> {
                 .map_err(|err| format!("creating {}: {err}", folder.display()))?;
         }
         std::fs::copy(root().join(from), &to).map_err(|err| format!("copying {from}: {err}"))?;
+    }
+    // The notes example's posters, as `gimbal posters` made them.
+    let posters = root().join("web/examples/notes.posters");
+    let into = dist.join("examples/notes.posters");
+    std::fs::create_dir_all(&into).map_err(|err| format!("creating {}: {err}", into.display()))?;
+    for entry in std::fs::read_dir(&posters)
+        .map_err(|err| format!("reading {}: {err}", posters.display()))?
+        .flatten()
+    {
+        std::fs::copy(entry.path(), into.join(entry.file_name()))
+            .map_err(|err| format!("copying {}: {err}", entry.path().display()))?;
     }
     // mqtt.js and lean-qr, with their licences, loaded only by class mode
     // (`class.js`).

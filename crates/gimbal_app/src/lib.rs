@@ -7,6 +7,7 @@
 //!
 //! | room | what |
 //! |---|---|
+//! | [`access`] | screen readers and the keyboard: the 3D view's text alternative, the tree the web page mirrors |
 //! | [`frame`] | the lesson frame: the app, its layout, bars, keys, viewports and the representations panel |
 //! | [`lessons`] | one folder or file per lesson, behind the small [`lessons::Lesson`] trait |
 //! | [`class`] | class mode: the teacher leads the students' Gimbals over an MQTT broker |
@@ -18,6 +19,7 @@
 //! | `cli` | the `gimbal` command line (native) |
 //! | `web` | the browser's entry points (wasm) |
 
+pub mod access;
 pub mod class;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;

@@ -48,6 +48,21 @@ fn main() -> std::process::ExitCode {
         }
         Some(Command::Affine(args)) => json_exit(gimbal_app::cli::affine::run(&args).map(Some)),
         Some(Command::Render(args)) => json_exit(gimbal_app::cli::render::run(&args).map(Some)),
+        Some(Command::Posters(args)) => match gimbal_app::cli::posters::run(&args) {
+            Ok(outcome) => {
+                for problem in &outcome.problems {
+                    eprintln!("gimbal posters: {problem}");
+                }
+                println!("{}", outcome.summary);
+                // The good boxes have their posters; a bad one fails a build.
+                if outcome.problems.is_empty() {
+                    std::process::ExitCode::SUCCESS
+                } else {
+                    std::process::ExitCode::FAILURE
+                }
+            }
+            Err(message) => json_exit(Err(message)),
+        },
         Some(Command::Exercise { command }) => text_exit(gimbal_app::cli::exercise::run(&command)),
         Some(Command::Grade(args)) => match gimbal_app::cli::grade::run(&args) {
             Ok((out, bad)) => {

@@ -3,6 +3,7 @@
 //! on `hashchange`, and written back with `history.replaceState` (no
 //! history entry per change). Embeds in notes start through [`embed`].
 
+pub mod access;
 pub mod class;
 pub mod download;
 pub mod embed;
@@ -46,6 +47,7 @@ impl LinkPort for PagePort {
 pub async fn start(canvas: web_sys::HtmlCanvasElement, controls: String) -> Result<(), JsValue> {
     init_logger();
     let controls = Controls::parse(&controls).unwrap_or_default();
+    let canvas_id = access::canvas_id(&canvas);
     eframe::WebRunner::new()
         .start(
             canvas,
@@ -53,6 +55,7 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, controls: String) -> Resu
             Box::new(move |cc| {
                 // eframe has its adapter and device by now.
                 mark("device-ready");
+                cc.egui_ctx.add_plugin(access::AccessPlugin::new(canvas_id));
                 let mut app = GimbalApp::new(
                     cc,
                     AppOptions {

@@ -99,12 +99,25 @@ pub fn angle_slider(
     response
 }
 
-/// Rows of read-only numbers, right-aligned in a monospace grid.
-pub fn number_grid<const C: usize>(ui: &mut egui::Ui, id: &str, rows: &[[f64; C]], state: &State) {
+/// Rows of read-only numbers, right-aligned in a monospace grid, read by a
+/// screen reader as the table `name` with numbered rows and columns.
+pub fn number_grid<const C: usize>(
+    ui: &mut egui::Ui,
+    id: &str,
+    name: &str,
+    rows: &[[f64; C]],
+    state: &State,
+) {
+    use egui::accesskit::Role;
     egui::Grid::new(id).spacing([10.0, 2.0]).show(ui, |ui| {
-        for row in rows {
+        let mut table = crate::access::table::Table::new(ui, id, name);
+        table.numbered_columns(ui, C);
+        for (r, row) in rows.iter().enumerate() {
+            table.numbered_row(ui, r + 1);
             for value in row {
-                ui.label(egui::RichText::new(state.number(*value)).monospace());
+                table.cell(ui, Role::Cell, |ui| {
+                    ui.label(egui::RichText::new(state.number(*value)).monospace())
+                });
             }
             ui.end_row();
         }

@@ -18,6 +18,8 @@ struct Host {
     incoming: Option<Incoming>,
     published: Vec<String>,
     on_screen: bool,
+    /// How much larger than laid out the page shows the embed (a scaled slide).
+    visual_scale: f32,
 }
 
 struct TestPort(Rc<RefCell<Host>>);
@@ -34,6 +36,10 @@ impl LinkPort for TestPort {
     fn on_screen(&self) -> bool {
         self.0.borrow().on_screen
     }
+
+    fn visual_scale(&self) -> f32 {
+        self.0.borrow().visual_scale
+    }
 }
 
 const FOLDER: &str = "https://course.example/gimbal/";
@@ -48,6 +54,7 @@ fn embed(controls: Controls, link: &str) -> (Harness<'static, GimbalApp>, Rc<Ref
     };
     let host = Rc::new(RefCell::new(Host {
         on_screen: true,
+        visual_scale: 1.0,
         ..Host::default()
     }));
     let port = Rc::clone(&host);
@@ -88,9 +95,43 @@ fn controls_none_is_the_view_and_open_in_gimbal_beside_the_app() {
 }
 
 #[test]
+fn an_embed_on_a_scaled_slide_draws_at_the_scale_it_is_seen() {
+    // The page shows the canvas 1.37 times its layout size (reveal.js at
+    // 1600 × 1000) and sizes its pixels so: the view zooms by as much, so
+    // that its points stay the box's and its type is sharp.
+    let (mut h, host) = embed(Controls::Compact, "lesson=matrix");
+    h.run();
+    assert!((h.ctx.zoom_factor() - 1.0).abs() < 1e-4);
+    host.borrow_mut().visual_scale = 1.37;
+    h.run();
+    assert!(
+        (h.ctx.zoom_factor() - 1.37).abs() < 1e-4,
+        "{}",
+        h.ctx.zoom_factor()
+    );
+    // With the lesson's own scale too, the two multiply.
+    h.state_mut().state_mut().ui_scale = 1.5;
+    h.run();
+    assert!(
+        (h.ctx.zoom_factor() - 1.37 * 1.5).abs() < 1e-3,
+        "{}",
+        h.ctx.zoom_factor()
+    );
+    host.borrow_mut().visual_scale = 0.8;
+    h.state_mut().state_mut().ui_scale = 1.0;
+    h.run();
+    assert!(
+        (h.ctx.zoom_factor() - 0.8).abs() < 1e-4,
+        "{}",
+        h.ctx.zoom_factor()
+    );
+}
+
+#[test]
 fn the_smallest_box_keeps_its_corners_apart() {
     let host = Rc::new(RefCell::new(Host {
         on_screen: true,
+        visual_scale: 1.0,
         ..Host::default()
     }));
     let port = Rc::clone(&host);

@@ -183,6 +183,7 @@ const MALFORMED: &[(&str, &str, &str)] = &[
     ("decimals=2.5", "decimals", "0 to 10"),
     ("decimals=99999999999999999999", "decimals", "0 to 10"),
     ("present=yes", "present", "none of"),
+    ("a11y=on", "a11y", "none of"),
     ("theme=blue", "theme", "none of"),
     ("lang=fr", "lang", "no language Gimbal speaks: en, de"),
     ("lang=DE", "lang", "no language"),
@@ -601,4 +602,13 @@ mod interp {
             );
         }
     }
+}
+
+#[test]
+fn a11y_is_written_only_when_set_and_read_back() {
+    let (state, issues) = state_from_fragment(&State::default(), "lesson=euler&a11y=1");
+    assert!(issues.is_empty(), "{issues:?}");
+    assert!(state.access);
+    assert!(to_fragment(&state).ends_with("&a11y=1"));
+    assert!(!to_fragment(&State::default()).contains("a11y"));
 }

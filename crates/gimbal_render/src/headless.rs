@@ -9,6 +9,10 @@ use crate::target::SceneTarget;
 /// A device and queue with no surface.
 #[derive(Debug)]
 pub struct HeadlessGpu {
+    /// The instance it came from.
+    pub instance: wgpu::Instance,
+    /// The adapter it runs on.
+    pub adapter: wgpu::Adapter,
     /// The device.
     pub device: wgpu::Device,
     /// Its queue.
@@ -65,9 +69,11 @@ impl HeadlessGpu {
                 .await
                 .map_err(HeadlessError::NoDevice)?;
             Ok(Self {
+                adapter_info: adapter.get_info(),
+                instance,
+                adapter,
                 device,
                 queue,
-                adapter_info: adapter.get_info(),
             })
         })
     }

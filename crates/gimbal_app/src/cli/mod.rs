@@ -9,6 +9,7 @@ pub mod exercise;
 pub mod grade;
 pub mod interpolate;
 mod json;
+pub mod posters;
 pub mod render;
 
 use clap::{Parser, Subcommand};
@@ -19,6 +20,7 @@ pub use convert::ConvertArgs;
 pub use exercise::ExerciseCommand;
 pub use grade::GradeArgs;
 pub use interpolate::InterpolateArgs;
+pub use posters::PostersArgs;
 pub use render::RenderArgs;
 
 /// The text formats, shown after `gimbal --help`.
@@ -83,6 +85,8 @@ pub enum Command {
     Affine(AffineArgs),
     /// Draw a link's views into a PNG, with no window (figures for notes and slides)
     Render(RenderArgs),
+    /// Posters for every `data-gimbal` box of an HTML page: PNGs beside it, `data-poster` in it
+    Posters(PostersArgs),
     /// The exercises: list them, show one with its answer, judge an answer
     Exercise {
         /// What to do

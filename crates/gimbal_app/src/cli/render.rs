@@ -42,12 +42,18 @@ fn size(text: &str) -> Result<[u32; 2], String> {
 /// The state a link gives, or every problem with it (none is ignored: a
 /// figure for print must be the one asked for).
 fn state_of(link: &str) -> Result<State, String> {
+    whole_state(link).map_err(|problems| format!("--state: {problems}"))
+}
+
+/// The state `link` gives, or its problems joined by `; `: a figure drawn
+/// for print or a page (`gimbal render`, `gimbal posters`) takes a link whole.
+pub(crate) fn whole_state(link: &str) -> Result<State, String> {
     let (state, issues) = state_from_fragment(&State::default(), link);
     if issues.is_empty() {
         Ok(state)
     } else {
         let problems: Vec<String> = issues.iter().map(ToString::to_string).collect();
-        Err(format!("--state: {}", problems.join("; ")))
+        Err(problems.join("; "))
     }
 }
 

@@ -27,10 +27,10 @@ fn symbol(name: &str, value: &GivenValue) -> String {
     }
 }
 
-/// `m`'s rows as a grid.
-fn matrix(ui: &mut egui::Ui, id: &str, m: &DMat3, state: &State) {
+/// `m`'s rows as a grid, read as the table `name`.
+fn matrix(ui: &mut egui::Ui, id: &str, name: &str, m: &DMat3, state: &State) {
     let rows = gimbal_math::format::rows3(m);
-    number_grid(ui, id, &rows, state);
+    number_grid(ui, id, name, &rows, state);
 }
 
 /// One given value: its symbol, then the value in the lesson's notation.
@@ -42,13 +42,13 @@ fn given_row(ui: &mut egui::Ui, given: &Given, state: &State) {
             ui.horizontal(|ui| {
                 ui.label(format!("{name} ="));
                 let m = DMat3::from_cols_array(rows).transpose();
-                matrix(ui, &id, &m, state);
+                matrix(ui, &id, &name, &m, state);
             });
         }
         GivenValue::Matrix(m) => {
             ui.horizontal(|ui| {
                 ui.label(format!("{name} ="));
-                matrix(ui, &id, m, state);
+                matrix(ui, &id, &name, m, state);
             });
         }
         GivenValue::Rotation(RotationSpec::AxisAngle { axis, angle_deg }) => {

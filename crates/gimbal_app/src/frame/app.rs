@@ -39,6 +39,16 @@ impl Controls {
             _ => None,
         }
     }
+
+    /// [`Self::parse`], or what is wrong with `text`, for a message that
+    /// names where it came from.
+    ///
+    /// # Errors
+    /// `text` is none of the three.
+    pub fn named(text: &str) -> Result<Self, String> {
+        Self::parse(text)
+            .ok_or_else(|| format!("`{text}` is not one of `full`, `compact` or `none`"))
+    }
 }
 
 /// How the app starts.
@@ -385,10 +395,16 @@ impl GimbalApp {
             ctx.set_theme(preference);
         }
         let scale = self.state.ui_scale.clamp(0.5, 3.0);
-        let zoom = scale
+        let seen = self
+            .port
+            .as_ref()
+            .map_or(1.0, |port| port.visual_scale())
+            .clamp(0.1, 10.0);
+        let zoom = seen
+            * scale
             * if self.state.present {
-                // The screen's size at zoom 1, whatever the zoom now.
-                let screen = ctx.content_rect().size() * ctx.zoom_factor();
+                // The screen's size as laid out at zoom 1, whatever the zoom now.
+                let screen = ctx.content_rect().size() * ctx.zoom_factor() / seen;
                 crate::frame::layout::present_zoom(screen)
             } else {
                 1.0
@@ -424,6 +440,10 @@ impl GimbalApp {
                 &mut camera,
                 self.gpu_available,
                 self.probe.frames,
+                |view| {
+                    let notes = lesson.view_notes(&self.state, view.id);
+                    crate::access::describe::describe(view, &self.state, &notes)
+                },
             );
             if let Some(direction) = moved {
                 lesson.drag_handle(&mut self.state, view_id, direction);

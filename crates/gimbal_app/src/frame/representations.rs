@@ -2,9 +2,11 @@
 //! quaternion, axis–angle, rotation vector and Euler angles. Each one is
 //! editable; an edit becomes the new spec, and everything else follows.
 
+use crate::access::table::Table;
 use crate::link::state::State;
 use crate::widgets::{angle_edit, copy_menu, error, number_edit, number_grid, secondary, warning};
 use crate::words::{fill, tr};
+use egui::accesskit::Role;
 use gimbal_math::euler::EulerSequence;
 use gimbal_math::export::Representation;
 use gimbal_math::spec::{RotationSpec, SpecError};
@@ -71,11 +73,18 @@ pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut P
     egui::Grid::new("rep-matrix")
         .spacing([6.0, 3.0])
         .show(ui, |ui| {
+            let mut table = Table::new(ui, "rep-matrix", t.rep_matrix);
+            table.numbered_columns(ui, 3);
             for r in 0..3 {
+                table.numbered_row(ui, r + 1);
                 for c in 0..3 {
                     let name = format!("{} r{}{}", t.rep_matrix, r + 1, c + 1);
-                    changed |=
-                        number_edit(ui, &mut entries[3 * r + c], state, 0.005, &name).changed();
+                    let entry = &mut entries[3 * r + c];
+                    changed |= table
+                        .cell(ui, Role::Cell, |ui| {
+                            number_edit(ui, entry, state, 0.005, &name)
+                        })
+                        .changed();
                 }
                 ui.end_row();
             }
@@ -89,7 +98,7 @@ pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut P
         .show(ui, |ui| {
             let h = glam::DMat4::from_mat3(m);
             let rows: Vec<[f64; 4]> = (0..4).map(|r| h.row(r).to_array()).collect();
-            number_grid(ui, "rep-matrix4-grid", &rows, state);
+            number_grid(ui, "rep-matrix4-grid", t.rep_matrix4, &rows, state);
             ui.horizontal(|ui| {
                 copy_menu(ui, &rotation, Representation::Matrix4, state);
             });

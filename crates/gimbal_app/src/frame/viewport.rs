@@ -15,6 +15,10 @@ const HANDLE_GRAB_POINTS: f64 = 22.0;
 /// the view's handle, moves the handle: its new direction is returned),
 /// scroll or pinch zooms, double-click resets the camera. `frame` is the
 /// app's frame counter (the GPU side drops targets of views no longer shown).
+///
+/// For screen readers the view is an image named by `describe(&view)` (asked
+/// only while AccessKit is on), and it takes focus: then the arrow keys
+/// orbit the camera, and with Shift move the handle.
 pub fn viewport(
     ui: &mut egui::Ui,
     rect: egui::Rect,
@@ -22,9 +26,33 @@ pub fn viewport(
     camera: &mut OrbitCamera,
     gpu_available: bool,
     frame: u64,
+    describe: impl FnOnce(&View) -> String,
 ) -> (egui::Response, Option<DVec3>) {
     let id = ui.scope_id().with(("viewport", view.id));
     let response = ui.interact(rect, id, egui::Sense::click_and_drag());
+    if ui.ctx().accesskit_node_builder(id, |_| ()).is_some() {
+        let description = describe(&view);
+        let t = crate::words::tr();
+        let keys = if view.handle.is_some() {
+            t.view_keys
+        } else {
+            t.view_keys_no_handle
+        };
+        ui.ctx().accesskit_node_builder(id, |node| {
+            use egui::accesskit::{Action, Rect, Role};
+            node.set_role(Role::Image);
+            node.set_label(description);
+            node.set_description(keys);
+            node.set_bounds(Rect::new(
+                rect.min.x.into(),
+                rect.min.y.into(),
+                rect.max.x.into(),
+                rect.max.y.into(),
+            ));
+            node.add_action(Action::Focus);
+        });
+    }
+    let keyed_handle = keyboard(ui, &response, view.handle, camera);
     let size = DVec2::new(rect.width().into(), rect.height().into());
     let local = |p: egui::Pos2| DVec2::new((p.x - rect.min.x).into(), (p.y - rect.min.y).into());
     let grab_id = id.with("handle");
@@ -50,6 +78,7 @@ pub fn viewport(
     if response.drag_stopped() {
         ui.data_mut(|d| d.remove::<f64>(grab_id));
     }
+    moved = moved.or(keyed_handle);
     if let Some(handle) = view.handle
         && (grabbed.is_some() || response.hovered())
         && let Some(p) = ui.input(|i| i.pointer.hover_pos())
@@ -120,6 +149,64 @@ pub fn viewport(
         );
     }
     (response, moved)
+}
+
+/// One arrow key's turn of the camera or the handle.
+const KEY_STEP_DEG: f64 = 15.0;
+
+/// The arrow keys while the view has focus (egui then leaves them to it,
+/// instead of moving the focus): alone they orbit the camera as a drag
+/// would, with Shift they turn `handle` about the vertical axis (left,
+/// right) or towards and away from it (up, down). Returns the handle's new
+/// direction (unit).
+fn keyboard(
+    ui: &egui::Ui,
+    response: &egui::Response,
+    handle: Option<DVec3>,
+    camera: &mut OrbitCamera,
+) -> Option<DVec3> {
+    use egui::{Key, Modifiers};
+    if !response.has_focus() {
+        return None;
+    }
+    ui.memory_mut(|m| {
+        m.set_focus_lock_filter(
+            response.id,
+            egui::EventFilter {
+                horizontal_arrows: true,
+                vertical_arrows: true,
+                ..Default::default()
+            },
+        );
+    });
+    let steps = |modifiers| {
+        ui.input_mut(|i| {
+            let mut count = |key| f64::from(u8::from(i.consume_key(modifiers, key)));
+            DVec2::new(
+                count(Key::ArrowRight) - count(Key::ArrowLeft),
+                count(Key::ArrowDown) - count(Key::ArrowUp),
+            )
+        })
+    };
+    // Shift first: a pattern without Shift also matches a key with it.
+    let turn = steps(Modifiers::SHIFT);
+    let orbit = steps(Modifiers::NONE);
+    if orbit != DVec2::ZERO {
+        camera.orbit(orbit * KEY_STEP_DEG.to_radians() / OrbitCamera::RAD_PER_PIXEL);
+    }
+    let direction = handle?.try_normalize()?;
+    if turn == DVec2::ZERO {
+        return None;
+    }
+    let step = KEY_STEP_DEG.to_radians();
+    let about_vertical = glam::DQuat::from_rotation_z(turn.x * step);
+    // Down tilts away from +z, up towards it; at a pole, about y.
+    let tilt_axis = DVec3::Z
+        .cross(direction)
+        .try_normalize()
+        .unwrap_or(DVec3::Y);
+    let tilt = glam::DQuat::from_axis_angle(tilt_axis, turn.y * step);
+    (about_vertical * tilt * direction).try_normalize()
 }
 
 /// `n` parts of `rect`: two side by side (stacked in a tall area), more in

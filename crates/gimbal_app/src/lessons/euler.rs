@@ -127,7 +127,7 @@ fn convention_picker(ui: &mut egui::Ui, state: &mut State) {
         };
         format!("{s}  ({frame}, {family})")
     };
-    egui::ComboBox::from_label(t.euler_convention)
+    let picker = egui::ComboBox::from_label(t.euler_convention)
         .selected_text(describe(state.convention))
         .height(600.0)
         .show_ui(ui, |ui| {
@@ -135,9 +135,31 @@ fn convention_picker(ui: &mut egui::Ui, state: &mut State) {
                 ui.selectable_value(&mut state.convention, sequence, describe(sequence));
             }
         });
+    // egui draws the label beside the box but does not name the box by it.
+    crate::widgets::named(picker.response, t.euler_convention);
 }
 
 impl Lesson for EulerLesson {
+    fn view_notes(&self, state: &State, _view_id: &str) -> Vec<String> {
+        use crate::access::describe::spoken_angle;
+        let t = tr();
+        let set = slider_angles_deg(state).map(f64::to_radians);
+        let angles: Vec<String> = set
+            .iter()
+            .zip(["θ₁", "θ₂", "θ₃"])
+            .map(|(&a, name)| format!("{name} = {}", spoken_angle(state, a)))
+            .collect();
+        let sequence = state.convention;
+        let mut notes = vec![fill(
+            t.view_euler,
+            &[&sequence.to_string(), &angles.join(", ")],
+        )];
+        if locked(sequence, set[1]) {
+            notes.push(fill(t.view_locked, &[&spoken_angle(state, set[1])]));
+        }
+        notes
+    }
+
     fn words(&self) -> Words {
         let t = tr();
         Words {

@@ -137,6 +137,11 @@ fn to_color(dark: bool) -> [f32; 4] {
 }
 
 impl Lesson for InterpLesson {
+    fn view_notes(&self, state: &State, _view_id: &str) -> Vec<String> {
+        let t = crate::access::describe::spoken(state, state.lessons.interp.t);
+        vec![crate::words::fill(tr().view_interp, &[&t])]
+    }
+
     fn words(&self) -> Words {
         let t = tr();
         Words {

@@ -2,9 +2,11 @@
 //! RᵀR = I; the elementary rotations about x, y and z.
 
 use super::{Label, Lesson, Live, View, Words, axis_color, base_scene, basis_labels};
+use crate::access::table::Table;
 use crate::link::state::State;
 use crate::widgets::{number_edit, number_grid, secondary, warning};
 use crate::words::{fill, tr};
+use egui::accesskit::Role;
 use gimbal_math::euler::Axis;
 use gimbal_math::matrix_check::{MAX_PROJECTED_ERROR, OrthonormalityReport, nearest_rotation};
 use gimbal_math::spec::RotationSpec;
@@ -122,23 +124,30 @@ impl Lesson for MatrixLesson {
         egui::Grid::new("matrix-entries")
             .spacing([8.0, 4.0])
             .show(ui, |ui| {
+                let mut table = Table::new(ui, "matrix-entries", t.rep_matrix);
+                table.header_row(ui);
                 for (c, name) in [t.image_e1, t.image_e2, t.image_e3].iter().enumerate() {
-                    let header =
-                        ui.colored_label(axis_color(c), egui::RichText::new(*name).strong());
+                    let header = table.cell(ui, Role::ColumnHeader, |ui| {
+                        ui.colored_label(axis_color(c), egui::RichText::new(*name).strong())
+                    });
                     if header.hovered() {
                         live.lessons.matrix.hovered_column = Some(c);
                     }
                 }
                 ui.end_row();
                 for r in 0..3 {
+                    table.numbered_row(ui, r + 1);
                     for c in 0..3 {
                         let mut value = m.col(c)[r];
                         let name = fill(
                             t.matrix_entry_hint,
                             &[&(r + 1).to_string(), &(c + 1).to_string()],
                         );
-                        let response =
-                            number_edit(ui, &mut value, state, 0.005, &name).on_hover_text(&name);
+                        let response = table
+                            .cell(ui, Role::Cell, |ui| {
+                                number_edit(ui, &mut value, state, 0.005, &name)
+                            })
+                            .on_hover_text(&name);
                         if response.hovered() || response.has_focus() {
                             live.lessons.matrix.hovered_column = Some(c);
                         }
@@ -178,7 +187,13 @@ impl Lesson for MatrixLesson {
             let product = m.transpose() * m;
             secondary(ui, state, t.matrix_transpose_note);
             ui.label(t.matrix_product_label);
-            number_grid(ui, "rt-r", &gimbal_math::format::rows3(&product), state);
+            number_grid(
+                ui,
+                "rt-r",
+                t.matrix_product_label,
+                &gimbal_math::format::rows3(&product),
+                state,
+            );
         }
 
         ui.add_space(6.0);

@@ -116,6 +116,12 @@ pub trait Lesson: Sync {
     fn link_key_names(&self) -> &'static [&'static str] {
         &[]
     }
+    /// What the view `view_id` shows that its scene does not say, for its
+    /// text alternative ([`crate::access::describe`]): the Euler angles and
+    /// their lock, the interpolation's t.
+    fn view_notes(&self, _state: &State, _view_id: &str) -> Vec<String> {
+        Vec::new()
+    }
     /// The view's handle was dragged: it now points along `direction` (unit).
     fn drag_handle(&self, _state: &mut State, _view_id: &str, _direction: DVec3) {}
     /// Applies one of the lesson's own link keys; `None` if `key` is not one.

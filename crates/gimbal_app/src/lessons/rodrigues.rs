@@ -233,14 +233,14 @@ fn terms(ui: &mut egui::Ui, state: &State) {
                 ("I − P", r.perpendicular_projection),
             ] {
                 ui.label(name);
-                number_grid(ui, name, &rows(&m), state);
+                number_grid(ui, name, name, &rows(&m), state);
                 ui.end_row();
             }
             ui.label(format!("cos ω{}sin ω", crate::words::numbers::separator()));
             ui.label(egui::RichText::new(state.list(&[c, s])).monospace());
             ui.end_row();
             ui.label("R = P + cos ω (I − P) + sin ω Q");
-            number_grid(ui, "rodrigues-r", &rows(&r.rotation), state);
+            number_grid(ui, "rodrigues-r", "R", &rows(&r.rotation), state);
             ui.end_row();
         });
 }

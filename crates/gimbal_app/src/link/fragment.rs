@@ -53,7 +53,7 @@ pub const KEYS: [&str; 8] = [
 
 /// The frame's keys written only when set: a link without `lang` speaks
 /// its reader's language.
-pub const OPTIONAL_KEYS: [&str; 4] = ["lang", "exercise", "seed", "room"];
+pub const OPTIONAL_KEYS: [&str; 5] = ["lang", "exercise", "seed", "room", "a11y"];
 
 /// What is wrong with one part of a link.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -123,7 +123,8 @@ pub fn to_fragment(state: &State) -> String {
         .map(|lang| ("lang", lang.code().to_owned()))
         .into_iter()
         .chain(exercise)
-        .chain(state.room.map(|room| ("room", room.to_string())));
+        .chain(state.room.map(|room| ("room", room.to_string())))
+        .chain(state.access.then(|| ("a11y", "1".to_owned())));
     // Then the lessons' own settings, where they differ from the defaults.
     let lesson_keys = crate::lessons::LESSONS
         .iter()
@@ -286,6 +287,7 @@ fn apply_key(state: &mut State, key: &str, value: &str) -> Result<(), String> {
                 .ok_or_else(|| fill(t.link_decimals, &[value, &MAX_DECIMALS.to_string()]))?;
         }
         "present" => state.present = crate::link::values::flag(value)?,
+        "a11y" => state.access = crate::link::values::flag(value)?,
         "theme" => {
             state.theme = match value {
                 "system" => ThemeChoice::System,

@@ -60,6 +60,14 @@ pub trait LinkPort {
         true
     }
 
+    /// How much larger the view is seen than it is laid out: the CSS zoom
+    /// and transforms of the page around an embed (a reveal.js slide
+    /// scaled to its window). The view draws that much larger in points,
+    /// so that it is sharp and the pointer lands where it is seen.
+    fn visual_scale(&self) -> f32 {
+        1.0
+    }
+
     /// A picture the page asked for (an embed's `saveImage`), once.
     fn take_image_request(&mut self) -> Option<crate::share::export::ImageRequest> {
         None

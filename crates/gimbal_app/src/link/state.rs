@@ -187,6 +187,10 @@ pub struct State {
     /// not kept by the desktop, whose next start is a lesson of its own.
     #[serde(skip)]
     pub room: Option<crate::class::room::RoomCode>,
+    /// The page mirrors the UI for screen readers and the keyboard from the
+    /// start (`a11y=1`), rather than once a reader asks for it.
+    #[serde(default)]
+    pub access: bool,
 }
 
 /// An exercise as a link names it: `exercise=ID&seed=N`.
@@ -215,6 +219,7 @@ impl Default for State {
             lessons: crate::lessons::Settings::default(),
             exercise: None,
             room: None,
+            access: false,
         }
     }
 }

@@ -16,7 +16,7 @@ use crate::link::state::{State, ThemeChoice};
 pub const SIDES: std::ops::RangeInclusive<u32> = 16..=2048;
 
 /// The format egui draws into: plain RGBA, read back as the PNG's bytes.
-const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+pub(crate) const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 /// Points per pixel that make a figure look like the app on a 1280-wide
 /// laptop, scaled: type and lines keep their proportion at any size.
@@ -119,7 +119,7 @@ pub fn draw_figure(
             }
             let rects = split(rect, views.len());
             for (view, rect) in views.into_iter().zip(rects) {
-                let _ = viewport(ui, rect, view, &mut camera, true, 0);
+                let _ = viewport(ui, rect, view, &mut camera, true, 0, |_| String::new());
             }
         });
         upload_textures(device, queue, &mut renderer, &mut output.textures_delta);
@@ -134,7 +134,7 @@ pub fn draw_figure(
 }
 
 /// Sends egui's new and changed textures to the GPU and frees the old ones.
-fn upload_textures(
+pub(crate) fn upload_textures(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     renderer: &mut egui_wgpu::Renderer,
@@ -152,7 +152,7 @@ fn upload_textures(
 }
 
 /// Tessellates and draws one egui frame into a new texture, on `clear`.
-fn draw(
+pub(crate) fn draw(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     renderer: &mut egui_wgpu::Renderer,

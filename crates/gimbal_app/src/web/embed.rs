@@ -39,6 +39,8 @@ struct Host {
     frames: Cell<u64>,
     backend: Cell<&'static str>,
     link_issues: Cell<usize>,
+    /// How much larger the page shows the canvas than its layout size.
+    visual_scale: Cell<f32>,
     /// A picture the page asked for, for the next frame.
     image_request: RefCell<Option<crate::share::export::ImageRequest>>,
     /// The embed is the page (`embed.html`): it publishes the probe the
@@ -77,6 +79,10 @@ impl LinkPort for HostPort {
 
     fn take_image_request(&mut self) -> Option<crate::share::export::ImageRequest> {
         self.0.image_request.borrow_mut().take()
+    }
+
+    fn visual_scale(&self) -> f32 {
+        self.0.visual_scale.get()
     }
 
     fn answered(&mut self, event: &crate::exercises::AnswerEvent) {
@@ -177,11 +183,8 @@ impl Embed {
         on_answer: js_sys::Function,
     ) -> Result<Embed, JsValue> {
         init_logger();
-        let controls = Controls::parse(&controls).ok_or_else(|| {
-            JsError::new(&format!(
-                "controls: `{controls}` is not one of `full`, `compact` or `none`"
-            ))
-        })?;
+        let controls =
+            Controls::named(&controls).map_err(|why| JsError::new(&format!("controls: {why}")))?;
         let host = Rc::new(Host {
             incoming: RefCell::new(None),
             link: RefCell::new(opened_link(&state)),
@@ -192,6 +195,7 @@ impl Embed {
             frames: Cell::new(0),
             backend: Cell::new("none"),
             link_issues: Cell::new(0),
+            visual_scale: Cell::new(1.0),
             image_request: RefCell::new(None),
             is_page,
         });
@@ -201,6 +205,7 @@ impl Embed {
         }
         let runner = eframe::WebRunner::new();
         let port = Rc::clone(&host);
+        let canvas_id = super::access::canvas_id(&canvas);
         runner
             .start(
                 canvas,
@@ -219,6 +224,8 @@ impl Embed {
                         });
                     }
                     *port.ctx.borrow_mut() = Some(cc.egui_ctx.clone());
+                    cc.egui_ctx
+                        .add_plugin(super::access::AccessPlugin::new(canvas_id));
                     let mut app = GimbalApp::new(
                         cc,
                         AppOptions {
@@ -279,6 +286,17 @@ impl Embed {
         Ok(())
     }
 
+    /// How much larger than its layout size the page shows the canvas
+    /// (CSS zoom and transforms of its ancestors, as reveal.js scales a
+    /// slide): the view's type and lines grow with it, and the pointer
+    /// lands where it is seen. The page sizes the canvas's pixels to match.
+    pub fn set_visual_scale(&self, scale: f32) {
+        if scale.is_finite() && scale > 0.0 && (scale - self.host.visual_scale.get()).abs() > 1e-4 {
+            self.host.visual_scale.set(scale);
+            self.host.wake();
+        }
+    }
+
     /// The link of the view shown.
     #[must_use]
     pub fn get(&self) -> String {
@@ -292,6 +310,18 @@ impl Embed {
         if visible {
             self.host.wake();
         }
+    }
+
+    /// The title of the lesson shown, in the embed's language: what its
+    /// accessibility mirror is named by.
+    #[must_use]
+    pub fn lesson_title(&self) -> String {
+        let link = self.host.link.borrow();
+        let lesson = link
+            .split('&')
+            .find_map(|pair| pair.strip_prefix("lesson="))
+            .unwrap_or(crate::lessons::DEFAULT_LESSON);
+        crate::lessons::by_id(lesson).title().to_owned()
     }
 
     /// Frames drawn so far.

@@ -146,7 +146,9 @@ pub fn app(size: egui::Vec2, lang: Lang, link: &str) -> Harness<'static, GimbalA
 
 /// The labels and controls in sight (vertically: a panel scrolls), each
 /// with its text and rectangle: the leaves of the accessibility tree, less
-/// the panels' resize handles, which sit on an edge by design.
+/// the panels' resize handles, which sit on an edge by design, and the 3D
+/// views (an image named by its description: the views themselves, which
+/// [`cut_off`] checks the others against).
 pub fn shown_widgets(h: &Harness<'_, GimbalApp>) -> Vec<(String, egui::Rect)> {
     use egui_kittest::kittest::NodeT as _;
     let screen = h.ctx.content_rect();
@@ -157,7 +159,12 @@ pub fn shown_widgets(h: &Harness<'_, GimbalApp>) -> Vec<(String, egui::Rect)> {
             continue;
         };
         let splitter = access.role() == egui::accesskit::Role::Splitter;
-        if splitter || node.children().next().is_some() || access.bounding_box().is_none() {
+        // Of the images, only a 3D view takes the focus (for its keys).
+        let view = access.role() == egui::accesskit::Role::Image
+            && access
+                .data()
+                .supports_action(egui::accesskit::Action::Focus);
+        if splitter || view || node.children().next().is_some() || access.bounding_box().is_none() {
             continue;
         }
         let rect = node.rect();

@@ -377,6 +377,7 @@ fn step_slider(ui: &mut egui::Ui, state: &mut State) {
                         number_grid(
                             ui,
                             &format!("affine-factor-{k}"),
+                            &format!("{} {}", t.affine_factor_label, k + 1),
                             &rows4(&step.factor),
                             state,
                         );
@@ -385,6 +386,7 @@ fn step_slider(ui: &mut egui::Ui, state: &mut State) {
                         number_grid(
                             ui,
                             &format!("affine-partial-{k}"),
+                            &format!("{} {}", t.affine_so_far_label, k + 1),
                             &rows4(&step.world_from_object),
                             state,
                         );
@@ -400,13 +402,19 @@ fn composed(ui: &mut egui::Ui, state: &mut State) {
     let shown = state.lessons.affine.shown_steps;
     let m = product_up_to(&state.lessons.affine.stack, shown);
     ui.label(egui::RichText::new(t.affine_composed).strong());
-    number_grid(ui, "affine-m", &rows4(&m), state);
+    number_grid(ui, "affine-m", t.affine_composed, &rows4(&m), state);
     let det = m.determinant();
     ui.label(egui::RichText::new(format!("det M = {}", state.number(det))).monospace());
     match gimbal_math::affine::try_inverse(&m) {
         Ok(inverse) => {
             ui.label(egui::RichText::new(t.affine_inverse).strong());
-            number_grid(ui, "affine-inverse", &rows4(&inverse), state);
+            number_grid(
+                ui,
+                "affine-inverse",
+                t.affine_inverse,
+                &rows4(&inverse),
+                state,
+            );
             ui.checkbox(
                 &mut state.lessons.affine.apply_inverse,
                 t.affine_apply_inverse,

@@ -74,7 +74,7 @@ pub fn show(ui: &mut egui::Ui, state: &mut State) {
         .show(ui, |ui| {
             let mono = |text: String| egui::RichText::new(text).monospace();
             ui.label("R");
-            number_grid(ui, "rodrigues-inverse-r", &rows(&r), state);
+            number_grid(ui, "rodrigues-inverse-r", "R", &rows(&r), state);
             ui.end_row();
             ui.label("tr R");
             ui.label(mono(state.number(found.trace)));
@@ -83,7 +83,13 @@ pub fn show(ui: &mut egui::Ui, state: &mut State) {
             ui.label(mono(state.number((found.trace - 1.0) / 2.0)));
             ui.end_row();
             ui.label("(R − Rᵀ)/2 = sin ω [n]×");
-            number_grid(ui, "rodrigues-inverse-skew", &rows(&skew), state);
+            number_grid(
+                ui,
+                "rodrigues-inverse-skew",
+                "(R − Rᵀ)/2",
+                &rows(&skew),
+                state,
+            );
             ui.end_row();
             ui.label("sin ω = ‖vee‖");
             ui.label(mono(state.number(vee.length())));
@@ -99,7 +105,13 @@ pub fn show(ui: &mut egui::Ui, state: &mut State) {
     if found.method == AxisMethod::SymmetricPart {
         let b = (r + r.transpose()) * 0.5 - DMat3::IDENTITY * ((found.trace - 1.0) / 2.0);
         ui.label("(R + Rᵀ)/2 − cos ω I = (1 − cos ω) n nᵀ");
-        number_grid(ui, "rodrigues-inverse-sym", &rows(&b), state);
+        number_grid(
+            ui,
+            "rodrigues-inverse-sym",
+            "(R + Rᵀ)/2 − cos ω I",
+            &rows(&b),
+            state,
+        );
     }
 }
 

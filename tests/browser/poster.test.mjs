@@ -1,0 +1,218 @@
+// Figures that show at once and print, in Debian's Chromium: the notes
+// page's posters (made by `gimbal posters`) show before any wasm arrives
+// and give way to the live figure with the same framing; a figure that
+// starts on interaction fetches no wasm until it is touched; and the notes
+// page printed to PDF shows every figure, live or not.
+
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { PNG } from 'pngjs';
+import { artifacts, crop, differingShare, dist, embedFrames, openUrl, screenshot, settle, waitUntil } from './helpers.mjs';
+import { serveDirectory } from './static_server.mjs';
+
+let gimbal;
+before(async () => {
+  gimbal = await serveDirectory(dist);
+});
+after(async () => {
+  await gimbal.close();
+});
+
+/// The statuses of every embed of the page.
+const statuses = (page) => page.evaluate(async () => {
+  const { mounted } = await import('/gimbal-embed.js');
+  return mounted().map((view) => view.status());
+});
+
+/// `png` cut to the element's box.
+async function cropTo(page, png, selector) {
+  return crop(png, await page.locator(selector).boundingBox(), png.width / page.viewportSize().width);
+}
+
+/// Holds back every wasm request until `release()`; counts them.
+async function holdWasm(page) {
+  let release;
+  const released = new Promise((resolve) => { release = resolve; });
+  const fetched = [];
+  await page.route('**/*.wasm', async (route) => {
+    fetched.push(route.request().url());
+    await released;
+    await route.continue();
+  });
+  return { fetched, release };
+}
+
+describe('posters, webgpu', () => {
+  for (const colorScheme of ['light', 'dark']) {
+    test(`the notes page shows its posters before the wasm, then the live figures in the same place (${colorScheme})`, async () => {
+      let held;
+      // A sharp screen, as the notes' posters (`--scale 2`) are made for.
+      const session = await openUrl('webgpu', `${gimbal.url}/examples/notes.html`, { width: 1280, height: 800 }, async (page) => {
+        held = await holdWasm(page);
+      }, { deviceScaleFactor: 2, colorScheme });
+      const { page, errors } = session;
+      try {
+        const figure = '[data-gimbal^="lesson=affine"]';
+        await page.waitForFunction((sel) => document.querySelector(`${sel} img.gimbal-poster`)?.complete, figure);
+        const src = await page.getAttribute(`${figure} img.gimbal-poster`, 'src');
+        assert.equal(src.includes('-dark-'), colorScheme === 'dark', `the ${colorScheme} poster: ${src}`);
+        const poster = await cropTo(page, await screenshot(page, `poster-before-wasm-${colorScheme}`), figure);
+        assert.ok(differingShare(poster, blankLike(poster)) > 0.05, 'the poster shows the figure');
+        assert.ok((await statuses(page)).every((status) => !status.started && status.poster), 'nothing runs yet');
+
+        held.release();
+        await waitUntil(page, async () => {
+          const { viewOf } = await import('/gimbal-embed.js');
+          const status = viewOf(document.querySelector('[data-gimbal^="lesson=affine"]')).status();
+          return status.frames > 0 && !status.poster;
+        });
+        const live = await cropTo(page, await screenshot(page, `poster-first-live-frame-${colorScheme}`), figure);
+        const changed = differingShare(poster, live);
+        console.log(`poster → first live frame (${colorScheme}): ${(changed * 100).toFixed(2)} % of pixels differ clearly`);
+        assert.ok(changed < 0.03, `${(changed * 100).toFixed(2)} % of the figure changed when the live one replaced its poster`);
+        assert.equal(await page.locator(`${figure} img.gimbal-poster`).count(), 0, 'the poster is gone');
+        assert.deepEqual(errors, []);
+      } finally {
+        await session.close();
+      }
+    });
+  }
+
+  test('a figure that starts on interaction fetches no wasm until it is clicked, then runs', async () => {
+    const poster = readdirSync(join(dist, 'examples/notes.posters')).find((name) => name.startsWith('euler-'));
+    const html = `<!doctype html><html><head><link rel="icon" href="/favicon.svg" type="image/svg+xml"></head><body style="margin:0">
+      <div id="fig" data-gimbal="lesson=euler&amp;convention=ZYX&amp;rotation=euler:ZYX:30,45,20" data-start="interaction"
+           data-poster="/examples/notes.posters/${poster}" aria-label="Euler angles" style="width:780px;height:420px"></div>
+      <div id="bare" data-gimbal="lesson=quat" data-start="interaction" style="width:400px;height:300px"></div>
+      <div id="scripted" style="width:400px;height:300px"></div>
+      <script type="module" src="/gimbal-embed.js"></script></body></html>`;
+    const pages = await serveDirectory(dist, { files: { '/touch.html': html } });
+    const wasm = [];
+    const session = await openUrl('webgpu', `${pages.url}/touch.html`, { width: 1280, height: 800 }, async (page) => {
+      page.on('request', (request) => {
+        if (request.url().endsWith('.wasm')) wasm.push(request.url());
+      });
+    });
+    const { page, errors } = session;
+    try {
+      await page.waitForFunction(() => document.querySelector('#fig img.gimbal-poster')?.complete);
+      // From a script: the poster and the start are options of mount(), and a bad start is refused.
+      const scripted = await page.evaluate(async (url) => {
+        const { mount } = await import('/gimbal-embed.js');
+        const element = document.querySelector('#scripted');
+        await mount(element, { state: 'lesson=matrix', poster: url, start: 'interaction' });
+        const refused = await mount(document.createElement('div'), { start: 'later' }).then(() => null, (e) => e.message);
+        return { src: element.querySelector('img.gimbal-poster')?.getAttribute('src'), refused };
+      }, `/examples/notes.posters/${poster}`);
+      assert.equal(scripted.src, `/examples/notes.posters/${poster}`);
+      assert.match(scripted.refused, /start is `later`/);
+      await page.waitForTimeout(1500);
+      await screenshot(page, 'poster-interaction-hint');
+      assert.deepEqual(wasm, [], 'no wasm before the first touch');
+      assert.equal(await page.locator('#fig .gimbal-hint').isVisible(), true, 'the hint shows');
+      assert.equal(await page.getAttribute('#fig', 'role'), 'button');
+      assert.match(await page.getAttribute('#fig', 'aria-label'), /^Euler angles: /);
+      assert.match(await page.textContent('#bare'), /click/);
+      await page.click('#fig', { position: { x: 400, y: 200 } });
+      await waitUntil(page, async () => {
+        const { viewOf } = await import('/gimbal-embed.js');
+        return viewOf(document.querySelector('#fig')).status().frames > 0;
+      });
+      assert.equal(wasm.length, 1, `one bundle: ${wasm}`);
+      assert.equal(await page.getAttribute('#fig', 'aria-label'), 'Euler angles', 'its own label again');
+      assert.equal(await page.getAttribute('#fig', 'role'), null);
+      const bare = (await statuses(page))[1];
+      assert.equal(bare.started, false, 'the other waits for its own touch');
+      // A keyboard reader starts one by focusing it.
+      await page.focus('#bare');
+      await waitUntil(page, async () => {
+        const { viewOf } = await import('/gimbal-embed.js');
+        return viewOf(document.querySelector('#bare')).status().frames > 0;
+      });
+      assert.deepEqual(errors, []);
+    } finally {
+      await session.close();
+      await pages.close();
+    }
+  });
+});
+
+/// An image the size of `png`, all the colour of its top-left pixel.
+function blankLike(png) {
+  const out = new PNG({ width: png.width, height: png.height });
+  for (let i = 0; i < out.data.length; i += 4) {
+    for (let c = 0; c < 4; c++) out.data[i + c] = png.data[c];
+  }
+  return out;
+}
+
+describe('print, webgpu', () => {
+  test('the notes page printed to PDF shows every figure, live or not yet started', async () => {
+    const session = await openUrl('webgpu', `${gimbal.url}/examples/notes.html`, { width: 1280, height: 800 });
+    const { page, errors } = session;
+    const folder = mkdtempSync(join(tmpdir(), 'gimbal-print-'));
+    try {
+      // The first three run (scrolled past); the last, below the fold, never started.
+      await page.locator('[data-gimbal^="lesson=rodrigues"]').scrollIntoViewIfNeeded();
+      await waitUntil(page, async () => {
+        const { mounted } = await import('/gimbal-embed.js');
+        return mounted().filter((view) => view.status().frames > 0).length >= 3;
+      }, null, { what: 'three figures to start' });
+      await settle(page, embedFrames());
+      const pdf = join(folder, 'notes.pdf');
+      await page.pdf({ path: pdf, format: 'A4', printBackground: false });
+      execFileSync('pdftoppm', ['-r', '60', '-png', pdf, join(folder, 'page')]);
+      const pages = readdirSync(folder).filter((name) => name.endsWith('.png')).sort();
+      let figures = 0;
+      for (const name of pages) {
+        const png = PNG.sync.read(readFileSync(join(folder, name)));
+        writeFileSync(join(artifacts, `print-notes-${name}`), PNG.sync.write(png));
+        figures += figureBlocks(png);
+      }
+      assert.equal(figures, 4, `every figure printed (${pages.length} pages)`);
+      // After the print the live figures are live again.
+      const shown = await page.evaluate(() => [...document.querySelectorAll('.gimbal-print')].length);
+      assert.equal(shown, 0, 'the stills are gone after the print');
+      assert.deepEqual(errors, []);
+    } finally {
+      rmSync(folder, { recursive: true, force: true });
+      await session.close();
+    }
+  });
+});
+
+/// How many figures a printed page shows: runs of rows in which most
+/// pixels are the light grey of a view's background (paper is white, and
+/// a canvas that printed blank leaves only white) and some strong colour
+/// (the object and the axes), at least 60 rows tall (a figure is 420 px
+/// high on screen, about 140 rows at 60 dpi).
+function figureBlocks(png) {
+  let blocks = 0;
+  let run = 0;
+  let colourRows = 0;
+  for (let y = 0; y < png.height; y++) {
+    let grey = 0;
+    let colour = 0;
+    for (let x = 0; x < png.width; x++) {
+      const i = (y * png.width + x) * 4;
+      const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
+      if (Math.max(r, g, b) - Math.min(r, g, b) < 8 && r > 200 && r < 250) grey++;
+      if (Math.max(r, g, b) - Math.min(r, g, b) > 60) colour++;
+    }
+    const figureRow = grey > png.width * 0.3;
+    if (figureRow) {
+      run++;
+      colourRows += colour > 2 ? 1 : 0;
+    }
+    if (!figureRow || y === png.height - 1) {
+      if (run >= 60 && colourRows > 10) blocks++;
+      run = 0;
+      colourRows = 0;
+    }
+  }
+  return blocks;
+}

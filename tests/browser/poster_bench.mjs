@@ -1,0 +1,189 @@
+// What posters buy a page of notes, over cold loads in headless Chromium
+// on a throttled network (a lecture hall's Wi-Fi): a benchmark (`cargo
+// xtask bench` runs it), never a test: it prints numbers and asserts
+// nothing about them.
+//
+//   node poster_bench.mjs [--runs 5] DIST PAGES
+//
+// DIST is `cargo xtask dist`'s folder (served with its brotli copies, as a
+// static host sends them); PAGES holds the pages `cargo xtask bench`
+// writes: `six.html` (six figures), `six-posters.html` (the same with the
+// posters of `gimbal posters`), `six-touch.html` (posters, started on
+// interaction). Printed: the median time from navigation until all six
+// boxes show their figure (a poster, or the live view), with posters and
+// without; the wasm bytes fetched before the first touch when the figures
+// start on interaction; and what a browser with `navigator.gpu` but no
+// adapter pays for the lab's early WebGPU download, against one without
+// `navigator.gpu`.
+
+import { readFileSync, readdirSync, statSync } from 'node:fs';
+import { join, relative } from 'node:path';
+import { launch } from './chromium.mjs';
+import { waitUntil } from './helpers.mjs';
+import { serveDirectory } from './static_server.mjs';
+
+const args = process.argv.slice(2);
+let runs = 5;
+const folders = [];
+for (let i = 0; i < args.length; i++) {
+  if (args[i] === '--runs') runs = Number(args[++i]);
+  else folders.push(args[i]);
+}
+if (folders.length !== 2 || !(runs >= 1)) {
+  console.error('usage: node poster_bench.mjs [--runs N] DIST PAGES');
+  process.exit(2);
+}
+const [dist, pagesDir] = folders;
+
+/// The networks: a good Wi-Fi, and a lecture hall's crowded one (or a
+/// phone's 3G): bits a second down (a half of it up), round trip in ms.
+const NETWORKS = [
+  { words: '10 Mbit/s, 40 ms', conditions: network(10e6, 40) },
+  { words: '2 Mbit/s, 150 ms', conditions: network(2e6, 150) },
+];
+
+function network(bitsPerSecond, latency) {
+  return { offline: false, latency, downloadThroughput: bitsPerSecond / 8, uploadThroughput: bitsPerSecond / 16 };
+}
+
+/// Every file under `dir`, as `/bench/…` for the server.
+function benchFiles(dir) {
+  const files = {};
+  const walk = (at) => {
+    for (const name of readdirSync(at)) {
+      const path = join(at, name);
+      if (statSync(path).isDirectory()) walk(path);
+      else files[`/bench/${relative(dir, path)}`] = readFileSync(path);
+    }
+  };
+  walk(dir);
+  return files;
+}
+
+const server = await serveDirectory(dist, { files: benchFiles(pagesDir), precompressed: true });
+
+/// A cold browser on the throttled network, with the wasm bytes it fetches counted.
+async function coldPage(conditions, initScript = null) {
+  const session = await launch('webgpu', { width: 1280, height: 800 });
+  const cdp = await session.context.newCDPSession(session.page);
+  await cdp.send('Network.enable');
+  await cdp.send('Network.emulateNetworkConditions', conditions);
+  const wasm = { requests: 0, bytes: new Map() };
+  const urls = new Map();
+  cdp.on('Network.requestWillBeSent', ({ requestId, request }) => {
+    if (request.url.endsWith('.wasm')) {
+      wasm.requests++;
+      urls.set(requestId, request.url);
+    }
+  });
+  cdp.on('Network.dataReceived', ({ requestId, encodedDataLength }) => {
+    const url = urls.get(requestId);
+    if (url) wasm.bytes.set(url, (wasm.bytes.get(url) ?? 0) + encodedDataLength);
+  });
+  if (initScript) await session.page.addInitScript(initScript);
+  return { ...session, wasm };
+}
+
+/// Records on `window.__allShown` when every `[data-gimbal]` box shows its
+/// figure: its poster decoded, or its live view drawn.
+function watchBoxes() {
+  const tick = async () => {
+    const { viewOf } = await import('/gimbal-embed.js');
+    const boxes = [...document.querySelectorAll('[data-gimbal]')];
+    const shown = boxes.filter((box) => {
+      const poster = box.querySelector('img.gimbal-poster');
+      if (poster?.complete && poster.naturalWidth > 0) return true;
+      return (viewOf(box)?.status().frames ?? 0) > 0;
+    });
+    if (boxes.length > 0 && shown.length === boxes.length) window.__allShown = performance.now();
+    else requestAnimationFrame(tick);
+  };
+  addEventListener('DOMContentLoaded', () => requestAnimationFrame(tick));
+}
+
+/// One cold load of `page`: milliseconds from navigation until all six show.
+async function timeToAllShown(page, conditions) {
+  const session = await coldPage(conditions, watchBoxes);
+  try {
+    await session.page.goto(`${server.url}/bench/${page}`);
+    await session.page.waitForFunction(() => window.__allShown !== undefined, null, { timeout: 180_000 });
+    return await session.page.evaluate(() => window.__allShown);
+  } finally {
+    await session.close();
+  }
+}
+
+const median = (values) => {
+  const sorted = [...values].sort((a, b) => a - b);
+  return sorted[Math.floor(sorted.length / 2)];
+};
+
+for (const { words, conditions } of NETWORKS) {
+  console.log(`\nposters: six figures of a notes page, cold loads on ${words}, median of ${runs}`);
+  const times = { 'six.html': [], 'six-posters.html': [] };
+  for (let run = 0; run < runs; run++) {
+    for (const page of Object.keys(times)) times[page].push(await timeToAllShown(page, conditions));
+  }
+  const without = median(times['six.html']);
+  const withPosters = median(times['six-posters.html']);
+  const list = (page) => times[page].map((t) => t.toFixed(0)).join(', ');
+  console.log(`  all six shown, no posters        ${without.toFixed(0).padStart(7)} ms   (${list('six.html')})`);
+  console.log(`  all six shown, with posters      ${withPosters.toFixed(0).padStart(7)} ms   (${list('six-posters.html')})`);
+  console.log(`  with / without                   ${(withPosters / without).toFixed(3).padStart(7)} ×   (goal: at most 0.2 ×)`);
+}
+const slow = NETWORKS[NETWORKS.length - 1];
+
+// Started on interaction: nothing of the wasm before the first touch.
+{
+  const session = await coldPage(slow.conditions, watchBoxes);
+  try {
+    await session.page.goto(`${server.url}/bench/six-touch.html`);
+    await session.page.waitForFunction(() => window.__allShown !== undefined, null, { timeout: 180_000 });
+    await session.page.waitForTimeout(3000);
+    const before = [...session.wasm.bytes.values()].reduce((a, b) => a + b, 0);
+    const requestsBefore = session.wasm.requests;
+    const touched = Date.now();
+    await session.page.click('[data-gimbal]');
+    await waitUntil(session.page, async () => {
+      const { viewOf } = await import('/gimbal-embed.js');
+      return (viewOf(document.querySelector('[data-gimbal]'))?.status().frames ?? 0) > 0;
+    }, null, { timeout: 180_000, what: 'the touched figure' });
+    const live = Date.now() - touched;
+    console.log(`\nstart: 'interaction' (${slow.words}): before the first touch ${requestsBefore} wasm requests, ${before} bytes; the touched figure live ${live} ms after it`);
+  } finally {
+    await session.close();
+  }
+}
+
+// The lab's page where `navigator.gpu` has no adapter: its early WebGPU
+// download is aborted once the adapter request says no.
+{
+  const noAdapter = () => {
+    if (navigator.gpu) navigator.gpu.requestAdapter = async () => null;
+  };
+  const noGpu = () => { delete Navigator.prototype.gpu; };
+  const firstFrame = async (init) => {
+    const session = await coldPage(slow.conditions, init);
+    try {
+      await session.page.goto(`${server.url}/`);
+      await session.page.waitForFunction(() => (window.__gimbal?.frames ?? 0) > 0, null, { timeout: 180_000 });
+      const ms = await session.page.evaluate(() => window.__gimbal.firstFrameMs ?? performance.now());
+      const webgpu = [...session.wasm.bytes].filter(([url]) => url.includes('/webgpu/')).reduce((sum, [, n]) => sum + n, 0);
+      return { ms, webgpu };
+    } finally {
+      await session.close();
+    }
+  };
+  const rows = { noAdapter: [], noGpu: [] };
+  for (let run = 0; run < runs; run++) {
+    rows.noAdapter.push(await firstFrame(noAdapter));
+    rows.noGpu.push(await firstFrame(noGpu));
+  }
+  const ms = (list) => median(list.map((r) => r.ms));
+  const bytes = (list) => median(list.map((r) => r.webgpu));
+  console.log(`\nWebGL2 in a browser with navigator.gpu but no adapter (the lab's page, ${slow.words}, median of ${runs}):`);
+  console.log(`  first frame, gpu without adapter ${ms(rows.noAdapter).toFixed(0).padStart(7)} ms, WebGPU wasm bytes fetched before the abort: ${bytes(rows.noAdapter)}`);
+  console.log(`  first frame, no navigator.gpu    ${ms(rows.noGpu).toFixed(0).padStart(7)} ms, WebGPU wasm bytes fetched: ${bytes(rows.noGpu)}`);
+}
+
+await server.close();
