@@ -76,3 +76,31 @@ export async function instantiate(loading) {
   mark('wasm-ready');
   return glue;
 }
+
+/// Calls `then(message)` once if the app panics. The bundle aborts on a
+/// panic, so every view of its wasm instance has stopped for good; its
+/// panic hook tells the page first (`gimbal:panic`, `web/panic.rs`).
+export function onPanic(then) {
+  window.addEventListener('gimbal:panic', (event) => then(String(event.detail ?? '')), { once: true });
+}
+
+/// What a view that stopped shows in its place: why, the link of the view
+/// it showed (`link`, opened anew by a click), and a button that reloads.
+export function stoppedNotice(words, why, link) {
+  const notice = document.createElement('div');
+  notice.setAttribute('role', 'alert');
+  notice.className = 'gimbal-stopped';
+  const text = document.createElement('p');
+  text.textContent = words.crashed(why);
+  const actions = document.createElement('p');
+  const kept = document.createElement('a');
+  kept.href = link;
+  kept.textContent = words.keptView;
+  const reload = document.createElement('button');
+  reload.type = 'button';
+  reload.textContent = words.reload;
+  reload.addEventListener('click', () => window.location.reload());
+  actions.append(kept, ' ', reload);
+  notice.append(text, actions);
+  return notice;
+}

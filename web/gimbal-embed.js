@@ -8,6 +8,7 @@
 //   view.on('change', (state) => …);                           // after a drag in the embed
 //   view.on('answer', (answer) => …);  // an exercise's answer judged: { exercise, seed, answer,
 //                                      //   correct, diagnosis, attempts, link, url }
+//   view.on('error', ({ message, link }) => …);  // Gimbal stopped (a bug): the box says so
 //   await view.saveImage({ width: 1600, height: 1000, transparent: true }); // a PNG download
 //   view.destroy();
 //
@@ -27,7 +28,9 @@
 // (`import.meta.url`), so the page may be on another host, which must then
 // send `Access-Control-Allow-Origin` (the hosting README says how).
 
-import { describe, hasWebGl2, instantiate, mayRunWebGpu, preload, webGpuAdapter } from './bundle.js';
+import {
+  describe, hasWebGl2, instantiate, mayRunWebGpu, onPanic, preload, stoppedNotice, webGpuAdapter,
+} from './bundle.js';
 import {
   afterFirstFrame, clearHint, onFirstInteraction, postersInSight, printStills, showHint, showPoster,
 } from './poster.js';
@@ -53,11 +56,15 @@ const APP_FOLDER = new URL('./', import.meta.url).href;
 
 let glue = null;
 
+/// Whether the page's wasm is the WebGL2 one because WebGPU's device was
+/// lost and no new adapter came.
+let webGl2Only = false;
+
 /// The page's one Gimbal wasm, loaded on the first embed's start.
 function gimbalWasm() {
   glue ??= (async () => {
     await postersInSight(START_PX, POSTERS_FIRST_MS);
-    const webGpu = mayRunWebGpu() && await webGpuAdapter();
+    const webGpu = !webGl2Only && mayRunWebGpu() && await webGpuAdapter();
     if (!webGpu && !hasWebGl2()) {
       throw new Error(wordsIn(languageOf()).noGpu);
     }
@@ -70,6 +77,27 @@ function gimbalWasm() {
 let starting = Promise.resolve();
 
 const views = new Map();
+
+/// What the wasm said as it panicked, once it has: every embed of the page
+/// runs in its one instance, which has stopped, so each box says so.
+let panicked = null;
+onPanic((why) => {
+  panicked = why;
+  for (const view of views.values()) view.stopped(why);
+});
+
+// WebGPU's device is lost (`web/gpu_loss.rs`): every view on it (they share
+// it) starts again on a new one, or on WebGL2 when the browser gives no
+// adapter any more (a second wasm instance, the first one's views gone).
+window.addEventListener('gimbal:gpu-lost', async (event) => {
+  const lost = [...views.values()].filter((view) => view.canvas?.id === event.detail?.canvas);
+  if (lost.length === 0) return;
+  if (!(await webGpuAdapter())) {
+    webGl2Only = true;
+    glue = null;
+  }
+  for (const view of lost) view.recover();
+});
 
 /// Starts or stops what each observed box shows as it nears or leaves the viewport.
 const observer = new IntersectionObserver((entries) => {
@@ -139,6 +167,7 @@ class View {
     this.started = null;
     this.listeners = new Set();
     this.answerListeners = new Set();
+    this.errorListeners = new Set();
     this.visible = false;
     this.destroyed = false;
     const words = wordsIn(languageOf(state));
@@ -150,7 +179,7 @@ class View {
       set: (next) => this.set(next),
       get: () => this.get(),
       on: (event, listener) => this.on(event, listener),
-      off: (event, listener) => (event === 'answer' ? this.answerListeners : this.listeners).delete(listener),
+      off: (event, listener) => this.listenersOf(event)?.delete(listener),
       destroy: () => this.destroy(),
       saveImage: (options) => this.saveImage(options),
       // Whether it has started, frames drawn, the backend, problems shown,
@@ -161,6 +190,8 @@ class View {
         frames: this.embed?.frames() ?? 0,
         backend: this.embed?.backend() ?? 'none',
         issues: this.embed?.issues() ?? 0,
+        stopped: this.crashed === true,
+        restarts: this.restarts ?? 0,
       }),
       // Resolves once the view runs, starting it if it has not.
       ready: () => this.start(),
@@ -202,6 +233,10 @@ class View {
 
   async mountNow() {
     if (this.destroyed) return;
+    if (panicked !== null) {
+      this.stopped(panicked);
+      return;
+    }
     try {
       const glue = await gimbalWasm();
       const { Embed } = glue;
@@ -212,6 +247,12 @@ class View {
       // The poster stays over the canvas until the first frame is on screen.
       this.element.replaceChildren(...[canvas, this.poster, this.hint?.hint].filter(Boolean));
       this.canvas = canvas;
+      // A lost WebGL2 context: the view starts again once the browser
+      // restores it (which it does only if asked, by `preventDefault`).
+      canvas.addEventListener('webglcontextlost', (event) => event.preventDefault());
+      canvas.addEventListener('webglcontextrestored', () => {
+        if (this.canvas === canvas) this.recover();
+      });
       const onChange = (link) => queueMicrotask(() => this.changed(link));
       const onAnswer = (answer) => queueMicrotask(() => this.answered(answer));
       const embed = await Embed.mount(canvas, this.state, this.controls, APP_FOLDER, this.page, onChange, onAnswer);
@@ -245,6 +286,8 @@ class View {
         });
       }
     } catch (error) {
+      // A panic while it started: its notice is shown already.
+      if (panicked !== null) return;
       const message = wordsIn(languageOf(this.state)).embedFailed(describe(error));
       showProblem(this.element, message);
       if (this.page) {
@@ -257,32 +300,21 @@ class View {
 
   changed(link) {
     this.state = link;
-    for (const listener of this.listeners) {
-      try {
-        listener(link);
-      } catch (error) {
-        console.error('Gimbal: a change listener failed', error);
-      }
-    }
+    tell(this.listeners, link, 'a change');
   }
 
   /// An exercise's answer was judged: each `answer` listener hears of it,
   /// with the address that opens the exercise (`url`, an xAPI object id).
   answered(answer) {
     const event = Object.freeze({ ...answer, url: new URL(`index.html#${answer.link}`, APP_FOLDER).href });
-    for (const listener of this.answerListeners) {
-      try {
-        listener(event);
-      } catch (error) {
-        console.error('Gimbal: an answer listener failed', error);
-      }
-    }
+    tell(this.answerListeners, event, 'an answer');
   }
 
   /// Shows `next` if every key of it is sound; else rejects with what is
   /// wrong (and the embed, once started, shows it too).
   async set(next) {
     if (typeof next !== 'string') throw new TypeError('Gimbal: set() takes a link, a string such as "lesson=euler"');
+    if (panicked !== null) throw new Error(wordsIn(languageOf(this.state)).crashed(panicked));
     if (this.embed) {
       this.embed.set(next);
     } else {
@@ -304,9 +336,58 @@ class View {
     this.embed.save_image(width, height, transparent, name ?? `gimbal-${lesson}.png`);
   }
 
+  /// The GPU was lost under the view: it starts again on a fresh canvas,
+  /// at the view it showed, and says so in its box for a while.
+  recover() {
+    if (this.destroyed || this.crashed || !this.embed) return;
+    const backendBefore = this.embed.backend();
+    this.access?.off();
+    this.access = null;
+    this.resized?.disconnect();
+    this.fit = null;
+    this.watchFit();
+    // The old runner stops (in the old wasm, if the page moved to WebGL2).
+    this.embed.destroy();
+    this.embed = null;
+    this.canvas = null;
+    this.started = null;
+    this.start().then(() => {
+      const words = wordsIn(languageOf(this.state));
+      const backend = this.embed?.backend();
+      this.restarts = (this.restarts ?? 0) + 1;
+      say(this.element, backend !== backendBefore ? words.gpuFallback : words.gpuBack);
+    }, () => {});
+  }
+
+  /// Gimbal stopped (the wasm panicked): the box says why, keeps the
+  /// view's link and offers a reload; each `error` listener hears of it.
+  stopped(why) {
+    if (this.destroyed || this.crashed) return;
+    this.crashed = true;
+    const words = wordsIn(languageOf(this.state));
+    const link = new URL(`index.html#${this.state}`, APP_FOLDER).href;
+    const notice = stoppedNotice(words, why, link);
+    Object.assign(notice.style, { margin: '0', padding: '1em', font: '14px system-ui, sans-serif', color: '#b00020' });
+    this.access?.off();
+    this.access = null;
+    this.resized?.disconnect();
+    this.fit = null;
+    this.watchFit();
+    this.embed = null;
+    this.canvas = null;
+    this.element.replaceChildren(notice);
+    if (this.page) window.__gimbalError = words.crashed(why);
+    const event = Object.freeze({ message: why, link: this.state });
+    tell(this.errorListeners, event, 'an error');
+  }
+
+  listenersOf(event) {
+    return { change: this.listeners, answer: this.answerListeners, error: this.errorListeners }[event];
+  }
+
   on(event, listener) {
-    const listeners = { change: this.listeners, answer: this.answerListeners }[event];
-    if (!listeners) throw new RangeError(`Gimbal: no \`${event}\` event; there are \`change\` and \`answer\``);
+    const listeners = this.listenersOf(event);
+    if (!listeners) throw new RangeError(`Gimbal: no \`${event}\` event; there are \`change\`, \`answer\` and \`error\``);
     listeners.add(listener);
     return () => listeners.delete(listener);
   }
@@ -317,6 +398,7 @@ class View {
     views.delete(this.element);
     this.listeners.clear();
     this.answerListeners.clear();
+    this.errorListeners.clear();
     this.access?.off();
     this.access = null;
     if (this.embed) {
@@ -384,6 +466,31 @@ function showProblem(element, message) {
   box.textContent = message;
   Object.assign(box.style, { margin: '0', padding: '1em', font: '14px system-ui, sans-serif', color: '#b00020' });
   element.replaceChildren(box);
+}
+
+/// Calls each of `listeners` with `event`; one that throws is logged, and
+/// the others still hear it.
+function tell(listeners, event, which) {
+  for (const listener of listeners) {
+    try {
+      listener(event);
+    } catch (error) {
+      console.error(`Gimbal: ${which} listener failed`, error);
+    }
+  }
+}
+
+/// A short message at the foot of `element`, gone after a while.
+function say(element, text) {
+  const toast = document.createElement('p');
+  toast.setAttribute('role', 'status');
+  toast.textContent = text;
+  Object.assign(toast.style, {
+    position: 'absolute', left: '0.5em', right: '0.5em', bottom: '0.5em', margin: '0', padding: '0.4em 0.7em',
+    borderRadius: '0.3em', background: 'rgba(30, 30, 30, 0.9)', color: '#fff', font: '13px system-ui, sans-serif',
+  });
+  element.append(toast);
+  setTimeout(() => toast.remove(), 8000);
 }
 
 /// Every `[data-gimbal]` box of the page, mounted with its attributes.

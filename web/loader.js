@@ -6,7 +6,9 @@
 // performance timeline (loader → wasm-fetch-started → gpu-checked (the
 // WebGPU adapter or the WebGL2 context) → glue-loaded → wasm-ready here; device-ready → app-ready → first-frame from
 // the app).
-import { describe, hasWebGl2, instantiate, mark, mayRunWebGpu, preload, webGpuAdapter } from './bundle.js';
+import {
+  describe, hasWebGl2, instantiate, mark, mayRunWebGpu, onPanic, preload, stoppedNotice, webGpuAdapter,
+} from './bundle.js';
 import { languageOf, wordsIn } from './words.js';
 import { accessAsked, offerAccess } from './access.js';
 
@@ -33,9 +35,38 @@ function fail(message) {
   window.__gimbalError = message;
 }
 
-// A panic in the app (an abort, with panic = "abort") surfaces as an error event.
+// A panic in the app: its hook says what happened, then the wasm aborts
+// (panic = "abort"), which surfaces as an error event too. The notice
+// keeps the view's link (the address bar has it) and offers a reload.
+let panicked = false;
+onPanic((why) => {
+  panicked = true;
+  // In the language the app spoke last (Settings may have changed it).
+  const now = wordsIn(languageOf(window.location.hash));
+  fail(now.crashed(why));
+  document.querySelector('#gimbal-error h1').textContent = now.stopped;
+  document.getElementById('gimbal-error-text').replaceWith(stoppedNotice(now, why, window.location.href));
+  window.__gimbalPanic = why;
+});
 window.addEventListener('error', (event) => {
-  fail(words.internal(describe(event.error ?? event.message)));
+  if (!panicked) fail(words.internal(describe(event.error ?? event.message)));
+});
+
+/// The lab as it runs: its bundle's glue, its runner, its canvas and the
+/// access offer on it.
+let running = null;
+
+/// Starts the lab of `glue` on `target`, at the view of the page's link.
+async function run(glue, bundle, target) {
+  const lab = await glue.start(target, controls);
+  const access = offerAccess({ canvas: target, glue, label: 'Gimbal', words, now: accessAsked(window.location.hash) });
+  running = { glue, bundle, lab, canvas: target, access };
+  window.__gimbalBundle = bundle;
+  watchContext(target);
+}
+
+window.addEventListener('hashchange', () => {
+  if (accessAsked(window.location.hash)) running?.access.on();
 });
 
 /// Runs a preloaded bundle on `target`: `{ ok: true }`, or which part failed.
@@ -46,18 +77,69 @@ async function attempt(loading, target) {
   } catch (error) {
     return { loadError: error };
   }
-  window.__gimbalBundle = loading.bundle;
   try {
-    await glue.start(target, controls);
-    const access = offerAccess({ canvas: target, glue, label: 'Gimbal', words, now: accessAsked(window.location.hash) });
-    window.addEventListener('hashchange', () => {
-      if (accessAsked(window.location.hash)) access.on();
-    });
+    await run(glue, loading.bundle, target);
     return { ok: true };
   } catch (error) {
     return { startError: error };
   }
 }
+
+// A lost GPU: the lab starts again on a fresh canvas, at the view of the
+// link (the address bar holds it), and says so. WebGPU's device is lost
+// when the driver resets or the GPU process restarts (`web/gpu_loss.rs`
+// tells the page): a new device if the browser still gives an adapter,
+// else the WebGL2 bundle. A lost WebGL2 context comes back when the
+// browser restores it.
+window.addEventListener('gimbal:gpu-lost', (event) => {
+  if (running && event.detail?.canvas === running.canvas.id) recover();
+});
+
+function watchContext(target) {
+  // Without `preventDefault`, the browser never restores the context.
+  target.addEventListener('webglcontextlost', (event) => event.preventDefault());
+  target.addEventListener('webglcontextrestored', () => {
+    if (running?.canvas === target) recover();
+  });
+}
+
+/// Every restart so far, for the tests: `{ backend, at }`.
+window.__gimbalRestarts = [];
+
+async function recover() {
+  const { glue, bundle, lab, access } = running;
+  running = null;
+  access.off();
+  lab.destroy();
+  const now = wordsIn(languageOf(window.location.hash));
+  try {
+    if (bundle === 'webgl2' || await webGpuAdapter()) {
+      await run(glue, bundle, freshCanvas());
+    } else {
+      const outcome = await attempt(preload('webgl2'), freshCanvas());
+      if (!outcome.ok) throw outcome.loadError ?? outcome.startError;
+    }
+  } catch (error) {
+    fail(now.noView(describe(error)));
+    return;
+  }
+  const fellBack = bundle === 'webgpu' && running.bundle === 'webgl2';
+  window.__gimbalRestarts.push({ bundle: running.bundle, at: performance.now() });
+  say(fellBack ? now.gpuFallback : now.gpuBack);
+}
+
+/// A short message over the view, gone after a while.
+function say(text) {
+  document.querySelector('.gimbal-toast')?.remove();
+  const toast = document.createElement('div');
+  toast.className = 'gimbal-toast';
+  toast.setAttribute('role', 'status');
+  toast.textContent = text;
+  document.body.append(toast);
+  setTimeout(() => toast.remove(), TOAST_MS);
+}
+
+const TOAST_MS = 8000;
 
 /// A new canvas in place of the old one: a canvas keeps the first kind of
 /// context it gave out, so the WebGL2 fallback cannot reuse a WebGPU one.

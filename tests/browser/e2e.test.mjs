@@ -12,8 +12,8 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { launch, MODES } from './chromium.mjs';
 import {
-  centroid, differingShare, dist, framesWhileIdle, isAmber, isRed, openUrl, screenshot, settle, share,
-  waitForFirstFrame,
+  centroid, differingShare, dist, framesWhileIdle, isAmber, isRed, openInBrowser, openUrl, screenshot, settle,
+  share, waitForFirstFrame,
 } from './helpers.mjs';
 import { serveDirectory } from './static_server.mjs';
 
@@ -132,12 +132,20 @@ async function assertLinkReopens(mode, link, expected, name) {
 
 for (const mode of Object.keys(MODES)) {
   describe(`links, ${mode}`, () => {
+    // One browser for the six lessons, each opened in a page of its own.
+    let browser;
+    before(async () => {
+      browser = await launch(mode, { width: 1280, height: 800 }, { hasTouch: true });
+    });
+    after(async () => {
+      await browser?.close();
+    });
     for (const lesson of ['affine', 'matrix', 'euler', 'rodrigues', 'quat', 'interp']) {
       test(`lesson ${lesson} opens from a link and draws`, async () => {
         // The affine lesson draws its own stack, here a turn that shows the F's front.
         const own = lesson === 'affine' ? '&stack=rotz:30' : '';
         const link = `lesson=${lesson}&rotation=euler:ZYX:30,0,0&theme=dark${own}`;
-        const session = await openPage(mode, `/#${link}`, { width: 1280, height: 800 });
+        const session = await openInBrowser(browser, mode, `${server.url}/#${link}`);
         try {
           const info = await waitForFirstFrame(session.page);
           await settle(session.page);

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';
-import { launch } from './chromium.mjs';
+import { launch, MODES } from './chromium.mjs';
 
 export const dist = process.env.GIMBAL_DIST ?? new URL('../../dist', import.meta.url).pathname;
 export const artifacts = process.env.GIMBAL_ARTIFACTS ?? new URL('../artifacts/browser', import.meta.url).pathname;
@@ -16,6 +16,26 @@ mkdirSync(artifacts, { recursive: true });
 /// `options` go to the browser's context (a `locale`, for one).
 export async function openUrl(mode, url, viewport, prepare = async () => {}, options = {}) {
   const { page, close } = await launch(mode, viewport, { hasTouch: true, ...options });
+  const errors = errorsOf(page);
+  await prepare(page);
+  const navigationStart = Date.now();
+  await page.goto(url);
+  return { page, errors, navigationStart, close };
+}
+
+/// A new page at `url` in the browser of `browser` (from `launch`), with
+/// its console errors collected: a fresh document, without a browser's
+/// start (its HTTP cache keeps the wasm).
+export async function openInBrowser(browser, mode, url) {
+  const page = await browser.context.newPage();
+  if (MODES[mode].initScript) await page.addInitScript(MODES[mode].initScript);
+  const errors = errorsOf(page);
+  await page.goto(url);
+  return { page, errors, close: () => page.close() };
+}
+
+/// The console errors, uncaught exceptions and failed responses of `page`, as they come.
+function errorsOf(page) {
   const errors = [];
   page.on('console', (message) => {
     if (message.type() === 'error') errors.push(`${message.text()} (${message.location().url})`);
@@ -24,10 +44,7 @@ export async function openUrl(mode, url, viewport, prepare = async () => {}, opt
   page.on('response', (response) => {
     if (response.status() >= 400) errors.push(`HTTP ${response.status()} for ${response.url()}`);
   });
-  await prepare(page);
-  const navigationStart = Date.now();
-  await page.goto(url);
-  return { page, errors, navigationStart, close };
+  return errors;
 }
 
 /// Waits for the app's first frame; fails with the page's own error message if it shows one.

@@ -65,11 +65,13 @@ fn start_xvfb() -> Result<Xvfb, String> {
 /// Builds `gimbal`, runs `gimbal screenshot` on a virtual display, and checks
 /// that the picture shows the app: its panel and the amber front of the F.
 /// The binary is the one `cargo test --workspace` builds for the CLI tests
-/// (a plain `cargo build` would rebuild some 40 crates with other features).
-pub fn smoke_test() -> Result<(), String> {
+/// (a plain `cargo build` would rebuild some 40 crates with other features),
+/// with `prepare`'s settings (the tests' own, so that nothing rebuilds).
+pub fn smoke_test(prepare: fn(&mut Command)) -> Result<(), String> {
     let mut build = cargo();
     build.args(["test", "--workspace", "--no-run"]);
     software_rendering_env(&mut build);
+    prepare(&mut build);
     process::run(&mut build)?;
     let xvfb = start_xvfb()?;
     let out_dir = root().join("tests/artifacts/desktop");

@@ -5,9 +5,11 @@ mod bench_posters;
 mod class;
 mod desktop;
 mod dist;
+mod fuzz;
 mod process;
 mod serve;
 mod setup;
+mod soak;
 mod test;
 mod web;
 
@@ -33,6 +35,15 @@ Usage: cargo xtask <command>
   bench posters [--runs N]
                      a notes page's six figures with and without posters, cold on a
                      throttled network, and wasm fetched before the first touch
+  bench access [--runs N]
+                     the accessibility mirror's cost to a frame of a dragged view
+  fuzz [--seconds N] [TARGET…]
+                     libFuzzer over every door that takes outside input (all targets,
+                     or those named), N seconds each (default 60); findings are kept
+                     as regressions in crates/gimbal_fuzz/regressions/
+  soak [--minutes N] a scripted student in headless Chromium for N minutes (default 30):
+                     every lesson, drags, plays, exercises; JS heap, wasm and GPU
+                     process memory each minute (target/soak.json)
   help               print this help
 ";
 
@@ -44,6 +55,8 @@ fn main() -> ExitCode {
         Some("dist") => dist::run(&args[1..]),
         Some("test") => test::run(),
         Some("bench") => bench::run(&args[1..]),
+        Some("fuzz") => fuzz::run(&args[1..]),
+        Some("soak") => soak::run(&args[1..]),
         Some("help" | "--help" | "-h") | None => {
             print!("{USAGE}");
             Ok(())

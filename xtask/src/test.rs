@@ -1,10 +1,12 @@
 //! `cargo xtask test`: every check and test, on a fresh machine too.
 //!
-//! Steps: install what is missing, fmt, clippy (native and wasm32), the
-//! cargo tests (unit, doc, shader validation, GPU parity, golden images, app
-//! snapshots), the desktop app under Xvfb, and the browser tests on the
-//! built bundle. It runs every step even after a failure, then ends with the
-//! line `N passed, M failed`.
+//! Steps: install what is missing; fmt; the tests' build, linted by clippy
+//! as it compiles; the cargo tests (unit, doc, shader validation, GPU
+//! parity, golden images, app snapshots, the fuzz targets' short pass), the
+//! desktop app under Xvfb and clippy for wasm32, while the web bundles build
+//! at a low priority; then the browser tests on the built bundles and a
+//! one-minute soak. It runs every step even after a failure, then ends with
+//! the line `N passed, M failed`.
 
 use crate::desktop;
 use crate::process::{self, cargo, root};
@@ -75,18 +77,48 @@ pub fn run() -> Result<(), String> {
         process::run(cargo().args(["fmt", "--all", "--check"])),
     );
 
-    step("clippy (native)");
-    tally.check(
-        "clippy native",
-        process::run(cargo().args([
-            "clippy",
-            "--workspace",
-            "--all-targets",
-            "--",
-            "-D",
-            "warnings",
-        ])),
+    // The workspace's crates are compiled once, for the tests, by
+    // clippy-driver, which lints them as it compiles (`cargo clippy` would
+    // check every dependency first, then the tests compile it again).
+    step("clippy (native) and the tests' build");
+    let mut build = cargo();
+    build.args(["test", "--workspace", "--all-targets", "--no-run"]);
+    let lints = process::run(linted(&mut build, Lints::Deny));
+    // A lint refused: the tests still run, built with the lints as warnings.
+    let lints_then = if lints.is_ok() {
+        Lints::Deny
+    } else {
+        Lints::Warn
+    };
+    tally.check("clippy native (and the tests' build)", lints);
+
+    // The web bundles build at a low priority while the tests run, which
+    // leave a core idle much of the time.
+    let bundles = std::thread::spawn(|| web::build_as(web::Build::Background));
+
+    step(
+        "cargo test (unit, doc, shaders, GPU parity, golden images, app snapshots, fuzz short pass)",
     );
+    let mut test = cargo();
+    test.args(["test", "--workspace", "--no-fail-fast"]);
+    desktop::software_rendering_env(&mut test);
+    tally.counted(
+        "cargo test",
+        process::run_capturing(linted(&mut test, lints_then)),
+        parse_cargo_test,
+    );
+
+    step("desktop app under Xvfb");
+    let prepare: fn(&mut Command) = match lints_then {
+        Lints::Deny => |c| {
+            linted(c, Lints::Deny);
+        },
+        Lints::Warn => |c| {
+            linted(c, Lints::Warn);
+        },
+    };
+    tally.check("desktop app", desktop::smoke_test(prepare));
+
     step("clippy (wasm32)");
     tally.check(
         "clippy wasm32",
@@ -107,21 +139,11 @@ pub fn run() -> Result<(), String> {
         ])),
     );
 
-    step("cargo test (unit, doc, shaders, GPU parity, golden images, app snapshots)");
-    let mut test = cargo();
-    test.args(["test", "--workspace", "--no-fail-fast"]);
-    desktop::software_rendering_env(&mut test);
-    tally.counted(
-        "cargo test",
-        process::run_capturing(&mut test),
-        parse_cargo_test,
-    );
-
-    step("desktop app under Xvfb");
-    tally.check("desktop app", desktop::smoke_test());
-
-    step("web bundle and browser tests (WebGPU and WebGL2)");
-    match web::build() {
+    step("web bundles (built meanwhile) and browser tests (WebGPU and WebGL2)");
+    let built = bundles
+        .join()
+        .unwrap_or_else(|_| Err("the bundles' build panicked".into()));
+    match built {
         Ok(_) if !process::have("chromium") => tally.check(
             "browser tests",
             Err("Chromium is not installed: apt-get install chromium".into()),
@@ -138,6 +160,7 @@ pub fn run() -> Result<(), String> {
                 "poster.test.mjs",
                 "slides.test.mjs",
                 "access.test.mjs",
+                "reliability.test.mjs",
             ])
             .current_dir(setup::browser_tests_dir())
             .env("GIMBAL_DIST", &dist)
@@ -148,6 +171,8 @@ pub fn run() -> Result<(), String> {
                 parse_node_tap,
             );
             println!("xtask: browser screenshots in {}", artifacts.display());
+            step("a one-minute lecture (cargo xtask soak --minutes 1)");
+            tally.check("soak", crate::soak::soak(&dist, 1));
         }
         Err(err) => tally.check("web bundle", Err(err)),
     }
@@ -163,6 +188,36 @@ pub fn run() -> Result<(), String> {
     } else {
         Err(format!("{} failed", tally.failed))
     }
+}
+
+/// Whether clippy's warnings fail the build.
+#[derive(Clone, Copy)]
+enum Lints {
+    Deny,
+    Warn,
+}
+
+/// `command` (a cargo build of the workspace) with clippy-driver as the
+/// compiler of the workspace's own crates (`RUSTC_WORKSPACE_WRAPPER`, as
+/// `cargo clippy` runs it; dependencies are compiled by rustc as always and
+/// keep their artifacts), and clippy's arguments as it takes them.
+fn linted(command: &mut Command, lints: Lints) -> &mut Command {
+    let driver = Command::new("rustup")
+        .args(["which", "clippy-driver"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map_or_else(
+            || "clippy-driver".to_owned(),
+            |o| String::from_utf8_lossy(&o.stdout).trim().to_owned(),
+        );
+    let args = match lints {
+        Lints::Deny => "-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__",
+        Lints::Warn => "",
+    };
+    command
+        .env("RUSTC_WORKSPACE_WRAPPER", driver)
+        .env("CLIPPY_ARGS", args)
 }
 
 fn step(name: &str) {

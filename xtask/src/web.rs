@@ -51,8 +51,25 @@ const BUNDLES: [Bundle; 2] = [
     },
 ];
 
+/// How the bundles are built.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Build {
+    /// One after the other, their compilers' output shown (`serve`, `dist`,
+    /// `build-web`).
+    Shown,
+    /// Side by side, at a low priority, the output of each bundle's
+    /// compilers in `target/web-NAME.log`: `cargo xtask test` builds them
+    /// while the cargo tests run, which leave a core idle much of the time.
+    Background,
+}
+
 /// Builds everything into `dist/` and returns its path.
 pub fn build() -> Result<PathBuf, String> {
+    build_as(Build::Shown)
+}
+
+/// Builds everything into `dist/`, as `how` says, and returns its path.
+pub fn build_as(how: Build) -> Result<PathBuf, String> {
     setup::ensure_wasm_target()?;
     if !wasm_opt_off()
         && let Err(why) = setup::ensure_wasm_opt()
@@ -64,8 +81,30 @@ pub fn build() -> Result<PathBuf, String> {
         std::fs::remove_dir_all(&dist)
             .map_err(|err| format!("clearing {}: {err}", dist.display()))?;
     }
-    for bundle in &BUNDLES {
-        build_bundle(bundle, &dist.join(bundle.dir))?;
+    // Asked once: it may add rust-src, which two builds must not do at once.
+    let lean = lean_std();
+    if let Err(why) = &lean {
+        println!(
+            "xtask: WARNING: {why}: the standard library is not rebuilt for the bundles, which are about 95 KB gzip larger"
+        );
+    }
+    let built = |bundle: &Bundle| build_bundle(bundle, &dist.join(bundle.dir), how, lean.is_ok());
+    match how {
+        Build::Shown => BUNDLES.iter().try_for_each(built)?,
+        Build::Background => std::thread::scope(|scope| {
+            let builds: Vec<_> = BUNDLES
+                .iter()
+                .map(|b| scope.spawn(move || built(b)))
+                .collect();
+            builds
+                .into_iter()
+                .map(|b| {
+                    b.join()
+                        .unwrap_or_else(|_| Err("a bundle's build panicked".into()))
+                })
+                .collect::<Result<Vec<()>, String>>()
+        })
+        .map(drop)?,
     }
     for (from, to) in [
         ("index.html", "index.html"),
@@ -124,11 +163,58 @@ pub fn build() -> Result<PathBuf, String> {
     Ok(dist)
 }
 
-/// One bundle's wasm, optimised, and its JS glue, into `out`.
-fn build_bundle(bundle: &Bundle, out: &std::path::Path) -> Result<(), String> {
-    println!("xtask: building the {} wasm (profile `web`)…", bundle.name);
-    let mut build = cargo();
-    build.args([
+/// `program` run as `how` says: at a low priority with its output in
+/// `log` in the background.
+fn command(
+    program: &std::ffi::OsStr,
+    how: Build,
+    log: &std::path::Path,
+) -> Result<Command, String> {
+    match how {
+        Build::Shown => Ok(Command::new(program)),
+        Build::Background => {
+            let file = std::fs::OpenOptions::new()
+                .create(true)
+                .append(true)
+                .open(log)
+                .map_err(|err| format!("opening {}: {err}", log.display()))?;
+            let copy = file
+                .try_clone()
+                .map_err(|err| format!("opening {}: {err}", log.display()))?;
+            let mut command = Command::new("nice");
+            command
+                .args(["-n", "10"])
+                .arg(program)
+                .stdout(copy)
+                .stderr(file);
+            Ok(command)
+        }
+    }
+}
+
+/// One bundle's wasm, optimised, and its JS glue, into `out`; the standard
+/// library rebuilt with it if `lean`.
+fn build_bundle(
+    bundle: &Bundle,
+    out: &std::path::Path,
+    how: Build,
+    lean: bool,
+) -> Result<(), String> {
+    let target = process::target_dir().join(format!("web-{}", bundle.name));
+    let log = process::target_dir().join(format!("web-{}.log", bundle.name));
+    let _ = std::fs::create_dir_all(process::target_dir());
+    let _ = std::fs::remove_file(&log);
+    if how == Build::Background {
+        println!(
+            "xtask: building the {} wasm (profile `web`) in the background, its log in {}…",
+            bundle.name,
+            log.display()
+        );
+    } else {
+        println!("xtask: building the {} wasm (profile `web`)…", bundle.name);
+    }
+    let mut build = command(cargo().get_program(), how, &log)?;
+    build.current_dir(root()).args([
         "rustc",
         "--package",
         "gimbal_app",
@@ -145,23 +231,17 @@ fn build_bundle(bundle: &Bundle, out: &std::path::Path) -> Result<(), String> {
     }
     // Each bundle builds in a folder of its own: other compiler flags, and
     // neither relinks when only the other's inputs changed.
-    let target = process::target_dir().join(format!("web-{}", bundle.name));
     build.arg("--target-dir").arg(&target);
     let mut rustflags: Vec<&str> = Vec::new();
     if bundle.simd {
         rustflags.push("-Ctarget-feature=+simd128");
     }
-    match lean_std() {
-        Ok(()) => {
-            build.args(LEAN_STD_ARGS).env("RUSTC_BOOTSTRAP", "1");
-            rustflags.extend(LEAN_STD_RUSTFLAGS);
-        }
-        Err(why) => println!(
-            "xtask: WARNING: {why}: the standard library is not rebuilt for the bundle, which is about 95 KB gzip larger"
-        ),
+    if lean {
+        build.args(LEAN_STD_ARGS).env("RUSTC_BOOTSTRAP", "1");
+        rustflags.extend(LEAN_STD_RUSTFLAGS);
     }
     build.env("CARGO_ENCODED_RUSTFLAGS", with_rustflags(&rustflags));
-    process::run(&mut build)?;
+    process::run(&mut build).map_err(|err| with_log(err, how, &log))?;
     let wasm = target.join("wasm32-unknown-unknown/web/gimbal_app.wasm");
     std::fs::create_dir_all(out).map_err(|err| format!("creating {}: {err}", out.display()))?;
     wasm_bindgen_cli_support::Bindgen::new()
@@ -175,7 +255,8 @@ fn build_bundle(bundle: &Bundle, out: &std::path::Path) -> Result<(), String> {
         .generate(out)
         .map_err(|err| format!("wasm-bindgen on {}: {err}", wasm.display()))?;
     let bundle_wasm = out.join("gimbal_bg.wasm");
-    optimise(&wasm, &bundle_wasm, bundle.simd)?;
+    optimise(&wasm, &bundle_wasm, bundle.simd, how, &log)
+        .map_err(|err| with_log(err, how, &log))?;
     let size = std::fs::metadata(&bundle_wasm)
         .map(|m| m.len())
         .unwrap_or(0);
@@ -186,6 +267,17 @@ fn build_bundle(bundle: &Bundle, out: &std::path::Path) -> Result<(), String> {
         size as f64 / 1e6
     );
     Ok(())
+}
+
+/// `err`, with the end of the bundle's log when its compilers wrote there.
+fn with_log(err: String, how: Build, log: &std::path::Path) -> String {
+    if how == Build::Shown {
+        return err;
+    }
+    let text = std::fs::read_to_string(log).unwrap_or_default();
+    let lines: Vec<&str> = text.lines().collect();
+    let tail = lines[lines.len().saturating_sub(40)..].join("\n");
+    format!("{err}; the end of {}:\n{tail}", log.display())
 }
 
 /// The standard library rebuilt with the bundle (`-Zbuild-std`, from the
@@ -217,6 +309,8 @@ fn optimise(
     wasm: &std::path::Path,
     bundle_wasm: &std::path::Path,
     simd: bool,
+    how: Build,
+    log: &std::path::Path,
 ) -> Result<(), String> {
     let optimised = wasm.with_extension("opt.wasm");
     if wasm_opt_off() {
@@ -231,7 +325,7 @@ fn optimise(
             return Ok(());
         }
         println!("xtask: wasm-opt -Oz, twice…");
-        let mut command = Command::new("wasm-opt");
+        let mut command = command(std::ffi::OsStr::new("wasm-opt"), how, log)?;
         // Twice: the second pass still takes 0.5 % off (5 KB gzip).
         command
             .args(["-Oz", "-Oz"])

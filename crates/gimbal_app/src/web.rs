@@ -7,7 +7,9 @@ pub mod access;
 pub mod class;
 pub mod download;
 pub mod embed;
+pub mod gpu_loss;
 pub mod languages;
+pub mod panic;
 pub mod progress;
 
 use crate::frame::probe::FrameProbe;
@@ -37,24 +39,42 @@ impl LinkPort for PagePort {
     }
 }
 
+/// The lab running on the page's canvas.
+#[wasm_bindgen]
+pub struct Lab {
+    runner: eframe::WebRunner,
+}
+
+#[wasm_bindgen]
+impl Lab {
+    /// Stops it and frees what it holds (the page starts it again on a
+    /// fresh canvas after a lost GPU device or WebGL2 context).
+    pub fn destroy(&self) {
+        self.runner.destroy();
+    }
+}
+
 /// Starts the lab on `canvas`, with `controls` (`full`, or `compact` for
-/// `index.html?embed`).
+/// `index.html?embed`), at the view of the page's link.
 ///
 /// # Errors
 /// When neither WebGPU nor WebGL2 can be used, or the app fails to start:
 /// the page shows the message.
 #[wasm_bindgen]
-pub async fn start(canvas: web_sys::HtmlCanvasElement, controls: String) -> Result<(), JsValue> {
+pub async fn start(canvas: web_sys::HtmlCanvasElement, controls: String) -> Result<Lab, JsValue> {
     init_logger();
+    panic::install();
     let controls = Controls::parse(&controls).unwrap_or_default();
     let canvas_id = access::canvas_id(&canvas);
-    eframe::WebRunner::new()
+    let runner = eframe::WebRunner::new();
+    runner
         .start(
             canvas,
             eframe::WebOptions::default(),
             Box::new(move |cc| {
                 // eframe has its adapter and device by now.
                 mark("device-ready");
+                gpu_loss::watch(cc, canvas_id.clone());
                 cc.egui_ctx.add_plugin(access::AccessPlugin::new(canvas_id));
                 let mut app = GimbalApp::new(
                     cc,
@@ -75,7 +95,8 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, controls: String) -> Resu
                 Ok(Box::new(app))
             }),
         )
-        .await
+        .await?;
+    Ok(Lab { runner })
 }
 
 /// Warnings and errors to the console, once per page (a second call, from
@@ -151,8 +172,8 @@ fn rect_array(rect: &egui::Rect, zoom: f32) -> js_sys::Array {
         .collect()
 }
 
-/// Publishes `window.__gimbal = { frames, backend, firstFrameMs, sliders,
-/// viewports, handles, layout, lesson, linkIssues }` (rectangles as `[x, y, width,
+/// Publishes `window.__gimbal = { frames, backend, wasmBytes, firstFrameMs,
+/// sliders, viewports, handles, layout, lesson, linkIssues, … }` (rectangles as `[x, y, width,
 /// height]` in CSS pixels) and removes the loading indicator after the
 /// first frame.
 pub(crate) fn publish_probe(probe: &mut FrameProbe) {
@@ -164,6 +185,13 @@ pub(crate) fn publish_probe(probe: &mut FrameProbe) {
         let _ = js_sys::Reflect::set(&state, &key.into(), &value);
     };
     set("frames", JsValue::from_f64(probe.frames as f64));
+    // The wasm's linear memory (it only grows): what a long lecture watches.
+    let memory: js_sys::WebAssembly::Memory = wasm_bindgen::memory().unchecked_into();
+    let wasm_bytes = memory
+        .buffer()
+        .unchecked_into::<js_sys::ArrayBuffer>()
+        .byte_length();
+    set("wasmBytes", JsValue::from_f64(f64::from(wasm_bytes)));
     set("backend", probe.backend_name().into());
     let rects = |rects: &[egui::Rect]| -> JsValue {
         rects

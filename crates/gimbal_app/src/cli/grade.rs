@@ -24,6 +24,14 @@ pub struct GradeArgs {
     pub json: bool,
 }
 
+/// The most rows a file may hold: a lecture hall's answers (500 students,
+/// every exercise, three tries each) fit six times over. A larger file is
+/// refused whole rather than graded in part.
+pub const MAX_ROWS: usize = 150_000;
+
+/// The largest file read (a row is rarely over 100 bytes).
+pub const MAX_FILE_BYTES: u64 = 32 * 1024 * 1024;
+
 /// One judged row.
 struct Graded {
     line: u64,
@@ -94,7 +102,12 @@ fn judge(csv: &str) -> Result<(Vec<Graded>, Vec<BadRow>), String> {
     let mut graded = Vec::new();
     let mut bad = Vec::new();
     let mut attempts: BTreeMap<(String, ExerciseId, u32), usize> = BTreeMap::new();
-    for record in reader.records() {
+    for (index, record) in reader.records().enumerate() {
+        if index == MAX_ROWS {
+            return Err(format!(
+                "the file has more than {MAX_ROWS} rows: grade it in parts"
+            ));
+        }
         let record = match record {
             Ok(r) => r,
             Err(e) => {
@@ -189,7 +202,8 @@ fn summaries(graded: &[Graded]) -> Vec<Value> {
 /// Grades `csv`: the output text, and the bad rows for standard error.
 ///
 /// # Errors
-/// A file without the header's three columns.
+/// A file without the header's three columns, or with more than
+/// [`MAX_ROWS`] rows.
 pub fn grade(csv: &str, as_json: bool) -> Result<(String, Vec<BadRow>), String> {
     let (graded, bad) = judge(csv)?;
     let summaries = summaries(&graded);
@@ -287,6 +301,13 @@ pub fn grade(csv: &str, as_json: bool) -> Result<(String, Vec<BadRow>), String> 
 /// # Errors
 /// A file that cannot be read, or has no header naming the columns.
 pub fn run(args: &GradeArgs) -> Result<(String, Vec<BadRow>), String> {
+    let size = std::fs::metadata(&args.file).map_or(0, |m| m.len());
+    if size > MAX_FILE_BYTES {
+        return Err(format!(
+            "{} has {size} bytes, more than the {MAX_FILE_BYTES} a class's answers take: grade it in parts",
+            args.file.display()
+        ));
+    }
     let text = std::fs::read_to_string(&args.file)
         .map_err(|e| format!("cannot read {}: {e}", args.file.display()))?;
     grade(&text, args.json)

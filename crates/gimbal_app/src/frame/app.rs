@@ -559,6 +559,7 @@ impl eframe::App for GimbalApp {
             self.probe.class = self.class.probe_word();
             self.probe.class_rejoin = self.class.student().and_then(|s| s.rejoin_button);
             self.probe.class_teacher = self.class.teacher_probe();
+            crate::web::panic::if_asked();
         }
         if let Some(port) = &mut self.port {
             port.drawn(&mut self.probe);

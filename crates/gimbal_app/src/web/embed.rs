@@ -183,6 +183,7 @@ impl Embed {
         on_answer: js_sys::Function,
     ) -> Result<Embed, JsValue> {
         init_logger();
+        super::panic::install();
         let controls =
             Controls::named(&controls).map_err(|why| JsError::new(&format!("controls: {why}")))?;
         let host = Rc::new(Host {
@@ -215,14 +216,22 @@ impl Embed {
                         && gpu.adapter.get_info().backend == wgpu::Backend::BrowserWebGpu
                     {
                         SHARED_GPU.with_borrow_mut(|shared| {
-                            shared.get_or_insert_with(|| egui_wgpu::WgpuSetupExisting {
-                                instance: gpu.instance.clone(),
-                                adapter: gpu.adapter.clone(),
-                                device: gpu.device.clone(),
-                                queue: gpu.queue.clone(),
-                            });
+                            if shared.is_none() {
+                                // A lost device is none to share: the next
+                                // embed to start asks for a new one.
+                                gpu.device.set_device_lost_callback(|_, _| {
+                                    SHARED_GPU.with_borrow_mut(Option::take);
+                                });
+                                *shared = Some(egui_wgpu::WgpuSetupExisting {
+                                    instance: gpu.instance.clone(),
+                                    adapter: gpu.adapter.clone(),
+                                    device: gpu.device.clone(),
+                                    queue: gpu.queue.clone(),
+                                });
+                            }
                         });
                     }
+                    super::gpu_loss::watch(cc, canvas_id.clone());
                     *port.ctx.borrow_mut() = Some(cc.egui_ctx.clone());
                     cc.egui_ctx
                         .add_plugin(super::access::AccessPlugin::new(canvas_id));

@@ -40,13 +40,16 @@ pub fn separator() -> &'static str {
 
 /// A number typed into a field, in either convention: `0,5` and `0.5` are
 /// both one half, whatever the language; spaces and a typographic minus
-/// (`−`) are allowed. Text with more than one decimal mark is no number.
+/// (`−`) are allowed. Text with more than one decimal mark is no number,
+/// nor is one too large for an `f64`, an infinity or NaN.
 ///
 /// ```
 /// # use gimbal_app::words::numbers::parse;
 /// assert_eq!(parse("0,5"), Some(0.5));
 /// assert_eq!(parse(" −1.25 "), Some(-1.25));
 /// assert_eq!(parse("1,000.5"), None);
+/// assert_eq!(parse("1e999"), None);
+/// assert_eq!(parse("NaN"), None);
 /// ```
 #[must_use]
 pub fn parse(text: &str) -> Option<f64> {
@@ -62,7 +65,9 @@ pub fn parse(text: &str) -> Option<f64> {
     if text.matches('.').count() > 1 {
         return None;
     }
-    text.parse::<f64>().ok()
+    // `inf`, `NaN` and `1e999` are numbers to Rust, not to a student: a
+    // field that took them would show (and compute with) no number at all.
+    text.parse::<f64>().ok().filter(|x| x.is_finite())
 }
 
 #[cfg(test)]

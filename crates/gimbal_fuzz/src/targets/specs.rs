@@ -1,0 +1,74 @@
+//! The text format: rotations, transforms, the affine stack, typed numbers.
+
+use crate::text;
+use gimbal_app::lessons::affine::stack::{MAX_FACTORS, parse_stack};
+use gimbal_math::spec::{RotationSpec, TransformSpec};
+
+/// A rotation spec that parses names a unit rotation of finite numbers, or
+/// says why it names none; and it reads back from its own text as it was.
+pub fn rotation(data: &[u8]) {
+    let text = text(data);
+    let Ok(spec) = text.parse::<RotationSpec>() else {
+        return;
+    };
+    let written = spec.to_string();
+    assert_eq!(
+        written.parse::<RotationSpec>().as_ref(),
+        Ok(&spec),
+        "{text:?} was read as {spec:?}, written as {written:?}"
+    );
+    if let Ok((rotation, _warnings)) = spec.rotation() {
+        let q = rotation.quat();
+        assert!(
+            q.is_finite() && (q.length() - 1.0).abs() < 1e-9,
+            "{text:?} gave the quaternion {q:?}"
+        );
+        assert!(rotation.matrix().is_finite(), "{text:?}: {rotation:?}");
+    }
+}
+
+/// A transform spec that parses reads back from its own text as it was, and
+/// a matrix it gives is finite.
+pub fn transform(data: &[u8]) {
+    let text = text(data);
+    let Ok(spec) = text.parse::<TransformSpec>() else {
+        return;
+    };
+    let written = spec.to_string();
+    assert_eq!(
+        written.parse::<TransformSpec>().as_ref(),
+        Ok(&spec),
+        "{text:?} was read as {spec:?}, written as {written:?}"
+    );
+    if let Ok(m) = spec.matrix() {
+        assert!(m.is_finite(), "{text:?} gave the matrix {m:?}");
+    }
+}
+
+/// The affine lesson's stack: what it accepts has at most its limit of
+/// factors, each a finite transform.
+pub fn stack(data: &[u8]) {
+    let text = text(data);
+    if let Ok(entries) = parse_stack(&text) {
+        assert!(
+            entries.len() <= MAX_FACTORS,
+            "{text:?}: {} factors",
+            entries.len()
+        );
+        for entry in entries {
+            let m = TransformSpec(vec![entry.factor]).matrix();
+            assert!(
+                m.as_ref().is_ok_and(|m| m.is_finite()),
+                "{text:?}: {entry:?} gave {m:?}"
+            );
+        }
+    }
+}
+
+/// A typed number is a finite number, or none.
+pub fn number(data: &[u8]) {
+    let text = text(data);
+    if let Some(x) = gimbal_app::words::numbers::parse(&text) {
+        assert!(x.is_finite(), "{text:?} read as {x}");
+    }
+}
