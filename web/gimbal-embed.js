@@ -86,13 +86,15 @@ onPanic((why) => {
   for (const view of views.values()) view.stopped(why);
 });
 
-// WebGPU's device is lost (`web/gpu_loss.rs`): every view on it (they share
-// it) starts again on a new one, or on WebGL2 when the browser gives no
-// adapter any more (a second wasm instance, the first one's views gone).
+// WebGPU's device is lost (gimbal_app's `web/gpu_loss.rs`): every view on
+// it (they share it; each hears of it) starts again on a new one, or on
+// WebGL2 when the browser gives no adapter any more (a second wasm
+// instance, loaded once, the first one's views gone).
 window.addEventListener('gimbal:gpu-lost', async (event) => {
   const lost = [...views.values()].filter((view) => view.canvas?.id === event.detail?.canvas);
   if (lost.length === 0) return;
-  if (!(await webGpuAdapter())) {
+  const adapter = webGl2Only || await webGpuAdapter();
+  if (!adapter && !webGl2Only) {
     webGl2Only = true;
     glue = null;
   }
@@ -482,7 +484,9 @@ function tell(listeners, event, which) {
 
 /// A short message at the foot of `element`, gone after a while.
 function say(element, text) {
+  element.querySelector('.gimbal-toast')?.remove();
   const toast = document.createElement('p');
+  toast.className = 'gimbal-toast';
   toast.setAttribute('role', 'status');
   toast.textContent = text;
   Object.assign(toast.style, {

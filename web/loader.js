@@ -87,8 +87,8 @@ async function attempt(loading, target) {
 
 // A lost GPU: the lab starts again on a fresh canvas, at the view of the
 // link (the address bar holds it), and says so. WebGPU's device is lost
-// when the driver resets or the GPU process restarts (`web/gpu_loss.rs`
-// tells the page): a new device if the browser still gives an adapter,
+// when the driver resets or the GPU process restarts (gimbal_app's
+// `web/gpu_loss.rs` tells the page): a new device if the browser still gives an adapter,
 // else the WebGL2 bundle. A lost WebGL2 context comes back when the
 // browser restores it.
 window.addEventListener('gimbal:gpu-lost', (event) => {
@@ -103,7 +103,7 @@ function watchContext(target) {
   });
 }
 
-/// Every restart so far, for the tests: `{ backend, at }`.
+/// Every restart so far, for the tests: `{ bundle, at }`.
 window.__gimbalRestarts = [];
 
 async function recover() {

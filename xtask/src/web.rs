@@ -181,9 +181,11 @@ fn command(
             let copy = file
                 .try_clone()
                 .map_err(|err| format!("opening {}: {err}", log.display()))?;
+            // The lowest priority: the tests beside it run as if it were
+            // not there, and it takes the time they leave.
             let mut command = Command::new("nice");
             command
-                .args(["-n", "10"])
+                .args(["-n", "19"])
                 .arg(program)
                 .stdout(copy)
                 .stderr(file);

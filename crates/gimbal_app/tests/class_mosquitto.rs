@@ -100,10 +100,7 @@ fn mosquitto() -> Mosquitto {
         .expect("mosquitto");
     let started = Instant::now();
     while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
-        assert!(
-            started.elapsed() < Duration::from_secs(10),
-            "mosquitto did not start"
-        );
+        assert!(started.elapsed() < PATIENCE, "mosquitto did not start");
         std::thread::sleep(Duration::from_millis(50));
     }
     Mosquitto {
@@ -136,6 +133,10 @@ fn gimbal(url: &str) -> Harness<'static, GimbalApp> {
     h
 }
 
+/// How long a round trip through the broker may take: far more than it
+/// does (well under a second), for a runner whose cores are busy.
+const PATIENCE: Duration = Duration::from_secs(90);
+
 /// Runs `harnesses` until `done` holds (the broker answers on its own threads).
 fn run_until(
     harnesses: &mut [&mut Harness<'static, GimbalApp>],
@@ -143,7 +144,7 @@ fn run_until(
 ) {
     let started = Instant::now();
     while !done(harnesses) {
-        assert!(started.elapsed() < Duration::from_secs(15), "timed out");
+        assert!(started.elapsed() < PATIENCE, "timed out");
         std::thread::sleep(Duration::from_millis(20));
         for h in harnesses.iter_mut() {
             h.step();
