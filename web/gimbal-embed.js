@@ -342,7 +342,7 @@ class View {
   /// at the view it showed, and says so in its box for a while.
   recover() {
     if (this.destroyed || this.crashed || !this.embed) return;
-    const backendBefore = this.embed.backend();
+    const wasOnWebGpu = this.embed.backend() === 'WebGPU';
     this.access?.off();
     this.access = null;
     this.resized?.disconnect();
@@ -355,9 +355,9 @@ class View {
     this.started = null;
     this.start().then(() => {
       const words = wordsIn(languageOf(this.state));
-      const backend = this.embed?.backend();
       this.restarts = (this.restarts ?? 0) + 1;
-      say(this.element, backend !== backendBefore ? words.gpuFallback : words.gpuBack);
+      // The page's wasm is the WebGL2 one now if this loss moved it there.
+      say(this.element, wasOnWebGpu && webGl2Only ? words.gpuFallback : words.gpuBack);
     }, () => {});
   }
 

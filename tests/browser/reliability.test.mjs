@@ -3,7 +3,8 @@
 // notice that says what happened, keeps the view's link and reloads, in the
 // lab's page and in every embed's box, whose host page hears an `error`
 // event; a WebGPU device destroyed under the lab or the embeds, and a
-// WebGL2 context lost and restored, and the view draws again, as it was.
+// WebGL2 context lost and restored under the lab or an embed, and the view
+// draws again, as it was.
 
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -223,13 +224,47 @@ describe('a lost GPU under the lab page', () => {
   });
 });
 
+describe('a lost WebGL2 context under an embed', () => {
+  let session;
+  after(async () => {
+    await session?.close();
+  });
+
+  test('the figure whose context was lost and restored starts again, the other draws on', async () => {
+    session = await openUrl('webgl2', `${server.url}/two-figures.html`, { width: 1000, height: 700 });
+    const { page } = session;
+    const statuses = () => page.evaluate(async () => (await import('./gimbal-embed.js')).mounted().map((v) => v.status()));
+    await waitUntil(page, async () => {
+      const { mounted } = await import('./gimbal-embed.js');
+      return mounted().length === 2 && mounted().every((v) => v.status().frames > 2);
+    }, null, { what: 'both figures drawn' });
+    const links = () => page.evaluate(async () => (await import('./gimbal-embed.js')).mounted().map((v) => v.get()));
+    const before = await links();
+    await page.evaluate(() => {
+      const ext = document.querySelector('#a canvas').getContext('webgl2').getExtension('WEBGL_lose_context');
+      ext.loseContext();
+      setTimeout(() => ext.restoreContext(), 300);
+    });
+    await waitUntil(page, async () => {
+      const { mounted } = await import('./gimbal-embed.js');
+      const [a, b] = mounted().map((v) => v.status());
+      return a.restarts === 1 && a.frames > 2 && b.restarts === 0;
+    }, null, { what: 'the first figure restarted' });
+    assert.deepEqual(await links(), before);
+    assert.deepEqual((await statuses()).map((s) => s.backend), ['WebGL2', 'WebGL2']);
+    const said = await page.evaluate(() => document.querySelector('#a .gimbal-toast')?.textContent);
+    assert.match(said, /started drawing again/);
+    await screenshot(page, 'webgl2-embed-context-restored');
+  });
+});
+
 describe('a lost WebGPU device under embeds', () => {
   let session;
   after(async () => {
     await session?.close();
   });
 
-  test('every figure on the shared device starts again, at its view', async () => {
+  test('every figure on the shared device starts again, at its view; without an adapter, on WebGL2', async () => {
     session = await openUrl('webgpu', `${server.url}/two-figures.html`, { width: 1000, height: 700 }, keepDevices);
     const { page } = session;
     const drawn = (restarts) => waitUntil(page, async (n) => {
@@ -245,6 +280,22 @@ describe('a lost WebGPU device under embeds', () => {
     assert.deepEqual(await links(), before);
     const backends = await page.evaluate(async () => (await import('./gimbal-embed.js')).mounted().map((v) => v.status().backend));
     assert.deepEqual(backends, ['WebGPU', 'WebGPU']);
+    const said = await page.evaluate(() => [...document.querySelectorAll('.gimbal-toast')].map((t) => t.textContent));
+    assert.equal(said.length, 2);
+    for (const text of said) assert.match(text, /started drawing again/);
     await screenshot(page, 'gpu-lost-embeds-again');
+
+    // No adapter any more: the page's figures move to the WebGL2 wasm.
+    await page.evaluate(() => {
+      navigator.gpu.requestAdapter = async () => null;
+      window.__devices.at(-1).destroy();
+    });
+    await drawn(2);
+    assert.deepEqual(await links(), before);
+    const fallen = await page.evaluate(async () => (await import('./gimbal-embed.js')).mounted().map((v) => v.status().backend));
+    assert.deepEqual(fallen, ['WebGL2', 'WebGL2']);
+    const told = await page.evaluate(() => [...document.querySelectorAll('.gimbal-toast')].map((t) => t.textContent));
+    for (const text of told) assert.match(text, /WebGL2/);
+    await screenshot(page, 'gpu-lost-embeds-fell-back-to-webgl2');
   });
 });
