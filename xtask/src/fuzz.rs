@@ -61,6 +61,7 @@ struct Report {
 
 pub fn run(args: &[String]) -> Result<(), String> {
     let (seconds, chosen) = parse(args)?;
+    crate::setup::ensure_cxx()?;
     let binary = build()?;
     let mut reports = Vec::new();
     for target in chosen {

@@ -142,6 +142,15 @@ pub fn ensure_wasm_opt() -> Result<(), String> {
     install_missing(&[BINARYEN])
 }
 
+/// Installs a C++ compiler (Debian's g++) if there is none: `cargo xtask
+/// fuzz` builds libFuzzer from its C++ sources.
+pub fn ensure_cxx() -> Result<(), String> {
+    install_missing(&[AptNeed {
+        package: "g++",
+        present: || process::have("c++") || process::have("g++"),
+    }])
+}
+
 /// Installs those of `needs` that are missing with apt-get (as root), or explains.
 fn install_missing(needs: &[AptNeed]) -> Result<(), String> {
     let missing: Vec<&str> = needs
