@@ -338,20 +338,26 @@ class View {
     this.embed.save_image(width, height, transparent, name ?? `gimbal-${lesson}.png`);
   }
 
-  /// The GPU was lost under the view: it starts again on a fresh canvas,
-  /// at the view it showed, and says so in its box for a while.
-  recover() {
-    if (this.destroyed || this.crashed || !this.embed) return;
-    const wasOnWebGpu = this.embed.backend() === 'WebGPU';
+  /// Lets go of the running view: its access offer, its fitting, its
+  /// canvas, and its runner (stopped first if `stopRunner`).
+  release(stopRunner) {
     this.access?.off();
     this.access = null;
     this.resized?.disconnect();
     this.fit = null;
     this.watchFit();
-    // The old runner stops (in the old wasm, if the page moved to WebGL2).
-    this.embed.destroy();
+    if (stopRunner) this.embed?.destroy();
     this.embed = null;
     this.canvas = null;
+  }
+
+  /// The GPU was lost under the view: it starts again on a fresh canvas,
+  /// at the view it showed, and says so in its box for a while.
+  recover() {
+    if (this.destroyed || this.crashed || !this.embed) return;
+    const wasOnWebGpu = this.embed.backend() === 'WebGPU';
+    // The old runner stops (in the old wasm, if the page moved to WebGL2).
+    this.release(true);
     this.started = null;
     this.start().then(() => {
       const words = wordsIn(languageOf(this.state));
@@ -370,13 +376,8 @@ class View {
     const link = new URL(`index.html#${this.state}`, APP_FOLDER).href;
     const notice = stoppedNotice(words, why, link);
     Object.assign(notice.style, { margin: '0', padding: '1em', font: '14px system-ui, sans-serif', color: '#b00020' });
-    this.access?.off();
-    this.access = null;
-    this.resized?.disconnect();
-    this.fit = null;
-    this.watchFit();
-    this.embed = null;
-    this.canvas = null;
+    // The wasm has aborted: its runner cannot be called to stop.
+    this.release(false);
     this.element.replaceChildren(notice);
     if (this.page) window.__gimbalError = words.crashed(why);
     const event = Object.freeze({ message: why, link: this.state });
@@ -401,16 +402,7 @@ class View {
     this.listeners.clear();
     this.answerListeners.clear();
     this.errorListeners.clear();
-    this.access?.off();
-    this.access = null;
-    if (this.embed) {
-      this.embed.destroy();
-      this.embed = null;
-    }
-    this.resized?.disconnect();
-    this.fit = null;
-    this.watchFit();
-    this.canvas = null;
+    this.release(true);
     this.poster = null;
     clearHint(this.element, this.hint);
     this.element.replaceChildren();
