@@ -4,19 +4,30 @@ use crate::text;
 use gimbal_app::lessons::affine::stack::{MAX_FACTORS, parse_stack};
 use gimbal_math::spec::{RotationSpec, TransformSpec};
 
+/// `text` read as a `T`, if it is one; asserts that what it writes reads
+/// back as the same `T`.
+fn read_back<T>(text: &str) -> Option<T>
+where
+    T: std::str::FromStr + std::fmt::Display + std::fmt::Debug + PartialEq,
+    T::Err: std::fmt::Debug + PartialEq,
+{
+    let spec: T = text.parse().ok()?;
+    let written = spec.to_string();
+    assert_eq!(
+        written.parse::<T>().as_ref(),
+        Ok(&spec),
+        "{text:?} was read as {spec:?}, written as {written:?}"
+    );
+    Some(spec)
+}
+
 /// A rotation spec that parses names a unit rotation of finite numbers, or
 /// says why it names none; and it reads back from its own text as it was.
 pub fn rotation(data: &[u8]) {
     let text = text(data);
-    let Ok(spec) = text.parse::<RotationSpec>() else {
+    let Some(spec) = read_back::<RotationSpec>(&text) else {
         return;
     };
-    let written = spec.to_string();
-    assert_eq!(
-        written.parse::<RotationSpec>().as_ref(),
-        Ok(&spec),
-        "{text:?} was read as {spec:?}, written as {written:?}"
-    );
     if let Ok((rotation, _warnings)) = spec.rotation() {
         let q = rotation.quat();
         assert!(
@@ -31,15 +42,9 @@ pub fn rotation(data: &[u8]) {
 /// a matrix it gives is finite.
 pub fn transform(data: &[u8]) {
     let text = text(data);
-    let Ok(spec) = text.parse::<TransformSpec>() else {
+    let Some(spec) = read_back::<TransformSpec>(&text) else {
         return;
     };
-    let written = spec.to_string();
-    assert_eq!(
-        written.parse::<TransformSpec>().as_ref(),
-        Ok(&spec),
-        "{text:?} was read as {spec:?}, written as {written:?}"
-    );
     if let Ok(m) = spec.matrix() {
         assert!(m.is_finite(), "{text:?} gave the matrix {m:?}");
     }
