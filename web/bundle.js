@@ -47,25 +47,58 @@ export function bundleFolder(bundle) {
   return new URL(bundle === 'webgpu' ? './webgpu/' : './', import.meta.url);
 }
 
-/// Starts importing a bundle's JS glue and downloading and compiling its
-/// wasm (streaming, when the server says application/wasm), without waiting.
+/// A bundle that the server is still building (`cargo xtask serve` serves
+/// the page as soon as the WebGPU bundle is ready and builds the other
+/// after it): its files answer 503 until they are there.
+export class BundlePending extends Error {
+  constructor(bundle, retryAfterSeconds) {
+    super(`the ${bundle} bundle is still being built`);
+    this.retryAfterMs = 1000 * retryAfterSeconds;
+  }
+}
+
+/// Starts downloading and compiling a bundle's wasm (streaming, when the
+/// server says application/wasm) and, once the wasm's answer is in,
+/// importing its JS glue, without waiting. The glue waits for that answer
+/// so that a bundle still being built (503, `BundlePending`) is never
+/// imported, since a browser keeps a failed import of a module for good;
+/// the glue is small and arrives while the wasm streams.
 export function preload(bundle) {
   const dir = bundleFolder(bundle);
   const controller = new AbortController();
-  const glue = import(new URL('gimbal.js', dir).href);
-  const module = fetch(new URL('gimbal_bg.wasm', dir), { signal: controller.signal })
-    .then((response) => {
-      if (!response.ok) throw new Error(`HTTP ${response.status} for ${response.url}`);
-      mark('wasm-fetch-started');
-      const streamable = response.headers.get('Content-Type')?.startsWith('application/wasm');
-      if (streamable) return WebAssembly.compileStreaming(response);
-      console.warn('Gimbal: the server sends the wasm without `Content-Type: application/wasm`, so it cannot be compiled while it downloads.');
-      return response.arrayBuffer().then((bytes) => WebAssembly.compile(bytes));
+  const response = fetch(new URL('gimbal_bg.wasm', dir), { signal: controller.signal })
+    .then((answer) => {
+      if (answer.status === 503) throw new BundlePending(bundle, Number(answer.headers.get('Retry-After')) || 2);
+      if (!answer.ok) throw new Error(`HTTP ${answer.status} for ${answer.url}`);
+      return answer;
     });
+  const glue = response.then(() => import(new URL('gimbal.js', dir).href));
+  const module = response.then((answer) => {
+    mark('wasm-fetch-started');
+    const streamable = answer.headers.get('Content-Type')?.startsWith('application/wasm');
+    if (streamable) return WebAssembly.compileStreaming(answer);
+    console.warn('Gimbal: the server sends the wasm without `Content-Type: application/wasm`, so it cannot be compiled while it downloads.');
+    return answer.arrayBuffer().then((bytes) => WebAssembly.compile(bytes));
+  });
   // A bundle dropped half-way must not report an error later.
   glue.catch(() => {});
   module.catch(() => {});
   return { bundle, glue, module, abort: () => controller.abort() };
+}
+
+/// A preloaded bundle, instantiated; while the server is still building it,
+/// `waiting()` is called once and the download is tried again.
+export async function instantiateWhenBuilt(loading, waiting) {
+  for (let told = false; ; told = true) {
+    try {
+      return await instantiate(loading);
+    } catch (error) {
+      if (!(error instanceof BundlePending)) throw error;
+      if (!told) waiting();
+      await new Promise((done) => setTimeout(done, error.retryAfterMs));
+      loading = preload(loading.bundle);
+    }
+  }
 }
 
 /// The glue of a preloaded bundle, its wasm instantiated.

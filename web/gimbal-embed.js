@@ -29,7 +29,7 @@
 // send `Access-Control-Allow-Origin` (the hosting README says how).
 
 import {
-  describe, hasWebGl2, instantiate, mayRunWebGpu, onPanic, preload, stoppedNotice, webGpuAdapter,
+  describe, hasWebGl2, instantiateWhenBuilt, mayRunWebGpu, onPanic, preload, stoppedNotice, webGpuAdapter,
 } from './bundle.js';
 import {
   afterFirstFrame, clearHint, onFirstInteraction, postersInSight, printStills, showHint, showPoster,
@@ -68,7 +68,11 @@ function gimbalWasm() {
     if (!webGpu && !hasWebGl2()) {
       throw new Error(wordsIn(languageOf()).noGpu);
     }
-    return instantiate(preload(webGpu ? 'webgpu' : 'webgl2'));
+    // The boxes keep showing their posters while `cargo xtask serve` still
+    // builds the WebGL2 bundle.
+    return instantiateWhenBuilt(preload(webGpu ? 'webgpu' : 'webgl2'), () => {
+      console.info('Gimbal: this version is still being built; it loads as soon as it is there.');
+    });
   })();
   return glue;
 }

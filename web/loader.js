@@ -7,7 +7,7 @@
 // WebGPU adapter or the WebGL2 context) → glue-loaded → wasm-ready here; device-ready → app-ready → first-frame from
 // the app).
 import {
-  describe, hasWebGl2, instantiate, mark, mayRunWebGpu, onPanic, preload, stoppedNotice, webGpuAdapter,
+  describe, hasWebGl2, instantiateWhenBuilt, mark, mayRunWebGpu, onPanic, preload, stoppedNotice, webGpuAdapter,
 } from './bundle.js';
 import { languageOf, wordsIn } from './words.js';
 import { accessAsked, offerAccess } from './access.js';
@@ -69,11 +69,16 @@ window.addEventListener('hashchange', () => {
   if (accessAsked(window.location.hash)) running?.access.on();
 });
 
-/// Runs a preloaded bundle on `target`: `{ ok: true }`, or which part failed.
+/// Runs a preloaded bundle on `target`: `{ ok: true }`, or which part
+/// failed. While `cargo xtask serve` still builds the bundle, the page says
+/// so and loads it when it is there.
 async function attempt(loading, target) {
   let glue;
   try {
-    glue = await instantiate(loading);
+    glue = await instantiateWhenBuilt(loading, () => {
+      if (loadingText) loadingText.textContent = words.preparing;
+      window.__gimbalWaitedForBundle = loading.bundle;
+    });
   } catch (error) {
     return { loadError: error };
   }

@@ -7,6 +7,7 @@
 const WORDS = {
   en: {
     loading: 'Loading Gimbal…',
+    preparing: 'This browser has no WebGPU, so Gimbal draws with WebGL2: that version is still being built on this computer, and loads by itself as soon as it is ready (a minute or two).',
     cannotStart: 'Gimbal could not start',
     internal: (why) => `Gimbal stopped because of an internal error: ${why}. Reload the page to start again.`,
     stopped: 'Gimbal stopped',
@@ -30,6 +31,7 @@ const WORDS = {
   },
   de: {
     loading: 'Gimbal wird geladen …',
+    preparing: 'Dieser Browser hat kein WebGPU, also zeichnet Gimbal mit WebGL2: Diese Fassung wird auf diesem Rechner noch gebaut und lädt von selbst, sobald sie fertig ist (ein, zwei Minuten).',
     cannotStart: 'Gimbal konnte nicht starten',
     internal: (why) => `Gimbal wurde durch einen internen Fehler angehalten: ${why}. Laden Sie die Seite neu, um wieder zu beginnen.`,
     stopped: 'Gimbal wurde angehalten',

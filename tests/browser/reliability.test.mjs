@@ -299,3 +299,31 @@ describe('a lost WebGPU device under embeds', () => {
     await screenshot(page, 'gpu-lost-embeds-fell-back-to-webgl2');
   });
 });
+
+describe('a page opened while `cargo xtask serve` still builds the WebGL2 bundle', () => {
+  let session;
+  after(async () => {
+    await session?.close();
+  });
+
+  test('says so in the page\'s language, and draws once the bundle is there', async () => {
+    // As `serve` answers until the bundle is built: 503 and Retry-After.
+    let refused = 0;
+    const building = async (page) => page.route('**/gimbal_bg.wasm', (route) => {
+      if (new URL(route.request().url()).pathname !== '/gimbal_bg.wasm' || refused >= 2) return route.continue();
+      refused++;
+      return route.fulfill({ status: 503, headers: { 'Retry-After': '1' }, body: 'being built' });
+    });
+    session = await openUrl('webgl2', `${server.url}/#lang=de`, { width: 900, height: 560 }, building);
+    const { page, errors } = session;
+    await waitUntil(page, () => window.__gimbalWaitedForBundle !== undefined, null, { what: 'the wait for the bundle' });
+    const told = await page.evaluate(() => document.querySelector('#gimbal-loading p')?.textContent);
+    assert.match(told, /WebGL2.*noch gebaut/);
+    const status = await waitForFirstFrame(page);
+    assert.equal(status.backend, 'WebGL2');
+    assert.equal(refused, 2, 'the page asked again after each 503');
+    assert.equal(await page.evaluate(() => window.__gimbalWaitedForBundle), 'webgl2');
+    // The 503s are the only errors: the glue was never imported before the wasm was there.
+    assert.deepEqual(errors.filter((e) => !e.includes('503')), []);
+  });
+});

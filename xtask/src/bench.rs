@@ -73,6 +73,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
     if args.first().is_some_and(|a| a == "class") {
         return class();
     }
+    if args.first().is_some_and(|a| a == "start") {
+        return crate::bench_start::run(&args[1..]);
+    }
     if args.first().is_some_and(|a| a == "access") {
         let options = parse(&args[1..])?;
         crate::dist::run(&[])?;

@@ -2,15 +2,18 @@
 
 mod bench;
 mod bench_posters;
+mod bench_start;
 mod class;
 mod desktop;
 mod dist;
 mod fuzz;
+mod guide;
 mod process;
 mod serve;
 mod setup;
 mod soak;
 mod test;
+mod timings;
 mod web;
 
 use std::process::ExitCode;
@@ -25,13 +28,17 @@ Usage: cargo xtask <command>
   dist [--broker URL]
                      build dist/ to host anywhere: .gz and .br copies, a hosting README;
                      --broker ws(s)://…: the class broker the page uses (its class.json)
-  test               install what is missing, then run every check and test
+  test [--timings]   install what is missing, then run every check and test, and say
+                     where the time went (--timings: each test binary and browser suite)
   bench [--baseline REV|none] [--runs N]
                      print the benchmarks: speed ratios, bundle sizes, and the
                      first frame of N cold loads (default 5) beside REV's
                      (default bec4f0d, built once into target/bench-baseline/)
   bench class        300 students on one Mosquitto: every state to every student,
                      latency p50/p99, 300 answers counted, the broker's CPU
+  bench start        `cargo xtask serve` in a fresh clone of HEAD, cold then warm: the
+                     seconds until the page answers, its first frame in Chromium, and
+                     the WebGL2 bundle
   bench posters [--runs N]
                      a notes page's six figures with and without posters, cold on a
                      throttled network, and wasm fetched before the first touch
@@ -53,7 +60,7 @@ fn main() -> ExitCode {
         Some("serve") => serve::run(&args[1..]),
         Some("build-web") => web::build().map(|_| ()),
         Some("dist") => dist::run(&args[1..]),
-        Some("test") => test::run(),
+        Some("test") => test::run(&args[1..]),
         Some("bench") => bench::run(&args[1..]),
         Some("fuzz") => fuzz::run(&args[1..]),
         Some("soak") => soak::run(&args[1..]),

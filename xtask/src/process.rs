@@ -46,7 +46,9 @@ pub fn run(command: &mut Command) -> Result<(), String> {
     }
 }
 
-/// Runs `command`, echoing its output as it comes and returning it as text.
+/// Runs `command`, echoing its output as it comes and returning it as text,
+/// stdout's and stderr's lines in the order they came (cargo names each
+/// test binary on stderr, and libtest reports it on stdout).
 pub fn run_capturing(command: &mut Command) -> Result<(bool, String), String> {
     use std::io::{BufRead as _, BufReader};
     let mut child = command
@@ -54,26 +56,29 @@ pub fn run_capturing(command: &mut Command) -> Result<(bool, String), String> {
         .stderr(Stdio::piped())
         .spawn()
         .map_err(|err| format!("could not run `{}`: {err}", describe(command)))?;
+    let (lines, received) = std::sync::mpsc::channel::<String>();
     let stderr = child.stderr.take().expect("piped");
+    let to_stderr = lines.clone();
     let stderr_thread = std::thread::spawn(move || {
-        let mut text = String::new();
         for line in BufReader::new(stderr).lines().map_while(Result::ok) {
             eprintln!("{line}");
-            text.push_str(&line);
-            text.push('\n');
+            let _ = to_stderr.send(line);
         }
-        text
     });
-    let mut text = String::new();
     for line in BufReader::new(child.stdout.take().expect("piped"))
         .lines()
         .map_while(Result::ok)
     {
         println!("{line}");
+        let _ = lines.send(line);
+    }
+    let _ = stderr_thread.join();
+    drop(lines);
+    let mut text = String::new();
+    for line in received {
         text.push_str(&line);
         text.push('\n');
     }
-    text.push_str(&stderr_thread.join().unwrap_or_default());
     let status = child
         .wait()
         .map_err(|err| format!("waiting for `{}`: {err}", describe(command)))?;

@@ -4,14 +4,31 @@
 //! as it compiles; the cargo tests (unit, doc, shader validation, GPU
 //! parity, golden images, app snapshots, the fuzz targets' short pass), the
 //! desktop app under Xvfb and clippy for wasm32, while the web bundles build
-//! at a low priority; then the browser tests on the built bundles and a
-//! one-minute soak. It runs every step even after a failure, then ends with
-//! the line `N passed, M failed`.
+//! at a low priority from the start; then the browser tests on the built
+//! bundles and a one-minute soak. It runs every step even after a failure, then prints
+//! where the time went (`--timings`: each test binary and browser suite
+//! too) and ends with the line `N passed, M failed`.
 
 use crate::desktop;
 use crate::process::{self, cargo, root};
+use crate::timings::{self, Timings};
 use crate::{setup, web};
 use std::process::Command;
+use std::time::{Duration, Instant};
+
+const USAGE: &str = "usage: cargo xtask test [--timings]";
+
+/// The browser suites, each run by node's test runner in a process of its
+/// own (so that each one's time is known).
+const BROWSER_SUITES: [&str; 7] = [
+    "e2e.test.mjs",
+    "embed.test.mjs",
+    "class.test.mjs",
+    "poster.test.mjs",
+    "slides.test.mjs",
+    "access.test.mjs",
+    "reliability.test.mjs",
+];
 
 /// Counts over all steps.
 #[derive(Default)]
@@ -62,20 +79,39 @@ impl Tally {
     }
 }
 
-pub fn run() -> Result<(), String> {
-    let started = std::time::Instant::now();
+pub fn run(args: &[String]) -> Result<(), String> {
+    let detailed = match args {
+        [] => false,
+        [flag] if flag == "--timings" => true,
+        _ => return Err(USAGE.into()),
+    };
+    let started = Instant::now();
     let mut tally = Tally::default();
+    let mut time = Timings::default();
     step("setup");
-    tally.check("setup: rustfmt and clippy", setup::ensure_rust_components());
-    tally.check("setup: wasm32 target", setup::ensure_wasm_target());
-    tally.check("setup: system packages", setup::ensure_apt_packages());
-    tally.check("setup: npm packages", setup::ensure_npm_packages());
+    time.time("setup (what is missing installed)", || {
+        tally.check("setup: rustfmt and clippy", setup::ensure_rust_components());
+        tally.check("setup: wasm32 target", setup::ensure_wasm_target());
+        tally.check("setup: system packages", setup::ensure_apt_packages());
+        tally.check("setup: npm packages", setup::ensure_npm_packages());
+    });
 
     step("cargo fmt --check");
-    tally.check(
-        "fmt",
-        process::run(cargo().args(["fmt", "--all", "--check"])),
-    );
+    let fmt = time.time("cargo fmt --check", || {
+        process::run(cargo().args(["fmt", "--all", "--check"]))
+    });
+    tally.check("fmt", fmt);
+
+    // The web bundles build from the start, at the lowest priority: the
+    // tests' build and the tests themselves leave a core idle much of the
+    // time (a link, a crate that others wait for, a test binary with one
+    // long test), which the bundles take, and they are on the critical path
+    // (the browser tests wait for them).
+    let bundles_started = Instant::now();
+    let bundles = std::thread::spawn(move || {
+        let built = web::build_as(web::Build::Background);
+        (built, bundles_started.elapsed())
+    });
 
     // The workspace's crates are compiled once, for the tests, by
     // clippy-driver, which lints them as it compiles (`cargo clippy` would
@@ -83,7 +119,9 @@ pub fn run() -> Result<(), String> {
     step("clippy (native) and the tests' build");
     let mut build = cargo();
     build.args(["test", "--workspace", "--all-targets", "--no-run"]);
-    let lints = process::run(linted(&mut build, Lints::Deny));
+    let lints = time.time("clippy (native) and the tests' build", || {
+        process::run(linted(&mut build, Lints::Deny))
+    });
     // A lint refused: the tests still run, built with the lints as warnings.
     let lints_then = if lints.is_ok() {
         Lints::Deny
@@ -92,21 +130,19 @@ pub fn run() -> Result<(), String> {
     };
     tally.check("clippy native (and the tests' build)", lints);
 
-    // The web bundles build at a low priority while the tests run, which
-    // leave a core idle much of the time.
-    let bundles = std::thread::spawn(|| web::build_as(web::Build::Background));
-
     step(
         "cargo test (unit, doc, shaders, GPU parity, golden images, app snapshots, fuzz short pass)",
     );
     let mut test = cargo();
     test.args(["test", "--workspace", "--no-fail-fast"]);
     desktop::software_rendering_env(&mut test);
-    tally.counted(
-        "cargo test",
-        process::run_capturing(linted(&mut test, lints_then)),
-        parse_cargo_test,
-    );
+    let tested = time.time("cargo test", || {
+        process::run_capturing(linted(&mut test, lints_then))
+    });
+    if let Ok((_, output)) = &tested {
+        time.add_parts(timings::cargo_test_binaries(output));
+    }
+    tally.counted("cargo test", tested, parse_cargo_test);
 
     step("desktop app under Xvfb");
     let prepare: fn(&mut Command) = match lints_then {
@@ -117,11 +153,11 @@ pub fn run() -> Result<(), String> {
             linted(c, Lints::Warn);
         },
     };
-    tally.check("desktop app", desktop::smoke_test(prepare));
+    let desktop = time.time("desktop app under Xvfb", || desktop::smoke_test(prepare));
+    tally.check("desktop app", desktop);
 
     step("clippy (wasm32)");
-    tally.check(
-        "clippy wasm32",
+    let wasm_lints = time.time("clippy (wasm32)", || {
         process::run(cargo().args([
             "clippy",
             "--package",
@@ -136,13 +172,22 @@ pub fn run() -> Result<(), String> {
             "--",
             "-D",
             "warnings",
-        ])),
-    );
+        ]))
+    });
+    tally.check("clippy wasm32", wasm_lints);
 
     step("web bundles (built meanwhile) and browser tests (WebGPU and WebGL2)");
-    let built = bundles
+    let waited = Instant::now();
+    let (built, bundles_took) = bundles
         .join()
-        .unwrap_or_else(|_| Err("the bundles' build panicked".into()));
+        .unwrap_or_else(|_| (Err("the bundles' build panicked".into()), Duration::ZERO));
+    time.record(
+        &format!(
+            "web bundles, in the background from the build's start (then waited for {:.0} s)",
+            waited.elapsed().as_secs_f64()
+        ),
+        bundles_took,
+    );
     match built {
         Ok(_) if !process::have("chromium") => tally.check(
             "browser tests",
@@ -150,34 +195,36 @@ pub fn run() -> Result<(), String> {
         ),
         Ok(dist) => {
             let artifacts = root().join("tests/artifacts/browser");
-            let mut node = Command::new("node");
-            node.args([
-                "--test",
-                "--test-reporter=tap",
-                "e2e.test.mjs",
-                "embed.test.mjs",
-                "class.test.mjs",
-                "poster.test.mjs",
-                "slides.test.mjs",
-                "access.test.mjs",
-                "reliability.test.mjs",
-            ])
-            .current_dir(setup::browser_tests_dir())
-            .env("GIMBAL_DIST", &dist)
-            .env("GIMBAL_ARTIFACTS", &artifacts);
-            tally.counted(
-                "browser tests",
-                process::run_capturing(&mut node),
-                parse_node_tap,
-            );
+            let suites_started = Instant::now();
+            let mut suites = Vec::new();
+            for suite in BROWSER_SUITES {
+                let suite_started = Instant::now();
+                let mut node = Command::new("node");
+                node.args(["--test", "--test-reporter=tap", suite])
+                    .current_dir(setup::browser_tests_dir())
+                    .env("GIMBAL_DIST", &dist)
+                    .env("GIMBAL_ARTIFACTS", &artifacts);
+                tally.counted(
+                    &format!("browser tests ({suite})"),
+                    process::run_capturing(&mut node),
+                    parse_node_tap,
+                );
+                suites.push((suite.to_owned(), suite_started.elapsed()));
+            }
+            time.record("browser tests", suites_started.elapsed());
+            time.add_parts(suites);
             println!("xtask: browser screenshots in {}", artifacts.display());
             step("a one-minute lecture (cargo xtask soak --minutes 1)");
-            tally.check("soak", crate::soak::soak(&dist, 1));
+            let soak = time.time("a one-minute lecture (soak)", || {
+                crate::soak::soak(&dist, 1)
+            });
+            tally.check("soak", soak);
         }
         Err(err) => tally.check("web bundle", Err(err)),
     }
 
     println!("\n{}", "=".repeat(72));
+    print!("{}", time.table(started.elapsed(), detailed));
     for failure in &tally.failures {
         println!("FAILED  {failure}");
     }

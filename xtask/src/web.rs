@@ -36,7 +36,7 @@ struct Bundle {
 
 /// The page loads `webgpu/` when the browser gives it a WebGPU adapter, the
 /// top bundle (WebGPU and WebGL2) otherwise (`web/loader.js`).
-const BUNDLES: [Bundle; 2] = [
+static BUNDLES: [Bundle; 2] = [
     Bundle {
         name: "webgl2",
         dir: "",
@@ -70,6 +70,47 @@ pub fn build() -> Result<PathBuf, String> {
 
 /// Builds everything into `dist/`, as `how` says, and returns its path.
 pub fn build_as(how: Build) -> Result<PathBuf, String> {
+    let (dist, lean) = prepare()?;
+    let built = |bundle: &Bundle| build_bundle(bundle, &dist.join(bundle.dir), how, lean);
+    match how {
+        Build::Shown => BUNDLES.iter().try_for_each(built)?,
+        Build::Background => std::thread::scope(|scope| {
+            let builds: Vec<_> = BUNDLES
+                .iter()
+                .map(|b| scope.spawn(move || built(b)))
+                .collect();
+            builds
+                .into_iter()
+                .map(|b| {
+                    b.join()
+                        .unwrap_or_else(|_| Err("a bundle's build panicked".into()))
+                })
+                .collect::<Result<Vec<()>, String>>()
+        })
+        .map(drop)?,
+    }
+    copy_page(&dist)?;
+    Ok(dist)
+}
+
+/// Builds the WebGPU bundle and the page into `dist/`, then starts building
+/// the WebGL2 bundle in the background: `serve` answers as soon as this
+/// returns, and most browsers need only the first bundle. The handle's
+/// result is the WebGL2 build's.
+pub fn build_webgpu_first() -> Result<(PathBuf, std::thread::JoinHandle<Result<(), String>>), String>
+{
+    let (dist, lean) = prepare()?;
+    let [fallback, webgpu] = &BUNDLES;
+    build_bundle(webgpu, &dist.join(webgpu.dir), Build::Shown, lean)?;
+    copy_page(&dist)?;
+    let out = dist.join(fallback.dir);
+    let rest = std::thread::spawn(move || build_bundle(fallback, &out, Build::Background, lean));
+    Ok((dist, rest))
+}
+
+/// What every build does first: the wasm target and wasm-opt installed,
+/// `dist/` emptied, and whether the standard library is rebuilt.
+fn prepare() -> Result<(PathBuf, bool), String> {
     setup::ensure_wasm_target()?;
     if !wasm_opt_off()
         && let Err(why) = setup::ensure_wasm_opt()
@@ -88,24 +129,12 @@ pub fn build_as(how: Build) -> Result<PathBuf, String> {
             "xtask: WARNING: {why}: the standard library is not rebuilt for the bundles, which are about 95 KB gzip larger"
         );
     }
-    let built = |bundle: &Bundle| build_bundle(bundle, &dist.join(bundle.dir), how, lean.is_ok());
-    match how {
-        Build::Shown => BUNDLES.iter().try_for_each(built)?,
-        Build::Background => std::thread::scope(|scope| {
-            let builds: Vec<_> = BUNDLES
-                .iter()
-                .map(|b| scope.spawn(move || built(b)))
-                .collect();
-            builds
-                .into_iter()
-                .map(|b| {
-                    b.join()
-                        .unwrap_or_else(|_| Err("a bundle's build panicked".into()))
-                })
-                .collect::<Result<Vec<()>, String>>()
-        })
-        .map(drop)?,
-    }
+    Ok((dist, lean.is_ok()))
+}
+
+/// The page's own files, the notes example's posters, class mode's vendored
+/// modules and the guide, into `dist`.
+fn copy_page(dist: &std::path::Path) -> Result<(), String> {
     for (from, to) in [
         ("index.html", "index.html"),
         ("web/embed.html", "embed.html"),
@@ -160,7 +189,8 @@ pub fn build_as(how: Build) -> Result<PathBuf, String> {
         std::fs::copy(vendor.join(from), dist.join(to))
             .map_err(|err| format!("copying {from}: {err}"))?;
     }
-    Ok(dist)
+    crate::guide::render(dist)?;
+    Ok(())
 }
 
 /// `program` run as `how` says: at a low priority with its output in

@@ -2,6 +2,30 @@
 //! and the page's side of the link: the URL fragment is read at start and
 //! on `hashchange`, and written back with `history.replaceState` (no
 //! history entry per change). Embeds in notes start through [`embed`].
+//!
+//! # Files
+//! - `web/embed.rs`: the `Embed` class behind `gimbal-embed.js`, a runner per
+//!   figure in one wasm instance, sharing the first figure's WebGPU device;
+//!   the embed's `answer` callback carries each judged answer to the host
+//!   page.
+//! - `web/download.rs`: "Save image" as a download; `web/languages.rs`: the
+//!   browser's languages and the kept choice; `web/progress.rs`: the
+//!   exercises' progress in local storage.
+//! - `web/panic.rs`: the panic hook that tells the page before the wasm
+//!   aborts; `web/gpu_loss.rs`: the lost WebGPU device, which starts the lab
+//!   again.
+//! - `web/class.rs` (with the page's `class.js`): class mode's connection in
+//!   the browser; `web/access.rs`: the access mirror's plugin.
+//!
+//! The page's side is in the repository's `web/`: `loader.js` (which bundle,
+//! the WebGPU download overlapped with the adapter's answer, the notice after
+//! a panic, the restart after a lost GPU, the service worker), `bundle.js`
+//! (shared by the loader and the module), `gimbal-embed.js` (figures in any
+//! page: `mount`, `data-gimbal` boxes, lazy start, one wasm per page, the
+//! canvas sized to the device pixels it covers), `poster.js` (posters, the
+//! "live figure" hint, stills in print), `embed-page.js` and `embed.html` (one
+//! figure per iframe and its `postMessage` protocol), `words.js` (the page's
+//! own words), `examples/notes.html` (lecture notes with four figures).
 
 pub mod access;
 pub mod class;

@@ -46,6 +46,25 @@
 //! let p = world_from_local.transform_point3(DVec3::Y);
 //! assert!((p - DVec3::new(0.0, 0.0, 3.0)).length() < 1e-15);
 //! ```
+//!
+//! # Exercises and tests
+//! - `exercise/`: the exercises. `rng.rs` (SplitMix64) and `trig.rs` (cosines
+//!   of multiples of 7.5° from square roots) make a seed draw the same bits
+//!   natively and in wasm; `answer.rs` reads an answer from text, `check.rs`
+//!   holds tolerances and verdicts, `diagnosis.rs` the mistakes' stable codes
+//!   and English messages, `given.rs` the given data; `tasks/` has one file
+//!   per lesson, each exercise behind the `Task` trait: its given data,
+//!   expected answer, a `judge` that tries the mistakes in a fixed order, and
+//!   the answers each mistake gives, which the generator keeps three
+//!   tolerances apart.
+//! - `interpolate/speed.rs`: each method's angular speed in closed form and
+//!   the angle it turns in all.
+//! - `tests/scipy_conformance.rs` checks the crate against scipy's committed
+//!   vectors (`tests/conformance/`); `tests/exercises.rs` every exercise over
+//!   1 000 seeds, with the mistakes made independently from the given data,
+//!   the committed draws (`conformance/exercise_seeds.json`) and scipy's
+//!   answers to them; `tests/properties.rs` uses proptest; `benches/` compares
+//!   the crate with raw glam.
 
 pub mod affine;
 pub mod decompose;

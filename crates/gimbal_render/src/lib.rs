@@ -17,6 +17,20 @@
 //! [`SceneRenderer`] draws it into a [`SceneTarget`] (multisampled, with
 //! depth); the app shows the resolved texture with a [`BlitPipeline`], tests
 //! read it back with [`headless::HeadlessGpu`].
+//!
+//! # Files
+//! - `camera.rs`: the orbit camera; `mesh.rs`, `figure.rs`: the meshes (the
+//!   block letter F).
+//! - `gizmo.rs`: arrows; `tube.rs`: rings and arcs as chains of cylinders, and
+//!   trails (a point's path as a tube).
+//! - `scene.rs`: the scene as plain data, ghosts among it: drawn translucent
+//!   after the opaque pass, in one instanced draw from a buffer of their own
+//!   that is uploaded only when they change; translucent planes such as
+//!   mirrors.
+//! - `renderer.rs`: the renderer, which returns `FrameStats` (draw calls,
+//!   ghosts, bytes uploaded); `target.rs`: the offscreen multisampled target
+//!   with depth each view owns; `blit.rs`: the copy into egui; `headless.rs`:
+//!   rendering for tests, on a device limited to WebGL2's limits.
 
 pub mod blit;
 pub mod camera;

@@ -6,6 +6,16 @@
 //! state), its line in the `lessons!` list below, its words in the
 //! catalogs (`words/en.rs`, `words/de.rs`), and its kittest tests in
 //! `tests/LESSON.rs`. Nothing in the frame changes.
+//!
+//! A large lesson keeps its parts in a folder of the same name:
+//! `euler/scene.rs`, `affine/stack.rs` and `panel.rs`, `rodrigues/scene.rs`
+//! and `inverse.rs`, `quat/reflections.rs` and `complex.rs`,
+//! `interp/paths.rs`, `panel.rs` and `plots.rs`. Each lesson owns its
+//! `Settings` (in the state and the link) and, if it keeps any, its
+//! `Transient` state (hover, animation clocks, cached plots); the `lessons!`
+//! list declares `LESSONS` and both per-lesson structs from one line per
+//! lesson. A view may carry a handle that the user drags over a sphere
+//! (`View::handle`, `Lesson::drag_handle`).
 
 pub mod affine;
 pub mod euler;

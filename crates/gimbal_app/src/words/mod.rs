@@ -7,6 +7,16 @@
 //! frame from its state, and each test (a thread of its own) can speak
 //! another without disturbing its neighbours. The command line's own
 //! messages stay English.
+//!
+//! # Files
+//! - `en.rs`: the English catalog, which defines `Catalog`, one field per
+//!   string; `de.rs`: German, a `static` of the same struct, so a missing
+//!   string does not compile, with the glossary of terms at its top.
+//! - `mod.rs`: `Lang`, the thread's language, `tr()`, `fill`; `numbers.rs`:
+//!   the decimal comma and `;` between numbers in German, and a parser that
+//!   takes either mark.
+//! - `math.rs`: gimbal_math's typed errors and warnings worded in German
+//!   (English is gimbal_math's own); `fonts.rs`: the shipped font subsets.
 
 pub mod de;
 pub mod en;

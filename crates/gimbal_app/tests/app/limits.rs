@@ -3,8 +3,6 @@
 //! them (`set()`, messages, a teacher's view), the affine stack, ghosts and
 //! methods, decimals, scene files, broker packets and nicknames, and the
 //! grading file.
-#![cfg(not(target_arch = "wasm32"))]
-
 use gimbal_app::class::protocol::{
     AnswerMessage, MAX_NICKNAME_CHARS, MAX_PACKET_BYTES, Payload, tidy_nickname,
 };

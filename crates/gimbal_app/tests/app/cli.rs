@@ -1,8 +1,6 @@
 //! The `gimbal` binary's subcommands end to end: real processes, their
 //! stdout, stderr and exit codes.
 
-#![cfg(not(target_arch = "wasm32"))]
-
 use std::io::Write as _;
 use std::process::{Command, Output, Stdio};
 

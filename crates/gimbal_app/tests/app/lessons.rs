@@ -1,9 +1,7 @@
 //! Each lesson driven through its widgets, as a student would, and its
 //! snapshots in both themes. Regenerate with `UPDATE_SNAPSHOTS=1`.
 
-#![cfg(not(target_arch = "wasm32"))]
-
-mod common;
+use crate::common;
 
 use common::{snapshot_options, value_of};
 use egui_kittest::kittest::Queryable as _;

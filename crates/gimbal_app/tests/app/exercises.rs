@@ -4,9 +4,7 @@
 //! laptop, a phone and a projector, in both languages.
 //! Regenerate the snapshots with `UPDATE_SNAPSHOTS=1 cargo test -p gimbal_app`.
 
-#![cfg(not(target_arch = "wasm32"))]
-
-mod common;
+use crate::common;
 
 use common::{app, cut_off, overlapping, snapshot_options};
 use egui_kittest::Harness;

@@ -3,9 +3,7 @@
 //! in German (a laptop in light, a phone, a projector).
 //! Regenerate with `UPDATE_SNAPSHOTS=1 cargo test -p gimbal_app`.
 
-#![cfg(not(target_arch = "wasm32"))]
-
-mod common;
+use crate::common;
 
 use common::{snapshot_options, value_of};
 use egui_kittest::Harness;

@@ -1,9 +1,7 @@
 //! Class mode as it looks: the teacher's window with a class cloud on a
 //! laptop and on a projector, the student's badge on a phone, following and
 //! exploring, in English and German; nothing cut off or on top of another.
-#![cfg(not(target_arch = "wasm32"))]
-
-mod common;
+use crate::common;
 
 use egui_kittest::Harness;
 use gimbal_app::GimbalApp;

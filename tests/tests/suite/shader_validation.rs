@@ -3,8 +3,6 @@
 //! translates to GLSL ES 3.00, the WebGL2 path. All failures are collected
 //! and reported together.
 
-#![cfg(not(target_arch = "wasm32"))]
-
 use gimbal_render::shaders::{self, ShaderSource};
 use naga::back::glsl;
 use naga::valid::{Capabilities, ValidationFlags, Validator};
@@ -87,7 +85,7 @@ fn every_shader_file_is_checked() {
 /// The checks must catch a broken shader, or they prove nothing.
 #[test]
 fn broken_shaders_are_rejected() {
-    let prelude = include_str!("../../shaders/transform.wgsl");
+    let prelude = include_str!("../../../shaders/transform.wgsl");
     let vertex = "@vertex fn vs_main() -> @builtin(position) vec4<f32> { return vec4<f32>(0.0); }";
     assert!(
         check("good.wgsl", vertex).is_ok(),

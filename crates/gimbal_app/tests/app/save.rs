@@ -1,9 +1,7 @@
 //! "Share" → save, on the desktop: the views as a PNG at a chosen size
 //! and transparent, and the scene as a file that opens the same state.
 
-#![cfg(not(target_arch = "wasm32"))]
-
-mod common;
+use crate::common;
 
 use common::harness;
 use egui::accesskit::Role;

@@ -3,7 +3,7 @@
 //! view that stops animating. (The browser tests drive the same through
 //! `gimbal-embed.js`.)
 
-mod common;
+use crate::common;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;

@@ -3,8 +3,6 @@
 //! wrong password opens no room. The
 //! broker runs on free ports with the shipped access control (`web/broker/`),
 //! as `tests/browser/broker.mjs` starts it for the page's tests.
-#![cfg(not(target_arch = "wasm32"))]
-
 use egui_kittest::Harness;
 use gimbal_app::class::broker::LinkStatus;
 use gimbal_app::class::native::NativeNetwork;

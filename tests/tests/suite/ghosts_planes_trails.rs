@@ -3,8 +3,6 @@
 //! goes through one draw call, uploaded only when they change. Regenerate
 //! with `UPDATE_SNAPSHOTS=1 cargo test -p gimbal_tests --test ghosts_planes_trails`.
 
-#![cfg(not(target_arch = "wasm32"))]
-
 use gimbal_math::interpolate::{Arc, Method, interpolate, slerp};
 use gimbal_math::quaternion::TwoReflections;
 use gimbal_math::rotation::Rotation;

@@ -3,9 +3,7 @@
 //! the direction, a singular stack, and its snapshots.
 //! Regenerate with `UPDATE_SNAPSHOTS=1`.
 
-#![cfg(not(target_arch = "wasm32"))]
-
-mod common;
+use crate::common;
 
 use common::{harness, harness_sized, snapshot_options, value_of};
 use egui_kittest::kittest::Queryable as _;

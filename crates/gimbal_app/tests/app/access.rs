@@ -2,9 +2,7 @@
 //! keyboard's way to orbit and to move a handle, and the tree the web page
 //! mirrors, taken from the running app.
 
-#![cfg(not(target_arch = "wasm32"))]
-
-mod common;
+use crate::common;
 
 use egui::accesskit::{Role, TreeUpdate};
 use egui_kittest::kittest::{NodeT as _, Queryable as _};

@@ -2,8 +2,6 @@
 //! `tests/golden/` within [`Tolerance::RENDER`]. Regenerate with
 //! `UPDATE_SNAPSHOTS=1 cargo test -p gimbal_tests --test golden_render`.
 
-#![cfg(not(target_arch = "wasm32"))]
-
 use gimbal_math::affine::{rotation_x, rotation_zyx};
 use gimbal_render::{OrbitCamera, Scene, SceneRenderer, SceneStyle};
 use gimbal_tests::golden::{Tolerance, assert_matches_golden};

@@ -3,9 +3,7 @@
 //! gimbal_math, play and pause, and its snapshots. Regenerate with
 //! `UPDATE_SNAPSHOTS=1`.
 
-#![cfg(not(target_arch = "wasm32"))]
-
-mod common;
+use crate::common;
 
 use common::{harness, harness_sized, snapshot_options};
 use egui_kittest::kittest::Queryable as _;

@@ -2,9 +2,7 @@
 //! 360°, both product orders against gimbal_math, q₂ typed, the sandwich,
 //! and its snapshots. Regenerate with `UPDATE_SNAPSHOTS=1`.
 
-#![cfg(not(target_arch = "wasm32"))]
-
-mod common;
+use crate::common;
 
 use common::{harness_sized, snapshot_options};
 use egui::accesskit::Role;

@@ -5,8 +5,6 @@
 //! restarts brings everyone up to date. (`tests/browser/class.test.mjs` does
 //! the same over a real Mosquitto, and checks its access control.)
 // The broker in memory is native; the wasm build has none.
-#![cfg(not(target_arch = "wasm32"))]
-
 use egui_kittest::Harness;
 use gimbal_app::class::broker::{LinkStatus, MemoryNetwork};
 use gimbal_app::class::room::RoomCode;

@@ -4,9 +4,7 @@
 //! camera, links, embed mode.
 //! Regenerate with `UPDATE_SNAPSHOTS=1 cargo test -p gimbal_app`.
 
-#![cfg(not(target_arch = "wasm32"))]
-
-mod common;
+use crate::common;
 
 use common::{harness, harness_sized, snapshot_options};
 use egui::accesskit::Role;

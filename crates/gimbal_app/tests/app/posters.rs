@@ -3,8 +3,6 @@
 //! by its line and left alone; and the notes example's posters are those
 //! the command makes today (so they are not stale).
 
-#![cfg(not(target_arch = "wasm32"))]
-
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 

@@ -7,9 +7,7 @@
 //! No GPU is needed to lay the frame out, so this runs without one (the
 //! views are placeholders) and sweeps hundreds of screens in seconds.
 
-#![cfg(not(target_arch = "wasm32"))]
-
-mod common;
+use crate::common;
 
 use egui_kittest::Harness;
 use gimbal_app::words::Lang;
@@ -63,53 +61,88 @@ fn views_share(h: &mut Harness<'_, GimbalApp>, size: egui::Vec2) -> (f32, &'stat
     (share, layout)
 }
 
-#[test]
-fn the_view_keeps_half_the_screen_everywhere() {
+/// Every lesson at every width in both orientations, with a mouse and
+/// touched, in `lang`, presenting or not: the screens where the views have
+/// less than half, as lines; and how many screens were checked.
+fn screens_where_the_view_has_less_than_half(lang: Lang, present: bool) -> (Vec<String>, usize) {
     let mut failures = Vec::new();
     let mut checked = 0;
-    for lang in Lang::ALL {
-        for touched in [false, true] {
-            for present in [false, true] {
-                for lesson in gimbal_app::lessons::LESSONS {
-                    let mut h = Harness::builder()
-                        .with_size(screen(1280.0, false))
-                        .build_eframe(move |cc| {
-                            GimbalApp::new(
-                                cc,
-                                AppOptions {
-                                    lang,
-                                    ..AppOptions::default()
-                                },
-                            )
-                        });
-                    let state = h.state_mut().state_mut();
-                    state.lesson = lesson.id().to_owned();
-                    state.present = present;
-                    if touched {
-                        touch(&mut h);
-                    }
-                    for width in WIDTHS {
-                        for size in [screen(width, false), screen(width, true)] {
-                            let (share, layout) = views_share(&mut h, size);
-                            checked += 1;
-                            if share < 0.5 - 1e-3 {
-                                failures.push(format!(
-                                    "{} {lang:?} touched={touched} present={present} {}×{}: \
-                                     {layout}, the views have {:.0} %",
-                                    lesson.id(),
-                                    size.x,
-                                    size.y,
-                                    share * 100.0
-                                ));
-                            }
-                        }
+    for touched in [false, true] {
+        for lesson in gimbal_app::lessons::LESSONS {
+            let mut h = Harness::builder()
+                .with_size(screen(1280.0, false))
+                .build_eframe(move |cc| {
+                    GimbalApp::new(
+                        cc,
+                        AppOptions {
+                            lang,
+                            ..AppOptions::default()
+                        },
+                    )
+                });
+            let state = h.state_mut().state_mut();
+            state.lesson = lesson.id().to_owned();
+            state.present = present;
+            if touched {
+                touch(&mut h);
+            }
+            for width in WIDTHS {
+                for size in [screen(width, false), screen(width, true)] {
+                    let (share, layout) = views_share(&mut h, size);
+                    checked += 1;
+                    if share < 0.5 - 1e-3 {
+                        failures.push(format!(
+                            "{} {lang:?} touched={touched} present={present} {}×{}: \
+                             {layout}, the views have {:.0} %",
+                            lesson.id(),
+                            size.x,
+                            size.y,
+                            share * 100.0
+                        ));
                     }
                 }
             }
         }
     }
-    assert!(checked >= 600, "{checked} screens");
+    (failures, checked)
+}
+
+/// The sweep in four tests (a language, presenting or not), which run
+/// side by side.
+fn assert_the_view_keeps_half_the_screen(lang: Lang, present: bool) {
+    let (failures, checked) = screens_where_the_view_has_less_than_half(lang, present);
+    let screens = 2 * gimbal_app::lessons::LESSONS.len() * WIDTHS.len() * 2;
+    assert_eq!(
+        checked, screens,
+        "every lesson, width, orientation and input"
+    );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn the_view_keeps_half_the_screen_in_english() {
+    assert_the_view_keeps_half_the_screen(Lang::En, false);
+}
+
+#[test]
+fn the_view_keeps_half_the_screen_in_german() {
+    assert_the_view_keeps_half_the_screen(Lang::De, false);
+}
+
+#[test]
+fn the_view_keeps_half_the_screen_presenting_in_english() {
+    assert_the_view_keeps_half_the_screen(Lang::En, true);
+}
+
+#[test]
+fn the_view_keeps_half_the_screen_presenting_in_german() {
+    assert_the_view_keeps_half_the_screen(Lang::De, true);
+}
+
+/// Each language has its sweeps above.
+#[test]
+fn the_sweeps_cover_every_language() {
+    assert_eq!(Lang::ALL, [Lang::En, Lang::De]);
 }
 
 #[test]

@@ -2,9 +2,7 @@
 //! image, and its bad input (exit code 2, a message, no file). Regenerate
 //! the golden with `UPDATE_SNAPSHOTS=1`.
 
-#![cfg(not(target_arch = "wasm32"))]
-
-mod common;
+use crate::common;
 
 use std::process::{Command, Output};
 

@@ -9,8 +9,6 @@
 //! with a margin; a wrong matrix layout or transform misses it by orders of
 //! magnitude.
 
-#![cfg(not(target_arch = "wasm32"))]
-
 use bytemuck::{Pod, Zeroable};
 use gimbal_math::affine::{rotation_x, rotation_y, rotation_z, scale, shear_z, translation};
 use gimbal_render::shaders;
