@@ -214,16 +214,28 @@ fn local_assets(markdown: &str) -> Vec<String> {
             assets.push(path.to_owned());
         }
     }
-    // Posters, named in the figures' boxes (raw HTML to the Markdown).
+    // Posters, named in the figures' boxes (the page's raw HTML, not an
+    // example of a box in a code block).
+    let html = raw_html(markdown);
     for attribute in ["data-poster=\"", "data-poster-dark=\""] {
-        for (at, _) in markdown.match_indices(attribute) {
-            let rest = &markdown[at + attribute.len()..];
+        for (at, _) in html.match_indices(attribute) {
+            let rest = &html[at + attribute.len()..];
             if let Some(end) = rest.find('"') {
                 assets.push(rest[..end].to_owned());
             }
         }
     }
     assets
+}
+
+/// The page's raw HTML (its figures' boxes), without its code blocks.
+fn raw_html(markdown: &str) -> String {
+    Parser::new_ext(markdown, options())
+        .filter_map(|event| match event {
+            Event::Html(html) | Event::InlineHtml(html) => Some(html.into_string()),
+            _ => None,
+        })
+        .collect()
 }
 
 /// A file the site carries beside the guide's pages: a picture in `docs/`.
@@ -317,7 +329,7 @@ fn page_html(markdown: &str) -> String {
     }
     let mut body = String::new();
     pulldown_cmark::html::push_html(&mut body, events.into_iter());
-    let figures = if markdown.contains("data-gimbal=") {
+    let figures = if raw_html(markdown).contains("data-gimbal=") {
         "\n<script type=\"module\" src=\"../gimbal-embed.js\"></script>"
     } else {
         ""
@@ -478,5 +490,33 @@ mod tests {
             "{html}"
         );
         assert!(html.contains("<h1 id=\"t\">T</h1>"), "{html}");
+    }
+
+    #[test]
+    fn a_box_in_a_code_block_is_an_example_not_a_figure() {
+        let example = "# T\n\n```html\n<div data-gimbal=\"lesson=euler\" data-poster=\"p/e.png\"></div>\n```\n";
+        assert!(local_assets(example).is_empty());
+        assert!(!page_html(example).contains("gimbal-embed.js"));
+        let figure = "# T\n\n<div data-gimbal=\"lesson=euler\" data-poster=\"p/e.png\"></div>\n";
+        assert_eq!(local_assets(figure), ["p/e.png"]);
+        assert!(page_html(figure).contains("../gimbal-embed.js"));
+    }
+
+    #[test]
+    fn the_guide_renders_with_everything_its_pages_show() {
+        let dist = std::env::temp_dir().join(format!("gimbal-guide-{}", std::process::id()));
+        render(&dist).expect("the guide renders");
+        let guide = dist.join("guide");
+        for page in guide_pages().expect("docs/ lists") {
+            let name = site_name(page.file_name().and_then(|n| n.to_str()).expect("a name"));
+            let html = std::fs::read_to_string(guide.join(&name)).expect("a page written");
+            assert!(html.contains("<h1"), "{name} has its title");
+            let markdown = std::fs::read_to_string(&page).expect("a page");
+            for asset in local_assets(&markdown) {
+                assert!(guide.join(&asset).is_file(), "{name} shows {asset}");
+            }
+        }
+        assert!(guide.join("guide.css").is_file());
+        std::fs::remove_dir_all(&dist).expect("the folder removed");
     }
 }
