@@ -12,30 +12,20 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { launch, MODES } from './chromium.mjs';
 import {
-  centroid, differingShare, dist, framesWhileIdle, isAmber, isRed, openInBrowser, openUrl, screenshot, settle,
-  share, waitForFirstFrame,
+  centroid, differingShare, dist, framesWhileIdle, isAmber, isRed, screenshot, servedDuringSuite, settle, share, waitForFirstFrame,
 } from './helpers.mjs';
 import { serveDirectory } from './static_server.mjs';
 
-/// A page of the served bundle, on a fresh browser profile.
-function openPage(mode, path, viewport, prepare, options) {
-  return openUrl(mode, `${server.url}${path}`, viewport, prepare, options);
-}
-
-let server;
-before(async () => {
-  server = await serveDirectory(dist);
-});
-after(async () => {
-  await server.close();
-});
+/// The built page, served while this file's tests run; `server.open(mode, path, …)`
+/// opens a page of it on a fresh browser profile.
+const server = servedDuringSuite();
 
 for (const mode of Object.keys(MODES)) {
   describe(`main page, ${mode}`, () => {
     let session;
     let info;
     before(async () => {
-      session = await openPage(mode, '/', { width: 1000, height: 640 });
+      session = await server.open(mode, '/', { width: 1000, height: 640 });
       info = await waitForFirstFrame(session.page);
       const firstFrameS = (info.firstFrameMs / 1000).toFixed(2);
       console.log(`# ${mode}: backend ${info.backend}, first frame ${firstFrameS} s after navigation`);
@@ -110,163 +100,6 @@ for (const mode of Object.keys(MODES)) {
   });
 }
 
-/// `location.hash` without `#`.
-const hashOf = (page) => page.evaluate(() => window.location.hash.replace(/^#/, ''));
-
-/// Opens `link` in a new 1280×800 page and checks that it draws `expected`
-/// (a screenshot taken where the link came from) and keeps the link as it is.
-async function assertLinkReopens(mode, link, expected, name) {
-  const session = await openPage(mode, `/#${link}`, { width: 1280, height: 800 });
-  try {
-    await waitForFirstFrame(session.page);
-    await session.page.mouse.move(2, 790);
-    await settle(session.page);
-    const reopened = await screenshot(session.page, name);
-    const changed = differingShare(expected, reopened);
-    assert.ok(changed < 0.002, `${(100 * changed).toFixed(3)}% of the pixels differ`);
-    assert.equal(await hashOf(session.page), link);
-  } finally {
-    await session.close();
-  }
-}
-
-for (const mode of Object.keys(MODES)) {
-  describe(`links, ${mode}`, () => {
-    // One browser for the six lessons, each opened in a page of its own.
-    let browser;
-    before(async () => {
-      browser = await launch(mode, { width: 1280, height: 800 }, { hasTouch: true });
-    });
-    after(async () => {
-      await browser?.close();
-    });
-    for (const lesson of ['affine', 'matrix', 'euler', 'rodrigues', 'quat', 'interp']) {
-      test(`lesson ${lesson} opens from a link and draws`, async () => {
-        // The affine lesson draws its own stack, here a turn that shows the F's front.
-        const own = lesson === 'affine' ? '&stack=rotz:30' : '';
-        const link = `lesson=${lesson}&rotation=euler:ZYX:30,0,0&theme=dark${own}`;
-        const session = await openInBrowser(browser, mode, `${server.url}/#${link}`);
-        try {
-          const info = await waitForFirstFrame(session.page);
-          await settle(session.page);
-          const probe = await session.page.evaluate(() => window.__gimbal);
-          assert.equal(probe.lesson, lesson);
-          assert.equal(probe.linkIssues, 0);
-          assert.equal(info.backend, MODES[mode].backend);
-          const png = await screenshot(session.page, `${mode}-link-${lesson}`);
-          // The view the F fills most (interpolation shows one per method,
-          // tiled: a wide, short one holds it smaller).
-          const amber = Math.max(...probe.viewports.map(([x, y, width, height]) =>
-            share(png, isAmber, { x: Math.round(x), y: Math.round(y), width: Math.round(width), height: Math.round(height) })));
-          assert.ok(amber > 0.005, `the F covers only ${(100 * amber).toFixed(2)}% of the viewport`);
-          assert.match(await hashOf(session.page), /rotation=euler:ZYX:30,0,0/);
-          assert.deepEqual(session.errors, []);
-        } finally {
-          await session.close();
-        }
-      });
-    }
-
-    test('an orbit drag changes the link, and the link reopens the same picture', async () => {
-      const first = await openPage(mode, '/#lesson=euler&theme=light', { width: 1280, height: 800 });
-      let link;
-      let dragged;
-      try {
-        await waitForFirstFrame(first.page);
-        await settle(first.page);
-        const before = await hashOf(first.page);
-        const [x, y, width, height] = (await first.page.evaluate(() => window.__gimbal.viewports))[0];
-        const centre = { x: x + width / 2, y: y + height / 2 };
-        await first.page.mouse.move(centre.x, centre.y);
-        await first.page.mouse.down();
-        await first.page.mouse.move(centre.x + 90, centre.y + 40, { steps: 10 });
-        await first.page.mouse.up();
-        await first.page.mouse.move(2, 790);
-        await settle(first.page);
-        link = await hashOf(first.page);
-        assert.notEqual(link, before, 'the camera is in the link');
-        assert.match(link, /cam=/);
-        dragged = await screenshot(first.page, `${mode}-link-dragged`);
-        assert.deepEqual(first.errors, []);
-      } finally {
-        await first.close();
-      }
-      await assertLinkReopens(mode, link, dragged, `${mode}-link-reopened`);
-    });
-
-    test('a bad link shows the banner and the page keeps working', async () => {
-      const session = await openPage(mode, '/#lesson=euler&rotation=quat:0,0,0,0&zoom=9', { width: 1280, height: 800 });
-      try {
-        await waitForFirstFrame(session.page);
-        await settle(session.page);
-        const probe = await session.page.evaluate(() => window.__gimbal);
-        assert.equal(probe.linkIssues, 2);
-        assert.equal(probe.lesson, 'euler', 'the good key applied');
-        await screenshot(session.page, `${mode}-bad-link`);
-        // A good link pasted afterwards still opens.
-        await session.page.evaluate(() => { window.location.hash = 'lesson=matrix'; });
-        await session.page.waitForFunction(() => window.__gimbal.lesson === 'matrix' && window.__gimbal.linkIssues === 0);
-        assert.deepEqual(session.errors, []);
-      } finally {
-        await session.close();
-      }
-    });
-  });
-}
-
-for (const mode of Object.keys(MODES)) {
-  describe(`interpolation lesson, ${mode}`, () => {
-    const base = 'lesson=interp&theme=dark&method=mlerp,slerp&ghosts=12';
-
-    test('t=0.2 and t=0.8 draw different pictures, and idle while paused draws nothing', async () => {
-      const pictures = [];
-      for (const t of ['0.2', '0.8']) {
-        const session = await openPage(mode, `/#${base}&t=${t}`, { width: 1280, height: 800 });
-        try {
-          await waitForFirstFrame(session.page);
-          await settle(session.page);
-          const probe = await session.page.evaluate(() => window.__gimbal);
-          assert.equal(probe.linkIssues, 0);
-          assert.equal(probe.viewports.length, 2, 'one view per method');
-          pictures.push(await screenshot(session.page, `${mode}-interp-t${t}`));
-          assert.equal(await framesWhileIdle(session.page, 1500), 0, 'paused, nothing is drawn');
-          assert.deepEqual(session.errors, []);
-        } finally {
-          await session.close();
-        }
-      }
-      const changed = differingShare(pictures[0], pictures[1]);
-      assert.ok(changed > 0.005, `only ${(100 * changed).toFixed(3)}% of the pixels differ`);
-    });
-
-    test('dragging the handle sets the key, and the link reproduces the view', async () => {
-      const link0 = `${base}&overlay=1`;
-      const first = await openPage(mode, `/#${link0}`, { width: 1280, height: 800 });
-      let link;
-      let dragged;
-      try {
-        await waitForFirstFrame(first.page);
-        await settle(first.page);
-        const [[hx, hy]] = await first.page.evaluate(() => window.__gimbal.handles);
-        await first.page.mouse.move(hx, hy);
-        await first.page.mouse.down();
-        await first.page.mouse.move(hx - 70, hy - 50, { steps: 10 });
-        await first.page.mouse.up();
-        await first.page.mouse.move(2, 790);
-        await settle(first.page);
-        link = await hashOf(first.page);
-        assert.match(link, /to=euler:ZYX:/, 'the dragged key is in the link');
-        assert.match(link, /cam=-55,22,6.6&/, 'the drag turned the key, not the camera');
-        dragged = await screenshot(first.page, `${mode}-interp-dragged`);
-        assert.deepEqual(first.errors, []);
-      } finally {
-        await first.close();
-      }
-      await assertLinkReopens(mode, link, dragged, `${mode}-interp-reopened`);
-    });
-  });
-}
-
 describe('phones and tablets (touch, pixel ratio 1), webgpu', () => {
   const screens = [
     { name: 'phone-portrait', width: 390, height: 844, layout: 'stacked' },
@@ -295,7 +128,7 @@ describe('phones and tablets (touch, pixel ratio 1), webgpu', () => {
 
   for (const screen of screens) {
     test(`${screen.name} ${screen.width}×${screen.height}`, async () => {
-      const session = await openPage('webgpu', '/#theme=light', { width: screen.width, height: screen.height });
+      const session = await server.open('webgpu', '/#theme=light', { width: screen.width, height: screen.height });
       try {
         await waitForFirstFrame(session.page);
         await checkLayout(session.page, screen, screen.name);
@@ -308,7 +141,7 @@ describe('phones and tablets (touch, pixel ratio 1), webgpu', () => {
 
   test('turning a phone re-lays out the page', async () => {
     const [portrait, landscape] = screens;
-    const session = await openPage('webgpu', '/#theme=light', { width: portrait.width, height: portrait.height });
+    const session = await server.open('webgpu', '/#theme=light', { width: portrait.width, height: portrait.height });
     try {
       await waitForFirstFrame(session.page);
       await checkLayout(session.page, portrait, 'before-turn');
@@ -325,7 +158,7 @@ describe('phones and tablets (touch, pixel ratio 1), webgpu', () => {
 
 describe('presentation mode on a 1920×1080 projector, webgpu', () => {
   test('the viewport keeps at least half the window', async () => {
-    const session = await openPage('webgpu', '/#lesson=euler&present=1&theme=dark', { width: 1920, height: 1080 });
+    const session = await server.open('webgpu', '/#lesson=euler&present=1&theme=dark', { width: 1920, height: 1080 });
     try {
       await waitForFirstFrame(session.page);
       await settle(session.page);
@@ -414,7 +247,7 @@ describe('offline, from a sub-path, webgpu', () => {
 describe('embed page at 400×300, webgpu', () => {
   let session;
   before(async () => {
-    session = await openPage('webgpu', '/embed.html', { width: 400, height: 300 });
+    session = await server.open('webgpu', '/embed.html', { width: 400, height: 300 });
     await waitForFirstFrame(session.page);
   });
   after(async () => {
@@ -466,7 +299,7 @@ describe('failures are explained, not blank', () => {
   }
 
   test('a browser with neither WebGPU nor WebGL2 gets a message', async () => {
-    const session = await openPage('webgl2', '/', { width: 640, height: 400 }, (page) => page.addInitScript(() => {
+    const session = await server.open('webgl2', '/', { width: 640, height: 400 }, (page) => page.addInitScript(() => {
       const getContext = HTMLCanvasElement.prototype.getContext;
       HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
         return type === 'webgl2' || type === 'webgl' ? null : getContext.call(this, type, ...rest);
@@ -482,7 +315,7 @@ describe('failures are explained, not blank', () => {
   });
 
   test('a wasm that fails to load gets a message', async () => {
-    const session = await openPage('webgpu', '/', { width: 640, height: 400 }, (page) =>
+    const session = await server.open('webgpu', '/', { width: 640, height: 400 }, (page) =>
       page.route('**/gimbal_bg.wasm', (route) => route.fulfill({ status: 404, body: 'missing' })));
     try {
       const text = await errorText(session.page);
@@ -500,7 +333,7 @@ describe('the loader picks the bundle the browser can run', () => {
   // failed, and the fallback needs a new canvas).
   for (const [when, delayMs] of [['at once', 0], ['after the WebGPU bundle started', 1500]]) {
     test(`navigator.gpu without an adapter (${when}) falls back to the WebGL2 bundle`, async () => {
-      const session = await openPage('webgl2', '/', { width: 800, height: 500 }, (page) => page.addInitScript((delay) => {
+      const session = await server.open('webgl2', '/', { width: 800, height: 500 }, (page) => page.addInitScript((delay) => {
         const noAdapter = () => new Promise((resolve) => setTimeout(() => resolve(null), delay));
         Object.defineProperty(Navigator.prototype, 'gpu', {
           configurable: true,
@@ -526,7 +359,7 @@ describe('the reader\'s language', () => {
   /// The page in a browser whose language is `locale`, with `prepare` run
   /// before it loads: which language the app and the page speak.
   async function spoken(locale, path, name, prepare) {
-    const session = await openPage('webgpu', path, { width: 1280, height: 800 }, prepare, { locale });
+    const session = await server.open('webgpu', path, { width: 1280, height: 800 }, prepare, { locale });
     try {
       await waitForFirstFrame(session.page);
       await settle(session.page);
@@ -552,71 +385,5 @@ describe('the reader\'s language', () => {
   test('the language chosen in Settings on an earlier visit is kept', async () => {
     const chosen = (page) => page.addInitScript(() => window.localStorage.setItem('gimbal-lang', 'de'));
     assert.deepEqual(await spoken('en-US', '/#lesson=matrix&theme=light', 'lang-de-kept', chosen), { app: 'de', page: 'de' });
-  });
-});
-
-/// The exercises' committed native draws: id, seed, given data, answer.
-const nativeDraws = JSON.parse(readFileSync(
-  new URL('../../crates/gimbal_math/tests/conformance/exercise_seeds.json', import.meta.url), 'utf8'));
-
-/// `name=value&…` of a draw's given data, as the probe writes it.
-const givenText = (draw) => Object.entries(draw.given).map(([name, value]) => `${name}=${value}`).join('&');
-
-describe('exercises, webgpu', () => {
-  test('the wasm draws every exercise as the native build does', async () => {
-    const session = await openPage('webgpu', '/#lesson=matrix', { width: 1280, height: 800 });
-    try {
-      await waitForFirstFrame(session.page);
-      // Two seeds of each exercise, opened as a pasted link would be.
-      const draws = nativeDraws.filter((draw) => draw.seed === 0 || draw.seed === 7);
-      assert.equal(draws.length, 34);
-      for (const draw of draws) {
-        await session.page.evaluate((link) => { window.location.hash = link; }, `exercise=${draw.id}&seed=${draw.seed}`);
-        await session.page.waitForFunction(
-          ([id, seed]) => window.__gimbal.exercise?.id === id && window.__gimbal.exercise.seed === seed,
-          [draw.id, draw.seed],
-        );
-        const shown = await session.page.evaluate(() => window.__gimbal.exercise);
-        assert.equal(shown.given, givenText(draw), `${draw.id} ${draw.seed}: the given data`);
-        assert.equal(shown.answer, draw.answer, `${draw.id} ${draw.seed}: the answer`);
-      }
-      await settle(session.page);
-      await screenshot(session.page, 'exercise-last-drawn');
-      assert.deepEqual(session.errors, []);
-    } finally {
-      await session.close();
-    }
-  });
-
-  test('an exercise link opens its lesson, and a seed left out is drawn and written', async () => {
-    const session = await openPage('webgpu', '/#exercise=quat-of&theme=light', { width: 390, height: 844 });
-    try {
-      await waitForFirstFrame(session.page);
-      await settle(session.page);
-      const probe = await session.page.evaluate(() => window.__gimbal);
-      assert.equal(probe.lesson, 'quat');
-      assert.equal(probe.linkIssues, 0);
-      assert.ok(probe.exercise.seed > 0, 'a seed was drawn');
-      assert.match(await hashOf(session.page), new RegExp(`exercise=quat-of&seed=${probe.exercise.seed}`));
-      assert.ok(probe.exercise.check, 'the Check button is in sight on a phone');
-      await screenshot(session.page, 'exercise-phone-link');
-      assert.deepEqual(session.errors, []);
-    } finally {
-      await session.close();
-    }
-  });
-
-  test('a bad exercise or seed in a link gets the banner', async () => {
-    const session = await openPage('webgpu', '/#lesson=euler&exercise=euler-angle&seed=x', { width: 1280, height: 800 });
-    try {
-      await waitForFirstFrame(session.page);
-      await settle(session.page);
-      const probe = await session.page.evaluate(() => window.__gimbal);
-      assert.equal(probe.linkIssues, 2);
-      assert.equal(probe.exercise, null);
-      assert.deepEqual(session.errors, []);
-    } finally {
-      await session.close();
-    }
   });
 });

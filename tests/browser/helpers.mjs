@@ -4,8 +4,10 @@
 import assert from 'node:assert/strict';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { after, before } from 'node:test';
 import { PNG } from 'pngjs';
 import { launch, MODES } from './chromium.mjs';
+import { serveDirectory } from './static_server.mjs';
 
 export const dist = process.env.GIMBAL_DIST ?? new URL('../../dist', import.meta.url).pathname;
 export const artifacts = process.env.GIMBAL_ARTIFACTS ?? new URL('../artifacts/browser', import.meta.url).pathname;
@@ -21,6 +23,22 @@ export async function openUrl(mode, url, viewport, prepare = async () => {}, opt
   const navigationStart = Date.now();
   await page.goto(url);
   return { page, errors, navigationStart, close };
+}
+
+/// The built page (`dist`), served from before the calling test file's
+/// first test until after its last: `url` is where, `open(mode, path,
+/// viewport, prepare, options)` is `openUrl` of `path` on it.
+export function servedDuringSuite() {
+  let server;
+  const served = {
+    get url() { return server.url; },
+    open: (mode, path, viewport, prepare, options) => openUrl(mode, `${server.url}${path}`, viewport, prepare, options),
+  };
+  before(async () => {
+    server = await serveDirectory(dist);
+  });
+  after(() => server.close());
+  return served;
 }
 
 /// A new page at `url` in the browser of `browser` (from `launch`), with

@@ -15,7 +15,9 @@
 //!
 //! Beside them:
 //! - `browser/`: the Chromium end-to-end tests (node's test runner,
-//!   playwright-core): `e2e.test.mjs` the lab and its page, `embed.test.mjs`
+//!   playwright-core): `e2e.test.mjs` the lab and its page, `links.test.mjs`
+//!   links in and out, `lessons.test.mjs` the interpolation lesson and the
+//!   exercises, `embed.test.mjs`
 //!   figures in other pages, `poster.test.mjs` posters and print,
 //!   `slides.test.mjs` a reveal.js deck's scaled slides, `access.test.mjs`,
 //!   `class.test.mjs` over a real Mosquitto, `reliability.test.mjs` panics and

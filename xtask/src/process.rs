@@ -85,6 +85,19 @@ pub fn run_capturing(command: &mut Command) -> Result<(bool, String), String> {
     Ok((status.success(), text))
 }
 
+/// Runs `command` with its output kept, not shown, and returns it as text:
+/// its stdout, then its stderr (for a command run beside others, whose
+/// output is then printed whole).
+pub fn run_quietly(command: &mut Command) -> Result<(bool, String), String> {
+    let output = command
+        .stdin(Stdio::null())
+        .output()
+        .map_err(|err| format!("could not run `{}`: {err}", describe(command)))?;
+    let mut text = String::from_utf8_lossy(&output.stdout).into_owned();
+    text.push_str(&String::from_utf8_lossy(&output.stderr));
+    Ok((output.status.success(), text))
+}
+
 /// Whether `program` is on the PATH.
 pub fn have(program: &str) -> bool {
     std::env::var_os("PATH")

@@ -30,18 +30,26 @@ pub fn run(args: &[String]) -> Result<(), String> {
 
 /// Runs the scripted lecture on the page in `dist` for `minutes`.
 pub fn soak(dist: &Path, minutes: u32) -> Result<(), String> {
-    let curve = target_dir().join("soak.json");
     println!("xtask: a {minutes}-minute lecture in headless Chromium (tests/browser/soak.mjs)…");
-    process::run(
-        Command::new("node")
-            .arg("soak.mjs")
-            .arg("--minutes")
-            .arg(minutes.to_string())
-            .arg("--json")
-            .arg(&curve)
-            .arg(dist)
-            .current_dir(setup::browser_tests_dir()),
-    )?;
-    println!("xtask: the memory curve is in {}", curve.display());
+    process::run(&mut soak_command(dist, minutes))?;
+    println!(
+        "xtask: the memory curve is in {}",
+        target_dir().join("soak.json").display()
+    );
     Ok(())
+}
+
+/// The scripted lecture on the page in `dist` for `minutes`, its memory
+/// curve written to `target/soak.json`.
+pub fn soak_command(dist: &Path, minutes: u32) -> Command {
+    let mut command = Command::new("node");
+    command
+        .arg("soak.mjs")
+        .arg("--minutes")
+        .arg(minutes.to_string())
+        .arg("--json")
+        .arg(target_dir().join("soak.json"))
+        .arg(dist)
+        .current_dir(setup::browser_tests_dir());
+    command
 }

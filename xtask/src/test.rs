@@ -4,10 +4,10 @@
 //! as it compiles; the cargo tests (unit, doc, shader validation, GPU
 //! parity, golden images, app snapshots, the fuzz targets' short pass), the
 //! desktop app under Xvfb and clippy for wasm32, while the web bundles build
-//! at a low priority from the start; then the browser tests on the built
-//! bundles and a one-minute soak. It runs every step even after a failure, then prints
-//! where the time went (`--timings`: each test binary and browser suite
-//! too) and ends with the line `N passed, M failed`.
+//! at a low priority from the start; then the browser suites on the built
+//! bundles and a one-minute soak, three at a time. It runs every step even
+//! after a failure, then prints where the time went (`--timings`: each test
+//! binary and browser suite too) and ends with the line `N passed, M failed`.
 
 use crate::desktop;
 use crate::process::{self, cargo, root};
@@ -19,16 +19,24 @@ use std::time::{Duration, Instant};
 const USAGE: &str = "usage: cargo xtask test [--timings]";
 
 /// The browser suites, each run by node's test runner in a process of its
-/// own (so that each one's time is known).
-const BROWSER_SUITES: [&str; 7] = [
+/// own (so that each one's time is known), the longest first.
+const BROWSER_SUITES: [&str; 9] = [
     "e2e.test.mjs",
+    "lessons.test.mjs",
     "embed.test.mjs",
+    "links.test.mjs",
     "class.test.mjs",
-    "poster.test.mjs",
-    "slides.test.mjs",
     "access.test.mjs",
     "reliability.test.mjs",
+    "slides.test.mjs",
+    "poster.test.mjs",
 ];
+
+/// How many browser suites (and the soak) run at once. A suite waits on its
+/// pages most of the time (alone, one keeps about 40 % of a core busy), so
+/// three side by side take a third of the time on two cores; each has its
+/// own browsers and servers on free ports.
+const BROWSER_WORKERS: usize = 3;
 
 /// Counts over all steps.
 #[derive(Default)]
@@ -176,7 +184,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
     });
     tally.check("clippy wasm32", wasm_lints);
 
-    step("web bundles (built meanwhile) and browser tests (WebGPU and WebGL2)");
+    step(
+        "web bundles (built meanwhile), browser tests (WebGPU and WebGL2) and a one-minute lecture",
+    );
     let waited = Instant::now();
     let (built, bundles_took) = bundles
         .join()
@@ -195,30 +205,33 @@ pub fn run(args: &[String]) -> Result<(), String> {
         ),
         Ok(dist) => {
             let artifacts = root().join("tests/artifacts/browser");
-            let suites_started = Instant::now();
-            let mut suites = Vec::new();
-            for suite in BROWSER_SUITES {
-                let suite_started = Instant::now();
-                let mut node = Command::new("node");
-                node.args(["--test", "--test-reporter=tap", suite])
-                    .current_dir(setup::browser_tests_dir())
-                    .env("GIMBAL_DIST", &dist)
-                    .env("GIMBAL_ARTIFACTS", &artifacts);
-                tally.counted(
-                    &format!("browser tests ({suite})"),
-                    process::run_capturing(&mut node),
-                    parse_node_tap,
-                );
-                suites.push((suite.to_owned(), suite_started.elapsed()));
+            let started = Instant::now();
+            let finished = run_browser_jobs(&dist, &artifacts);
+            time.record(
+                &format!("browser tests and the soak, {BROWSER_WORKERS} at a time"),
+                started.elapsed(),
+            );
+            let mut parts = Vec::new();
+            for (job, result, took) in finished {
+                match job {
+                    BrowserJob::Suite(suite) => {
+                        tally.counted(&format!("browser tests ({suite})"), result, parse_node_tap)
+                    }
+                    BrowserJob::Soak => tally.check(
+                        "soak",
+                        result.and_then(|(success, _)| {
+                            if success {
+                                Ok(())
+                            } else {
+                                Err("a one-minute lecture failed".into())
+                            }
+                        }),
+                    ),
+                }
+                parts.push((job.name().to_owned(), took));
             }
-            time.record("browser tests", suites_started.elapsed());
-            time.add_parts(suites);
+            time.add_parts(parts);
             println!("xtask: browser screenshots in {}", artifacts.display());
-            step("a one-minute lecture (cargo xtask soak --minutes 1)");
-            let soak = time.time("a one-minute lecture (soak)", || {
-                crate::soak::soak(&dist, 1)
-            });
-            tally.check("soak", soak);
         }
         Err(err) => tally.check("web bundle", Err(err)),
     }
@@ -235,6 +248,87 @@ pub fn run(args: &[String]) -> Result<(), String> {
     } else {
         Err(format!("{} failed", tally.failed))
     }
+}
+
+/// One process of the browser step.
+#[derive(Clone, Copy)]
+enum BrowserJob {
+    Suite(&'static str),
+    /// A one-minute lecture (`cargo xtask soak --minutes 1`).
+    Soak,
+}
+
+impl BrowserJob {
+    fn name(self) -> &'static str {
+        match self {
+            Self::Suite(suite) => suite,
+            Self::Soak => "a one-minute lecture (soak.mjs)",
+        }
+    }
+
+    fn command(self, dist: &std::path::Path, artifacts: &std::path::Path) -> Command {
+        match self {
+            Self::Suite(suite) => {
+                let mut node = Command::new("node");
+                node.args(["--test", "--test-reporter=tap", suite])
+                    .current_dir(setup::browser_tests_dir())
+                    .env("GIMBAL_DIST", dist)
+                    .env("GIMBAL_ARTIFACTS", artifacts);
+                node
+            }
+            Self::Soak => crate::soak::soak_command(dist, 1),
+        }
+    }
+}
+
+/// What a browser job said (success and its output) and how long it took.
+type Finished = (BrowserJob, Result<(bool, String), String>, Duration);
+
+/// Runs the soak and the browser suites, [`BROWSER_WORKERS`] at a time (the
+/// soak, the longest, first), printing each one's output whole when it ends;
+/// returns them in the order they were listed.
+fn run_browser_jobs(dist: &std::path::Path, artifacts: &std::path::Path) -> Vec<Finished> {
+    use std::sync::Mutex;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let jobs: Vec<BrowserJob> = std::iter::once(BrowserJob::Soak)
+        .chain(BROWSER_SUITES.into_iter().map(BrowserJob::Suite))
+        .collect();
+    let next = AtomicUsize::new(0);
+    let results: Vec<Mutex<Option<Finished>>> = jobs.iter().map(|_| Mutex::new(None)).collect();
+    std::thread::scope(|scope| {
+        for _ in 0..BROWSER_WORKERS {
+            scope.spawn(|| {
+                loop {
+                    let index = next.fetch_add(1, Ordering::SeqCst);
+                    let Some(&job) = jobs.get(index) else { break };
+                    let started = Instant::now();
+                    let result = process::run_quietly(&mut job.command(dist, artifacts));
+                    let took = started.elapsed();
+                    if let Ok((_, output)) = &result {
+                        print!(
+                            "\n--- {} ({:.0} s)\n{output}",
+                            job.name(),
+                            took.as_secs_f64()
+                        );
+                    }
+                    if let Ok(mut slot) = results[index].lock() {
+                        *slot = Some((job, result, took));
+                    }
+                }
+            });
+        }
+    });
+    // A job whose worker died is a failure, not a job left out.
+    jobs.into_iter()
+        .zip(results)
+        .map(|(job, slot)| {
+            slot.into_inner().ok().flatten().unwrap_or((
+                job,
+                Err("its worker stopped before it ended".into()),
+                Duration::ZERO,
+            ))
+        })
+        .collect()
 }
 
 /// Whether clippy's warnings fail the build.
