@@ -65,6 +65,26 @@ function errorsOf(page) {
   return errors;
 }
 
+/// `location.hash` without `#`.
+export const hashOf = (page) => page.evaluate(() => window.location.hash.replace(/^#/, ''));
+
+/// Opens `link` in a new 1280×800 page of `server` (`servedDuringSuite`) and checks that it draws `expected`
+/// (a screenshot taken where the link came from) and keeps the link as it is.
+export async function assertLinkReopens(server, mode, link, expected, name) {
+  const session = await server.open(mode, `/#${link}`, { width: 1280, height: 800 });
+  try {
+    await waitForFirstFrame(session.page);
+    await session.page.mouse.move(2, 790);
+    await settle(session.page);
+    const reopened = await screenshot(session.page, name);
+    const changed = differingShare(expected, reopened);
+    assert.ok(changed < 0.002, `${(100 * changed).toFixed(3)}% of the pixels differ`);
+    assert.equal(await hashOf(session.page), link);
+  } finally {
+    await session.close();
+  }
+}
+
 /// Waits for the app's first frame; fails with the page's own error message if it shows one.
 export async function waitForFirstFrame(page) {
   await page.waitForFunction(

@@ -8,7 +8,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { MODES } from './chromium.mjs';
 import {
-  differingShare, framesWhileIdle, screenshot, servedDuringSuite, settle, waitForFirstFrame,
+  assertLinkReopens, differingShare, framesWhileIdle, hashOf, screenshot, servedDuringSuite, settle, waitForFirstFrame,
 } from './helpers.mjs';
 
 /// The built page, served while this file's tests run; `server.open(mode, path, …)`
@@ -63,7 +63,7 @@ for (const mode of Object.keys(MODES)) {
       } finally {
         await first.close();
       }
-      await assertLinkReopens(mode, link, dragged, `${mode}-interp-reopened`);
+      await assertLinkReopens(server, mode, link, dragged, `${mode}-interp-reopened`);
     });
   });
 }

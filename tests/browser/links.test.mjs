@@ -6,32 +6,12 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { launch, MODES } from './chromium.mjs';
 import {
-  differingShare, isAmber, openInBrowser, screenshot, servedDuringSuite, settle, share, waitForFirstFrame,
+  assertLinkReopens, hashOf, isAmber, openInBrowser, screenshot, servedDuringSuite, settle, share, waitForFirstFrame,
 } from './helpers.mjs';
 
 /// The built page, served while this file's tests run; `server.open(mode, path, …)`
 /// opens a page of it on a fresh browser profile.
 const server = servedDuringSuite();
-
-/// `location.hash` without `#`.
-const hashOf = (page) => page.evaluate(() => window.location.hash.replace(/^#/, ''));
-
-/// Opens `link` in a new 1280×800 page and checks that it draws `expected`
-/// (a screenshot taken where the link came from) and keeps the link as it is.
-async function assertLinkReopens(mode, link, expected, name) {
-  const session = await server.open(mode, `/#${link}`, { width: 1280, height: 800 });
-  try {
-    await waitForFirstFrame(session.page);
-    await session.page.mouse.move(2, 790);
-    await settle(session.page);
-    const reopened = await screenshot(session.page, name);
-    const changed = differingShare(expected, reopened);
-    assert.ok(changed < 0.002, `${(100 * changed).toFixed(3)}% of the pixels differ`);
-    assert.equal(await hashOf(session.page), link);
-  } finally {
-    await session.close();
-  }
-}
 
 for (const mode of Object.keys(MODES)) {
   describe(`links, ${mode}`, () => {
@@ -94,7 +74,7 @@ for (const mode of Object.keys(MODES)) {
       } finally {
         await first.close();
       }
-      await assertLinkReopens(mode, link, dragged, `${mode}-link-reopened`);
+      await assertLinkReopens(server, mode, link, dragged, `${mode}-link-reopened`);
     });
 
     test('a bad link shows the banner and the page keeps working', async () => {
