@@ -29,6 +29,17 @@ export const MODES = {
   },
 };
 
+/// A browser in `mode` with no profile on disk: each of its contexts
+/// (`browser.newContext`) starts as a fresh profile does, with nothing
+/// cached or stored, and many contexts share one browser's start.
+export function launchBrowser(mode) {
+  return chromium.launch({
+    executablePath: chromiumPath,
+    headless: true,
+    args: [...BASE_FLAGS, ...MODES[mode].flags],
+  });
+}
+
 /// A browser on a fresh profile (so nothing is cached) in `mode`, its first
 /// page, and the profile's folder (which every process of this browser
 /// names). `close()` ends the browser and removes the profile.

@@ -17,7 +17,7 @@ import {
 import { serveDirectory } from './static_server.mjs';
 
 /// The built page, served while this file's tests run; `server.open(mode, path, …)`
-/// opens a page of it on a fresh browser profile.
+/// opens a page of it in a fresh browser context.
 const server = servedDuringSuite();
 
 for (const mode of Object.keys(MODES)) {

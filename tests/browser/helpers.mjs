@@ -1,4 +1,4 @@
-// What the browser tests share: pages on a fresh browser, the first frame,
+// What the browser tests share: pages in fresh browser contexts, the first frame,
 // screenshots and what is in them, and waiting for the app to settle.
 
 import assert from 'node:assert/strict';
@@ -6,23 +6,53 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before } from 'node:test';
 import { PNG } from 'pngjs';
-import { launch, MODES } from './chromium.mjs';
+import { launchBrowser, MODES } from './chromium.mjs';
 import { serveDirectory } from './static_server.mjs';
 
 export const dist = process.env.GIMBAL_DIST ?? new URL('../../dist', import.meta.url).pathname;
 export const artifacts = process.env.GIMBAL_ARTIFACTS ?? new URL('../artifacts/browser', import.meta.url).pathname;
 mkdirSync(artifacts, { recursive: true });
 
-/// A page at `url` on a fresh browser profile, with its console errors
-/// collected. `prepare(page)` runs before navigation (init scripts, routes);
-/// `options` go to the browser's context (a `locale`, for one).
+/// The browsers that `openUrl` opens its pages in, one per mode, each
+/// started with the first page in its mode (or again, should it have
+/// crashed) and closed after the test file's last test. A page and its
+/// first frame on a browser of its own cost 4.2 CPU-seconds here, in a new
+/// context of a running one 2.1; a context is a fresh profile in all that
+/// a page sees (cache, storage, service workers, permissions).
+const browsers = new Map();
+
+async function browserFor(mode) {
+  const running = await browsers.get(mode)?.catch(() => null);
+  if (running?.isConnected()) return running;
+  const starting = launchBrowser(mode);
+  browsers.set(mode, starting);
+  return starting;
+}
+
+// Under node's test runner (which sets NODE_TEST_CONTEXT in a test file's
+// process), the file's last hook closes them. Scripts outside the runner
+// (the benchmarks, the soak) launch browsers of their own.
+if (process.env.NODE_TEST_CONTEXT) {
+  after(async () => {
+    const closing = [...browsers.values()].map(async (browser) => (await browser).close());
+    browsers.clear();
+    await Promise.allSettled(closing);
+  });
+}
+
+/// A page at `url` in a fresh browser context (a profile of its own, so
+/// nothing is cached or stored), with its console errors collected.
+/// `prepare(page)` runs before navigation (init scripts, routes); `options`
+/// go to the context (a `locale`, for one). `close()` ends the context.
 export async function openUrl(mode, url, viewport, prepare = async () => {}, options = {}) {
-  const { page, close } = await launch(mode, viewport, { hasTouch: true, ...options });
+  const context = await (await browserFor(mode)).newContext({ viewport, hasTouch: true, ...options });
+  if (MODES[mode].initScript) await context.addInitScript(MODES[mode].initScript);
+  const page = await context.newPage();
   const errors = errorsOf(page);
   await prepare(page);
   const navigationStart = Date.now();
   await page.goto(url);
-  return { page, errors, navigationStart, close };
+  return { page, errors, navigationStart, close: () => context.close() };
 }
 
 /// The built page (`dist`), served from before the calling test file's

@@ -10,7 +10,7 @@ import {
 } from './helpers.mjs';
 
 /// The built page, served while this file's tests run; `server.open(mode, path, …)`
-/// opens a page of it on a fresh browser profile.
+/// opens a page of it in a fresh browser context.
 const server = servedDuringSuite();
 
 for (const mode of Object.keys(MODES)) {

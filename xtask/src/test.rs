@@ -4,8 +4,9 @@
 //! as it compiles; the cargo tests (unit, doc, shader validation, GPU
 //! parity, golden images, app snapshots, the fuzz targets' short pass), the
 //! desktop app under Xvfb and clippy for wasm32, while the web bundles build
-//! at a low priority from the start; then the browser suites on the built
-//! bundles and a one-minute soak, three at a time. It runs every step even
+//! at a low priority from the start and the browser suites and a one-minute
+//! soak, three at a time, follow them at once (beside the cargo steps when
+//! the bundles were up to date). It runs every step even
 //! after a failure, then prints where the time went (`--timings`: each test
 //! binary and browser suite too) and ends with the line `N passed, M failed`.
 
@@ -114,12 +115,10 @@ pub fn run(args: &[String]) -> Result<(), String> {
     // tests' build and the tests themselves leave a core idle much of the
     // time (a link, a crate that others wait for, a test binary with one
     // long test), which the bundles take, and they are on the critical path
-    // (the browser tests wait for them).
-    let bundles_started = Instant::now();
-    let bundles = std::thread::spawn(move || {
-        let built = web::build_as(web::Build::Background);
-        (built, bundles_started.elapsed())
-    });
+    // (the browser tests wait for them). The browser step follows them in
+    // the same thread: when the bundles are up to date (nothing changed), it
+    // runs beside the cargo steps and takes the CPU they leave.
+    let browser = std::thread::spawn(move || browser_step(started));
 
     // The workspace's crates are compiled once, for the tests, by
     // clippy-driver, which lints them as it compiles (`cargo clippy` would
@@ -184,32 +183,34 @@ pub fn run(args: &[String]) -> Result<(), String> {
     });
     tally.check("clippy wasm32", wasm_lints);
 
-    step(
-        "web bundles (built meanwhile), browser tests (WebGPU and WebGL2) and a one-minute lecture",
-    );
+    step("web bundles and browser tests (built and run meanwhile)");
     let waited = Instant::now();
-    let (built, bundles_took) = bundles
-        .join()
-        .unwrap_or_else(|_| (Err("the bundles' build panicked".into()), Duration::ZERO));
+    let browser = browser.join().unwrap_or_else(|_| BrowserStep {
+        bundles: Err("the bundles' build or the browser step panicked".into()),
+        bundles_took: Duration::ZERO,
+        browser_took: Duration::ZERO,
+        finished: None,
+    });
     time.record(
         &format!(
-            "web bundles, in the background from the build's start (then waited for {:.0} s)",
+            "web bundles, in the background from the start (after the cargo steps, the browser step ran {:.0} s more)",
             waited.elapsed().as_secs_f64()
         ),
-        bundles_took,
+        browser.bundles_took,
     );
-    match built {
-        Ok(_) if !process::have("chromium") => tally.check(
+    match (browser.bundles, browser.finished) {
+        (Err(err), _) => tally.check("web bundle", Err(err)),
+        (Ok(()), None) => tally.check(
             "browser tests",
             Err("Chromium is not installed: apt-get install chromium".into()),
         ),
-        Ok(dist) => {
-            let artifacts = root().join("tests/artifacts/browser");
-            let started = Instant::now();
-            let finished = run_browser_jobs(&dist, &artifacts);
+        (Ok(()), Some(finished)) => {
             time.record(
-                &format!("browser tests and the soak, {BROWSER_WORKERS} at a time"),
-                started.elapsed(),
+                &format!(
+                    "browser tests and the soak, {BROWSER_WORKERS} at a time, from {:.0} s after the start (beside the cargo steps until they end)",
+                    browser.bundles_took.as_secs_f64()
+                ),
+                browser.browser_took,
             );
             let mut parts = Vec::new();
             for (job, result, took) in finished {
@@ -231,9 +232,11 @@ pub fn run(args: &[String]) -> Result<(), String> {
                 parts.push((job.name().to_owned(), took));
             }
             time.add_parts(parts);
-            println!("xtask: browser screenshots in {}", artifacts.display());
+            println!(
+                "xtask: browser screenshots in {}",
+                root().join("tests/artifacts/browser").display()
+            );
         }
-        Err(err) => tally.check("web bundle", Err(err)),
     }
 
     println!("\n{}", "=".repeat(72));
@@ -247,6 +250,42 @@ pub fn run(args: &[String]) -> Result<(), String> {
         Ok(())
     } else {
         Err(format!("{} failed", tally.failed))
+    }
+}
+
+/// What the thread of the bundles and the browser tests did.
+struct BrowserStep {
+    /// Whether the bundles were built.
+    bundles: Result<(), String>,
+    /// From the run's start until the bundles were built (and the browser
+    /// jobs began).
+    bundles_took: Duration,
+    browser_took: Duration,
+    /// Each browser job's result, in the order listed; `None` if Chromium
+    /// is not installed.
+    finished: Option<Vec<Finished>>,
+}
+
+/// Builds the web bundles in the background, then runs the browser suites
+/// and the soak on them; `from_start` is when the run began.
+fn browser_step(from_start: Instant) -> BrowserStep {
+    let built = web::build_as(web::Build::Background);
+    let bundles_took = from_start.elapsed();
+    let started = Instant::now();
+    let (bundles, finished) = match built {
+        Ok(_) if !process::have("chromium") => (Ok(()), None),
+        Ok(dist) => {
+            println!("\nxtask: the bundles are built: the browser tests start");
+            let artifacts = root().join("tests/artifacts/browser");
+            (Ok(()), Some(run_browser_jobs(&dist, &artifacts)))
+        }
+        Err(err) => (Err(err), None),
+    };
+    BrowserStep {
+        bundles,
+        bundles_took,
+        browser_took: started.elapsed(),
+        finished,
     }
 }
 
