@@ -13,8 +13,8 @@
 //   view.destroy();
 //
 // Or with no script of one's own (and under a strict Content-Security-Policy):
-//   <div data-gimbal="lesson=euler" data-controls="compact" data-poster="notes.posters/euler.png"
-//        data-start="interaction" style="width: 640px; height: 400px"></div>
+//   <div data-gimbal="lesson=euler" data-controls="compact" data-start="interaction"
+//        style="width: 640px; height: 400px"><img class="gimbal-poster" src="notes.posters/euler.png" …></div>
 //   <script type="module" src="https://your.host/gimbal/gimbal-embed.js"></script>
 //
 // Every embed of a page runs in one wasm instance, downloaded and compiled
@@ -22,9 +22,10 @@
 // near the viewport (`start: 'visible'`), or only when the reader touches,
 // clicks or focuses it (`start: 'interaction'`: no wasm is fetched before);
 // it draws nothing while out of view, and `destroy()` frees what it holds
-// on the GPU. A poster (`gimbal posters` makes them) shows the figure until
-// its first frame, and on paper if it never started; a live figure prints
-// what it shows. Everything is found beside this file
+// on the GPU. A poster (`gimbal posters` writes it into the box, where the
+// browser fetches it before any script runs; a `data-poster` or `poster:`
+// works too) shows the figure until its first frame, and on paper if it
+// never started; a live figure prints what it shows. Everything is found beside this file
 // (`import.meta.url`), so the page may be on another host, which must then
 // send `Access-Control-Allow-Origin` (the hosting README says how).
 
@@ -32,7 +33,8 @@ import {
   describe, hasWebGl2, instantiateWhenBuilt, mayRunWebGpu, onPanic, preload, stoppedNotice, webGpuAdapter,
 } from './bundle.js';
 import {
-  afterFirstFrame, clearHint, onFirstInteraction, postersInSight, printStills, showHint, showPoster,
+  adoptPoster, afterFirstFrame, clearHint, onFirstInteraction, postersInSight, printStills, showHint, showPoster,
+  writtenPoster,
 } from './poster.js';
 import { languageOf, wordsIn } from './words.js';
 import { accessAsked, offerAccess } from './access.js';
@@ -123,16 +125,16 @@ export function mounted() {
 /// Mounts Gimbal on `element` (a box with a size; 320 × 240 or more reads
 /// well): `state` is a link (`lesson=…&…`), `controls` one of `full`,
 /// `compact` (the default) and `none`; `poster` an image shown until the
-/// first frame (the box's `data-poster` if none is given), `posterDark`
-/// the one for a reader who prefers dark (`data-poster-dark`); `start` is
+/// first frame (if none is given: the poster written in the box by `gimbal
+/// posters`, else its `data-poster`), `posterDark` the one for a reader who
+/// prefers dark (`data-poster-dark`); `start` is
 /// `visible` (the default: when it nears the viewport) or `interaction`
 /// (at the first touch, click or focus). `lazy: false` starts it at once.
 /// Resolves with the handle at once. A bad `controls` or `start` rejects;
 /// a bad state is shown in the embed.
 /// (`page`: the embed is the whole page, `embed.html`.)
 export async function mount(element, {
-  state = '', controls = 'compact', poster = element?.dataset?.poster, posterDark = element?.dataset?.posterDark,
-  start = 'visible', lazy = true, page = false,
+  state = '', controls = 'compact', poster, posterDark, start = 'visible', lazy = true, page = false,
 } = {}) {
   if (!(element instanceof HTMLElement)) throw new TypeError('Gimbal.mount needs an element to draw in');
   if (!CONTROLS.includes(controls)) {
@@ -147,10 +149,15 @@ export async function mount(element, {
   }
   if (views.has(element)) throw new Error('Gimbal.mount: this element already shows a Gimbal view; destroy() it first');
   const onInteraction = start === 'interaction' && lazy;
-  // The poster of the theme the figure will show: a dark one where the
-  // reader prefers dark and the page has one (the figure's link did not set its theme).
+  // The poster in the box, which the page's own `<picture>` chose for the
+  // reader's theme; else the one of the theme the figure will show: a dark
+  // one where the reader prefers dark and the page has one (the figure's
+  // link did not set its theme).
+  const written = poster === undefined && posterDark === undefined ? writtenPoster(element) : null;
+  poster ??= element.dataset.poster;
+  posterDark ??= element.dataset.posterDark;
   const prefersDark = matchMedia('(prefers-color-scheme: dark)').matches;
-  const shown = (prefersDark && posterDark) || poster || null;
+  const shown = written ?? ((prefersDark && posterDark) || poster || null);
   const view = new View(element, state, controls, page && !lazy, shown, onInteraction);
   views.set(element, view);
   if (onInteraction) onFirstInteraction(element, () => view.touched());
@@ -160,12 +167,14 @@ export async function mount(element, {
 }
 
 class View {
+  /// `poster`: a URL, a [`writtenPoster`], or null.
   constructor(element, state, controls, page, poster, onInteraction) {
     this.element = element;
     this.state = state;
     this.controls = controls;
     this.page = page;
-    this.posterUrl = poster;
+    // What prints if the view never started: the poster's image.
+    this.posterImage = null;
     this.poster = null;
     this.hint = null;
     this.canvas = null;
@@ -177,8 +186,18 @@ class View {
     this.visible = false;
     this.destroyed = false;
     const words = wordsIn(languageOf(state));
-    prepareBox(element, !page && !poster, onInteraction ? words.waitingTouch : words.waiting);
-    if (poster) this.poster = showPoster(element, poster, element.getAttribute('aria-label') ?? words.figure);
+    // A written poster leaves the page's flow first, so that the box is
+    // measured without it (and keeps the poster's height if it has none).
+    if (typeof poster === 'object' && poster !== null) {
+      this.poster = adoptPoster(poster);
+      this.posterImage = poster.image;
+    }
+    const height = Number(this.posterImage?.getAttribute('height')) || 400;
+    prepareBox(element, !page && !poster, onInteraction ? words.waitingTouch : words.waiting, height);
+    if (typeof poster === 'string') {
+      this.poster = showPoster(element, poster, element.getAttribute('aria-label') ?? words.figure);
+      this.posterImage = this.poster;
+    }
     // Without a poster, the words in the box say how it starts.
     if (onInteraction) this.hint = showHint(element, poster ? words.interactive : null, words.startFigure);
     this.handle = Object.freeze({
@@ -198,6 +217,8 @@ class View {
         issues: this.embed?.issues() ?? 0,
         stopped: this.crashed === true,
         restarts: this.restarts ?? 0,
+        // How many stills for print it has kept (one each time it settled).
+        stills: this.embed?.stills() ?? 0,
       }),
       // Resolves once the view runs, starting it if it has not.
       ready: () => this.start(),
@@ -413,14 +434,14 @@ class View {
   }
 }
 
-/// The box the view fills, with a height if the page gave it none, and
-/// (`waits`) a word on why it is empty: `why`.
-function prepareBox(element, waits, why) {
+/// The box the view fills, with a height if the page gave it none
+/// (`fallbackHeight` CSS pixels), and (`waits`) a word on why it is empty: `why`.
+function prepareBox(element, waits, why, fallbackHeight) {
   if (getComputedStyle(element).position === 'static') element.style.position = 'relative';
   // A box given no height (a hidden one, on a slide not shown yet, has
   // its own in its style, which stays).
   const { height } = getComputedStyle(element);
-  if (element.clientHeight === 0 && (height === 'auto' || height === '0px')) element.style.height = '400px';
+  if (element.clientHeight === 0 && (height === 'auto' || height === '0px')) element.style.height = `${fallbackHeight}px`;
   element.style.overflow = 'hidden';
   if (!waits) return;
   const waiting = document.createElement('p');
@@ -444,7 +465,13 @@ function fitCanvas(canvas, embed) {
   if (canvas.width !== pixels[0]) canvas.width = pixels[0];
   if (canvas.height !== pixels[1]) canvas.height = pixels[1];
   embed.set_visual_scale(scale);
+  // For print, a still at the box's size, twice as sharp as one CSS pixel
+  // (paper has more dots than a screen), drawn whenever the view settles.
+  embed.keep_stills(Math.round(width * PRINT_SCALE), Math.round(height * PRINT_SCALE));
 }
+
+/// Pixels a CSS pixel of the still kept for print.
+const PRINT_SCALE = 2;
 
 /// How often a view in sight checks that its canvas still fits: a deck
 /// scales its slides when it starts and on its own events, which neither
@@ -503,9 +530,17 @@ function mountMarked() {
 }
 
 // On paper, each live figure prints what it shows (a canvas prints blank).
-printStills(() => [...views.values()].map((view) => ({
-  element: view.element, canvas: view.canvas, poster: view.posterUrl,
-})));
+printStills(() => [...views.values()].filter((view) => !view.crashed).map((view) => {
+  const words = wordsIn(languageOf(view.state));
+  const link = new URL(`index.html#${view.state}`, APP_FOLDER).href;
+  return {
+    element: view.element,
+    canvas: view.canvas,
+    still: view.embed?.still() ?? null,
+    poster: view.posterImage?.currentSrc || view.posterImage?.src || null,
+    line: words.printedLink(view.element.getAttribute('aria-label') || words.figure, link),
+  };
+}));
 
 if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', mountMarked);
 else mountMarked();

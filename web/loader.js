@@ -11,6 +11,7 @@ import {
 } from './bundle.js';
 import { languageOf, wordsIn } from './words.js';
 import { accessAsked, offerAccess } from './access.js';
+import { printStills } from './poster.js';
 
 mark('loader');
 
@@ -63,7 +64,19 @@ async function run(glue, bundle, target) {
   running = { glue, bundle, lab, canvas: target, access };
   window.__gimbalBundle = bundle;
   watchContext(target);
+  // For print, a still of the views at the window's size (twice as sharp
+  // as a CSS pixel), drawn whenever they settle: a canvas prints blank.
+  const keepStills = () => {
+    if (running?.lab === lab) lab.keep_stills(Math.round(target.offsetWidth * 2), Math.round(target.offsetHeight * 2));
+  };
+  keepStills();
+  new ResizeObserver(keepStills).observe(target);
 }
+
+// On paper, the lab prints its views as they are now.
+printStills(() => (running ? [{
+  element: document.body, canvas: running.canvas, still: running.lab.still() ?? null, poster: null, line: '',
+}] : []));
 
 window.addEventListener('hashchange', () => {
   if (accessAsked(window.location.hash)) running?.access.on();

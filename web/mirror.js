@@ -272,6 +272,9 @@ export class Mirror {
 
   listen(element, kind) {
     const id = () => element.dataset.id;
+    // A control reached with Tab is scrolled into view in its panel (which
+    // has no scroll bar here: egui's has no name, value or action).
+    element.addEventListener('focus', () => this.send(element, 'scroll'));
     // egui's focus follows the page's, so that it draws it too; not into a
     // number or text field, which egui would turn into its own text editor
     // (taking the page's focus for its keyboard): the page's field edits.

@@ -15,13 +15,46 @@ export function showPoster(element, url, label) {
   // Before the wasm, which waits for the posters in sight (`postersInSight`).
   image.fetchPriority = 'high';
   image.className = 'gimbal-poster';
-  image.draggable = false;
-  Object.assign(image.style, {
-    position: 'absolute', inset: '0', width: '100%', height: '100%', display: 'block',
-    objectFit: 'cover', objectPosition: 'center', zIndex: '1', userSelect: 'none',
-  });
   element.append(image);
+  layOver(image, image);
   return image;
+}
+
+/// The poster `gimbal posters` wrote first in `element` (an
+/// `img.gimbal-poster`, or a `picture.gimbal-poster` holding the dark one
+/// too), which the browser fetched as it read the page: `{ poster, image }`
+/// (the element, and the `<img>` that shows), or null.
+export function writtenPoster(element) {
+  const poster = element.querySelector(':scope > .gimbal-poster');
+  const image = poster?.matches('img') ? poster : poster?.querySelector(':scope > img');
+  return image ? { poster, image } : null;
+}
+
+/// Lays a [`writtenPoster`] over its box as [`showPoster`] lays one, out of
+/// the page's flow (where it kept the box's place until now); returns its
+/// element.
+export function adoptPoster({ poster, image }) {
+  layOver(poster, image);
+  return poster;
+}
+
+/// Styles `poster` (an image, or a picture and its `image`) to fill its box
+/// above the canvas. Through the CSSOM, which a strict style-src allows.
+function layOver(poster, image) {
+  image.draggable = false;
+  Object.assign(poster.style, {
+    position: 'absolute', inset: '0', width: '100%', height: '100%', display: 'block', zIndex: '1', userSelect: 'none',
+  });
+  Object.assign(image.style, {
+    width: '100%', height: '100%', display: 'block', objectFit: 'cover', objectPosition: 'center',
+  });
+}
+
+/// The `<img>` of each poster of the page, written or shown.
+function posterImages() {
+  return [...document.querySelectorAll('.gimbal-poster')]
+    .map((poster) => (poster.matches('img') ? poster : poster.querySelector(':scope > img')))
+    .filter(Boolean);
 }
 
 /// A "live figure" chip over a box that starts on interaction, saying
@@ -72,7 +105,7 @@ export function clearHint(element, shown) {
 /// arrived (or after `most` ms): the wasm's download, which would share the
 /// network with them, waits for what the reader sees first.
 export function postersInSight(margin, most) {
-  const near = [...document.querySelectorAll('img.gimbal-poster')].filter((image) => {
+  const near = posterImages().filter((image) => {
     const box = image.getBoundingClientRect();
     return box.bottom > -margin && box.top < innerHeight + margin && !image.complete;
   });
@@ -98,17 +131,32 @@ export function afterFirstFrame(hasDrawn, done) {
 
 /// For print: each live view's canvas gives way to a still of what it
 /// shows now (a canvas prints blank), until the print is over. `views`
-/// yields `{ element, canvas, poster }`; a view whose canvas gives nothing
-/// (a WebGL2 canvas is cleared once shown) prints its poster instead.
+/// yields `{ element, canvas, still, poster, line }`: `still` the one the
+/// renderer keeps of the settled views (`Embed.still()`); a canvas that
+/// reads back is the next choice, then the `poster`. A view never started
+/// prints its poster, which is in its box already, or without one `line`:
+/// what it shows and its link, in words.
 export function printStills(views) {
-  const swapped = [];
+  const added = [];
   window.addEventListener('beforeprint', () => {
-    for (const { element, canvas, poster } of views()) {
-      if (!canvas) continue;
-      const still = stillOf(canvas) ?? poster;
-      if (!still) continue;
+    for (const { element, canvas, still, poster, line } of views()) {
+      if (!canvas) {
+        if (poster) continue;
+        const words = document.createElement('p');
+        words.className = 'gimbal-print';
+        words.textContent = line;
+        Object.assign(words.style, {
+          position: 'absolute', inset: '0', margin: '0', padding: '1em', zIndex: '3',
+          font: '14px/1.4 system-ui, sans-serif', overflowWrap: 'anywhere', background: '#fff', color: '#000',
+        });
+        element.append(words);
+        added.push({ node: words });
+        continue;
+      }
+      const shown = still ?? stillOf(canvas) ?? poster;
+      if (!shown) continue;
       const image = document.createElement('img');
-      image.src = still;
+      image.src = shown;
       image.alt = '';
       image.className = 'gimbal-print';
       Object.assign(image.style, {
@@ -116,13 +164,13 @@ export function printStills(views) {
       });
       element.append(image);
       canvas.style.visibility = 'hidden';
-      swapped.push({ image, canvas });
+      added.push({ node: image, canvas });
     }
   });
   window.addEventListener('afterprint', () => {
-    for (const { image, canvas } of swapped.splice(0)) {
-      image.remove();
-      canvas.style.visibility = '';
+    for (const { node, canvas } of added.splice(0)) {
+      node.remove();
+      if (canvas) canvas.style.visibility = '';
     }
   });
 }

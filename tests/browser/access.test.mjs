@@ -216,6 +216,42 @@ describe('axe-core, webgpu', () => {
   }
 });
 
+describe('axe-core after interaction, webgpu', () => {
+  // The lock's warning makes the lesson's notes overflow: a scroll bar
+  // appears, which the mirror must not show as a control without a name.
+  for (const [lang, viewport, about, halfTurn] of [
+    ['en', { width: 1280, height: 800 }, /^θ₂ about/, '180° apart'],
+    ['de', { width: 390, height: 844 }, /^θ₂ um/, '180° auseinander'],
+  ]) {
+    test(`${lang}, ${viewport.width}×${viewport.height}: θ₂ = 90 typed, then the half-turn preset`, async () => {
+      const session = await openUrl('webgpu', `${server.url}/#lang=${lang}&lesson=euler&a11y=1`, viewport);
+      try {
+        const { page } = session;
+        await waitForFirstFrame(page);
+        const theta2 = page.getByRole('spinbutton', { name: about });
+        await theta2.waitFor({ timeout: 30_000 });
+        await theta2.press('Control+A');
+        await theta2.pressSequentially('90');
+        await theta2.press('Enter');
+        await waitUntil(page, () => /θ₂ = 90°/.test(document.querySelector('.gimbal-mirror [role="img"]')
+          ?.getAttribute('aria-label') ?? ''), undefined, { what: 'θ₂ to be 90°' });
+        assert.deepEqual(await axe(page), [], 'at gimbal lock');
+
+        await page.evaluate(() => { window.location.hash = window.location.hash.replace('lesson=euler', 'lesson=interp'); });
+        const preset = page.getByRole('button', { name: halfTurn, exact: true });
+        await preset.waitFor({ timeout: 30_000 });
+        await preset.press('Enter');
+        await waitUntil(page, () => decodeURIComponent(window.location.hash).includes('to=axis:0,0,1,180'),
+          undefined, { what: 'the preset to reach the link' });
+        assert.deepEqual(await axe(page), [], 'after the preset');
+        assert.deepEqual(session.errors, []);
+      } finally {
+        await session.close();
+      }
+    });
+  }
+});
+
 describe('a figure in the notes through its accessibility tree, webgpu', () => {
   test('the Euler figure: its region, θ₂ typed, the lock named', async () => {
     const session = await openUrl('webgpu', `${server.url}/examples/notes.html`, { width: 1280, height: 800 });

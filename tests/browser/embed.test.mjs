@@ -112,7 +112,9 @@ for (const mode of Object.keys(MODES)) {
     test('saveImage() downloads a PNG of the asked size, transparent if asked', async () => {
       const { page } = session;
       const [download] = await Promise.all([
-        page.waitForEvent('download', { timeout: 60_000 }),
+        // Generous: beside cargo test and two other suites on two cores, a
+        // frame of four SwiftShader embeds can take seconds.
+        page.waitForEvent('download', { timeout: 180_000 }),
         page.evaluate(async () => {
           const { viewOf } = await import('/gimbal-embed.js');
           await viewOf(document.getElementById('euler-figure')).saveImage({ width: 640, height: 400, transparent: true });

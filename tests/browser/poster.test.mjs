@@ -1,5 +1,6 @@
 // Figures that show at once and print, in Debian's Chromium: the notes
-// page's posters (made by `gimbal posters`) show before any wasm arrives
+// page's posters (written into it by `gimbal posters`) are fetched as the
+// page is read, before the module, show before any script or wasm arrives
 // and give way to the live figure with the same framing; a figure that
 // starts on interaction fetches no wasm until it is touched; and the notes
 // page printed to PDF shows every figure, live or not.
@@ -33,6 +34,17 @@ async function cropTo(page, png, selector) {
   return crop(png, await page.locator(selector).boundingBox(), png.width / page.viewportSize().width);
 }
 
+/// Holds back the requests for `pattern` until `release()`.
+async function holdScript(page, pattern) {
+  let release;
+  const released = new Promise((resolve) => { release = resolve; });
+  await page.route(pattern, async (route) => {
+    await released;
+    await route.continue();
+  });
+  return { release };
+}
+
 /// Holds back every wasm request until `release()`; counts them.
 async function holdWasm(page) {
   let release;
@@ -57,8 +69,10 @@ describe('posters, webgpu', () => {
       const { page, errors } = session;
       try {
         const figure = '[data-gimbal^="lesson=affine"]';
-        await page.waitForFunction((sel) => document.querySelector(`${sel} img.gimbal-poster`)?.complete, figure);
-        const src = await page.getAttribute(`${figure} img.gimbal-poster`, 'src');
+        const image = `${figure} > .gimbal-poster img`;
+        await page.waitForFunction((sel) => document.querySelector(sel)?.complete, image);
+        // The page's own <picture> chose the poster of the reader's theme.
+        const src = await page.$eval(image, (img) => img.currentSrc);
         assert.equal(src.includes('-dark-'), colorScheme === 'dark', `the ${colorScheme} poster: ${src}`);
         const poster = await cropTo(page, await screenshot(page, `poster-before-wasm-${colorScheme}`), figure);
         assert.ok(differingShare(poster, blankLike(poster)) > 0.05, 'the poster shows the figure');
@@ -74,13 +88,57 @@ describe('posters, webgpu', () => {
         const changed = differingShare(poster, live);
         console.log(`poster → first live frame (${colorScheme}): ${(changed * 100).toFixed(2)} % of pixels differ clearly`);
         assert.ok(changed < 0.03, `${(changed * 100).toFixed(2)} % of the figure changed when the live one replaced its poster`);
-        assert.equal(await page.locator(`${figure} img.gimbal-poster`).count(), 0, 'the poster is gone');
+        assert.equal(await page.locator(`${figure} .gimbal-poster`).count(), 0, 'the poster is gone');
         assert.deepEqual(errors, []);
       } finally {
         await session.close();
       }
     });
   }
+
+  test('the posters are in the page: each is fetched before the module is, and shows before it runs', async () => {
+    const requests = [];
+    const session = await openUrl('webgpu', 'about:blank', { width: 1280, height: 800 });
+    const { page, errors } = session;
+    try {
+      page.on('request', (request) => requests.push(new URL(request.url()).pathname));
+      // The module is held back: what shows meanwhile is the page's own
+      // (and the page's load event waits for it, so only its start is awaited).
+      const held = await holdScript(page, '**/gimbal-embed.js');
+      await page.goto(`${gimbal.url}/examples/notes.html`, { waitUntil: 'commit' });
+      const images = '[data-gimbal] > .gimbal-poster img';
+      await page.waitForFunction((sel) => {
+        const all = [...document.querySelectorAll(sel)];
+        return all.length === 4 && all.every((img) => img.complete && img.naturalWidth > 0);
+      }, images);
+      const posters = requests.filter((path) => path.includes('/notes.posters/'));
+      const module = requests.indexOf('/gimbal-embed.js');
+      console.log(`requests, in order: ${requests.map((path) => path.split('/').pop()).join(', ')}`);
+      assert.equal(posters.length, 4, `one poster a figure: ${posters}`);
+      assert.ok(module >= 0, 'the module was asked for');
+      for (const poster of posters) {
+        assert.ok(requests.indexOf(poster) < module, `${poster} is fetched before the module`);
+      }
+      // Each keeps its box's place and size while no script has run.
+      const sizes = await page.$$eval(images, (all) => all.map((img) => {
+        const box = img.closest('[data-gimbal]').getBoundingClientRect();
+        const shown = img.getBoundingClientRect();
+        return [shown.width, shown.height, box.width, box.height];
+      }));
+      for (const [width, height, boxWidth, boxHeight] of sizes) {
+        assert.ok(Math.abs(width - boxWidth) < 1 && Math.abs(height - boxHeight) < 1, `a poster ${width}×${height} in a box ${boxWidth}×${boxHeight}`);
+      }
+      await screenshot(page, 'poster-before-any-script');
+      held.release();
+      await waitUntil(page, async () => {
+        const { mounted } = await import('/gimbal-embed.js');
+        return mounted().some((view) => view.status().frames > 0);
+      }, null, { what: 'a figure to start' });
+      assert.deepEqual(errors, []);
+    } finally {
+      await session.close();
+    }
+  });
 
   test('a figure that starts on interaction fetches no wasm until it is clicked, then runs', async () => {
     const poster = readdirSync(join(dist, 'examples/notes.posters')).find((name) => name.startsWith('euler-'));
@@ -184,6 +242,85 @@ describe('print, webgpu', () => {
     }
   });
 });
+
+/// `pdf` as text, and its first page as an image, rendered into `folder` as `name`.
+function readPdf(pdf, folder, name) {
+  execFileSync('pdftoppm', ['-r', '60', '-f', '1', '-l', '1', '-png', pdf, join(folder, name)]);
+  const file = readdirSync(folder).find((f) => f.startsWith(`${name}-`) && f.endsWith('.png'));
+  const png = PNG.sync.read(readFileSync(join(folder, file)));
+  writeFileSync(join(artifacts, `print-${name}.png`), PNG.sync.write(png));
+  return { png, text: execFileSync('pdftotext', [pdf, '-']).toString() };
+}
+
+for (const mode of ['webgpu', 'webgl2']) {
+  describe(`print without posters, ${mode}`, () => {
+    test('a figure prints as the reader turned it; one never started prints what it is and its link', async () => {
+      const html = `<!doctype html><html lang="en"><head><link rel="icon" href="/favicon.svg" type="image/svg+xml"></head>
+        <body style="margin:0">
+        <div id="turned" data-gimbal="lesson=quat&amp;rotation=axis:0,0,1,90" data-controls="none" style="width:640px;height:400px"></div>
+        <div style="height:4000px"></div>
+        <div id="later" data-gimbal="lesson=euler&amp;rotation=euler:ZYX:0,90,0" aria-label="Euler angles at gimbal lock"
+             style="width:640px;height:400px"></div>
+        <script type="module" src="/gimbal-embed.js"></script></body></html>`;
+      const pages = await serveDirectory(dist, { files: { '/bare.html': html } });
+      const session = await openUrl(mode, `${pages.url}/bare.html`, { width: 1280, height: 800 });
+      const { page, errors } = session;
+      const folder = mkdtempSync(join(tmpdir(), 'gimbal-print-bare-'));
+      const status = (selector) => page.evaluate(async (sel) => {
+        const { viewOf } = await import('/gimbal-embed.js');
+        return viewOf(document.querySelector(sel))?.status();
+      }, selector);
+      const print = async (name) => {
+        const pdf = join(folder, `${name}.pdf`);
+        await page.pdf({ path: pdf, format: 'A4', printBackground: false });
+        return readPdf(pdf, folder, `${mode}-${name}`);
+      };
+      try {
+        await waitUntil(page, async () => {
+          const { viewOf } = await import('/gimbal-embed.js');
+          const now = viewOf(document.querySelector('#turned')).status();
+          return now.frames > 0 && now.stills > 0;
+        }, null, { what: 'the figure to settle and keep a still', timeout: 120_000 });
+        const before = await print('before-turn');
+        assert.equal(figureBlocks(before.png), 1, 'the live figure is on paper');
+
+        // The reader turns the view with the pointer.
+        const kept = (await status('#turned')).stills;
+        const linkBefore = await page.evaluate(async () => {
+          const { viewOf } = await import('/gimbal-embed.js');
+          return viewOf(document.querySelector('#turned')).get();
+        });
+        await page.mouse.move(320, 200);
+        await page.mouse.down();
+        for (let step = 1; step <= 10; step++) await page.mouse.move(320 + step * 18, 200 + step * 6);
+        await page.mouse.up();
+        await waitUntil(page, async ([stillsBefore, link]) => {
+          const { viewOf } = await import('/gimbal-embed.js');
+          const view = viewOf(document.querySelector('#turned'));
+          return view.status().stills > stillsBefore && view.get() !== link;
+        }, [kept, linkBefore], { what: 'a still of the turned view', timeout: 120_000 });
+        const after = await print('after-turn');
+        assert.equal(figureBlocks(after.png), 1, 'the turned figure is on paper');
+        const figure = { x: 0, y: 0, width: Math.min(before.png.width, after.png.width), height: Math.round(before.png.height / 2) };
+        const turned = differingShare(crop(before.png, figure), crop(after.png, figure));
+        console.log(`${mode}: ${(turned * 100).toFixed(1)} % of the printed figure changed with the turn`);
+        assert.ok(turned > 0.02, `the print shows the turned view (${(turned * 100).toFixed(2)} % changed)`);
+
+        // The figure never started: what it shows, and where to see it live.
+        assert.equal((await status('#later')).started, false, 'the last figure never started');
+        const text = after.text.replace(/\s+/g, ' ');
+        assert.match(text, /Euler angles at gimbal lock \(a live figure, not started when this was printed\)/);
+        assert.match(text, /index\.html#lesson=euler/);
+        assert.equal(await page.locator('.gimbal-print').count(), 0, 'nothing of the print stays');
+        assert.deepEqual(errors, []);
+      } finally {
+        rmSync(folder, { recursive: true, force: true });
+        await session.close();
+        await pages.close();
+      }
+    });
+  });
+}
 
 /// How many figures a printed page shows: runs of rows in which most
 /// pixels are the light grey of a view's background (paper is white, and

@@ -1,5 +1,5 @@
 // What posters buy a page of notes, over cold loads in headless Chromium
-// on a throttled network (a lecture hall's Wi-Fi): a benchmark (`cargo
+// from a local server and on throttled networks (a lecture hall's Wi-Fi): a benchmark (`cargo
 // xtask bench` runs it), never a test: it prints numbers and asserts
 // nothing about them.
 //
@@ -35,9 +35,11 @@ if (folders.length !== 2 || !(runs >= 1)) {
 }
 const [dist, pagesDir] = folders;
 
-/// The networks: a good Wi-Fi, and a lecture hall's crowded one (or a
-/// phone's 3G): bits a second down (a half of it up), round trip in ms.
+/// The networks: none in the way (a local server), a good Wi-Fi, and a
+/// lecture hall's crowded one (or a phone's 3G): bits a second down (a
+/// half of it up), round trip in ms.
 const NETWORKS = [
+  { words: 'an unthrottled local server', conditions: null },
   { words: '10 Mbit/s, 40 ms', conditions: network(10e6, 40) },
   { words: '2 Mbit/s, 150 ms', conditions: network(2e6, 150) },
 ];
@@ -67,7 +69,7 @@ async function coldPage(conditions, initScript = null) {
   const session = await launch('webgpu', { width: 1280, height: 800 });
   const cdp = await session.context.newCDPSession(session.page);
   await cdp.send('Network.enable');
-  await cdp.send('Network.emulateNetworkConditions', conditions);
+  if (conditions) await cdp.send('Network.emulateNetworkConditions', conditions);
   const wasm = { requests: 0, bytes: new Map() };
   const urls = new Map();
   cdp.on('Network.requestWillBeSent', ({ requestId, request }) => {
@@ -85,20 +87,30 @@ async function coldPage(conditions, initScript = null) {
 }
 
 /// Records on `window.__allShown` when every `[data-gimbal]` box shows its
-/// figure: its poster decoded, or its live view drawn.
+/// figure: its poster decoded, or its live view drawn. From the first
+/// animation frame on, as the page is parsed; the module is asked only
+/// about boxes without a poster shown (importing it would wait for it).
 function watchBoxes() {
-  const tick = async () => {
-    const { viewOf } = await import('/gimbal-embed.js');
-    const boxes = [...document.querySelectorAll('[data-gimbal]')];
-    const shown = boxes.filter((box) => {
-      const poster = box.querySelector('img.gimbal-poster');
-      if (poster?.complete && poster.naturalWidth > 0) return true;
-      return (viewOf(box)?.status().frames ?? 0) > 0;
-    });
-    if (boxes.length > 0 && shown.length === boxes.length) window.__allShown = performance.now();
-    else requestAnimationFrame(tick);
+  const posterShown = (box) => {
+    const poster = box.querySelector(':scope > .gimbal-poster');
+    const image = poster?.matches('img') ? poster : poster?.querySelector('img');
+    return image?.complete === true && image.naturalWidth > 0;
   };
-  addEventListener('DOMContentLoaded', () => requestAnimationFrame(tick));
+  const tick = async () => {
+    const boxes = [...document.querySelectorAll('[data-gimbal]')];
+    const waiting = boxes.filter((box) => !posterShown(box));
+    let shown = boxes.length - waiting.length;
+    if (waiting.length > 0 && document.readyState !== 'loading') {
+      const { viewOf } = await import('/gimbal-embed.js');
+      shown += waiting.filter((box) => (viewOf(box)?.status().frames ?? 0) > 0).length;
+    }
+    if (document.readyState !== 'loading' && boxes.length > 0 && shown === boxes.length) {
+      window.__allShown = performance.now();
+    } else {
+      requestAnimationFrame(tick);
+    }
+  };
+  requestAnimationFrame(tick);
 }
 
 /// One cold load of `page`: milliseconds from navigation until all six show.

@@ -214,13 +214,22 @@ fn local_assets(markdown: &str) -> Vec<String> {
             assets.push(path.to_owned());
         }
     }
-    // Posters, named in the figures' boxes (the page's raw HTML, not an
-    // example of a box in a code block).
+    // Posters, in the figures' boxes (the page's raw HTML, not an example
+    // of a box in a code block): written into them by `gimbal posters`, or
+    // named by the attributes of earlier versions.
     let html = raw_html(markdown);
-    for attribute in ["data-poster=\"", "data-poster-dark=\""] {
+    for attribute in [
+        " src=\"",
+        " srcset=\"",
+        "data-poster=\"",
+        "data-poster-dark=\"",
+    ] {
         for (at, _) in html.match_indices(attribute) {
             let rest = &html[at + attribute.len()..];
-            if let Some(end) = rest.find('"') {
+            if let Some(end) = rest.find('"')
+                && is_asset(&rest[..end])
+                && !rest[..end].contains("://")
+            {
                 assets.push(rest[..end].to_owned());
             }
         }
@@ -499,6 +508,10 @@ mod tests {
         assert!(!page_html(example).contains("gimbal-embed.js"));
         let figure = "# T\n\n<div data-gimbal=\"lesson=euler\" data-poster=\"p/e.png\"></div>\n";
         assert_eq!(local_assets(figure), ["p/e.png"]);
+        let written = "# T\n\n<div data-gimbal=\"lesson=euler\"><picture class=\"gimbal-poster\">\
+            <source media=\"(prefers-color-scheme: dark)\" srcset=\"p/e-dark.png\"><img src=\"p/e.png\" alt=\"E\">\
+            </picture></div>\n";
+        assert_eq!(local_assets(written), ["p/e.png", "p/e-dark.png"]);
         assert!(page_html(figure).contains("../gimbal-embed.js"));
     }
 

@@ -8,7 +8,8 @@
 //!   figure in one wasm instance, sharing the first figure's WebGPU device;
 //!   the embed's `answer` callback carries each judged answer to the host
 //!   page.
-//! - `web/download.rs`: "Save image" as a download; `web/languages.rs`: the
+//! - `web/download.rs`: "Save image" as a download; `web/still.rs`: the
+//!   still of an embed's settled views that its page prints; `web/languages.rs`: the
 //!   browser's languages and the kept choice; `web/progress.rs`: the
 //!   exercises' progress in local storage.
 //! - `web/panic.rs`: the panic hook that tells the page before the wasm
@@ -35,6 +36,7 @@ pub mod gpu_loss;
 pub mod languages;
 pub mod panic;
 pub mod progress;
+pub mod still;
 
 use crate::frame::probe::FrameProbe;
 use crate::link::port::{Incoming, LinkPort};
@@ -47,6 +49,16 @@ use wasm_bindgen::prelude::*;
 struct PagePort {
     /// The last fragment the page's `hashchange` delivered, not yet opened.
     arrived: Rc<RefCell<Option<String>>>,
+    /// The still the page keeps for print: its size, and the last one.
+    stills: Rc<KeptStill>,
+}
+
+/// The still of the settled views that a page keeps for print
+/// (`web/still.rs`): the size the page asks for, and where it lands.
+#[derive(Default)]
+struct KeptStill {
+    size: std::cell::Cell<Option<[u32; 2]>>,
+    slot: still::StillSlot,
 }
 
 impl LinkPort for PagePort {
@@ -61,16 +73,34 @@ impl LinkPort for PagePort {
     fn drawn(&mut self, probe: &mut FrameProbe) {
         publish_probe(probe);
     }
+
+    fn stills(&self) -> Option<(still::StillSlot, [u32; 2])> {
+        Some((self.stills.slot.clone(), self.stills.size.get()?))
+    }
 }
 
 /// The lab running on the page's canvas.
 #[wasm_bindgen]
 pub struct Lab {
     runner: eframe::WebRunner,
+    stills: Rc<KeptStill>,
 }
 
 #[wasm_bindgen]
 impl Lab {
+    /// Keeps a still of the views, `width` × `height` pixels (clamped to 16
+    /// to 2048), drawn each time they settle, for print (a canvas prints
+    /// blank).
+    pub fn keep_stills(&self, width: u32, height: u32) {
+        self.stills.size.set(Some([width, height]));
+    }
+
+    /// The last still of the settled views (a PNG `data:` URL), if any.
+    #[must_use]
+    pub fn still(&self) -> Option<String> {
+        self.stills.slot.latest()
+    }
+
     /// Stops it and frees what it holds (the page starts it again on a
     /// fresh canvas after a lost GPU device or WebGL2 context).
     pub fn destroy(&self) {
@@ -91,6 +121,8 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, controls: String) -> Resu
     let controls = Controls::parse(&controls).unwrap_or_default();
     let canvas_id = access::canvas_id(&canvas);
     let runner = eframe::WebRunner::new();
+    let stills = Rc::new(KeptStill::default());
+    let kept = Rc::clone(&stills);
     runner
         .start(
             canvas,
@@ -112,6 +144,7 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, controls: String) -> Resu
                 );
                 app.set_port(Box::new(PagePort {
                     arrived: listen_for_links(cc.egui_ctx.clone()),
+                    stills: kept,
                 }));
                 app.set_class_network(Box::new(class::WebNetwork::new()));
                 // Pipelines, fonts and state are set up.
@@ -120,7 +153,7 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, controls: String) -> Resu
             }),
         )
         .await?;
-    Ok(Lab { runner })
+    Ok(Lab { runner, stills })
 }
 
 /// Warnings and errors to the console, once per page (a second call, from

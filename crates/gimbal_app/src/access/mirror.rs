@@ -74,7 +74,12 @@ pub fn kind_of(role: Role) -> Option<(Kind, &'static str)> {
         Role::Switch => (Kind::Check, "switch"),
         Role::CheckBox => (Kind::Check, ""),
         Role::RadioButton => (Kind::Radio, ""),
-        Role::Slider | Role::ScrollBar => (Kind::Range, ""),
+        Role::Slider => (Kind::Range, ""),
+        // egui's scroll bar has no name, value or action: as a range it would
+        // be a control that says and does nothing. It is left out; a focused
+        // control asks to be scrolled into view instead (`web/mirror.js`),
+        // and the text the bar scrolls is in the mirror whole.
+        Role::ScrollBar => return None,
         Role::SpinButton | Role::NumberInput => (Kind::Spin, "spinbutton"),
         Role::TextInput | Role::MultilineTextInput | Role::SearchInput => (Kind::Text, ""),
         Role::Image => (Kind::View, "img"),
@@ -455,6 +460,34 @@ mod tests {
             ],
             4,
         )
+    }
+
+    #[test]
+    fn a_scroll_bar_is_left_out_and_what_it_scrolls_is_kept() {
+        let mut mirror = Mirror::default();
+        let update = tree(
+            vec![
+                (1, node(Role::Window, "", &[2, 3])),
+                (
+                    2,
+                    node(
+                        Role::Label,
+                        "Gimbal lock: the outer and inner rings lie in one plane",
+                        &[],
+                    ),
+                ),
+                (3, node(Role::ScrollBar, "", &[])),
+            ],
+            1,
+        );
+        let changes = parse(&mirror.changes(&update, 1.0).expect("a first frame"));
+        let ids: Vec<&str> = changes["nodes"]
+            .as_array()
+            .expect("nodes")
+            .iter()
+            .filter_map(|n| n["id"].as_str())
+            .collect();
+        assert_eq!(ids, ["1", "2"]);
     }
 
     fn parse(json: &str) -> serde_json::Value {

@@ -85,7 +85,7 @@ pub enum Command {
     Affine(AffineArgs),
     /// Draw a link's views into a PNG, with no window (figures for notes and slides)
     Render(RenderArgs),
-    /// Posters for every `data-gimbal` box of an HTML page: PNGs beside it, `data-poster` in it
+    /// Posters for every `data-gimbal` box of an HTML page: PNGs beside it, an image in each box
     Posters(PostersArgs),
     /// The exercises: list them, show one with its answer, judge an answer
     Exercise {

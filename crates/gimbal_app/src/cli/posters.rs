@@ -1,15 +1,17 @@
 //! `gimbal posters PAGE.html [--scale 2]`: a poster for every `data-gimbal`
-//! box of a page, so that its figures show before the wasm arrives and
+//! box of a page, so that its figures show before any script runs and
 //! print, and a dark one for readers who prefer dark (unless the figure's
-//! link sets its theme). The posters go beside the page, in `PAGE.posters/`, each named by
-//! a hash of what it shows and its size, so that an unchanged figure keeps
-//! its file; the page gets the `data-poster` attributes and nothing else
-//! changes in it. Running it again changes nothing.
+//! link sets its theme). The posters go beside the page, in
+//! `PAGE.posters/`, each named by a hash of what it shows and its size, so
+//! that an unchanged figure keeps its file; each box gets its poster as an
+//! image first inside it (`share/poster_page.rs`), which the browser
+//! fetches as it reads the page, and nothing else changes in it. Running
+//! it again changes nothing.
 
 use crate::Controls;
-use crate::link::state::ThemeChoice;
+use crate::link::state::{State, ThemeChoice};
 use crate::share::poster::{PosterRequest, render};
-use crate::share::poster_page::{FigureBox, Posters, figure_boxes, with_posters};
+use crate::share::poster_page::{FigureBox, PosterMarkup, figure_boxes, with_posters};
 use serde_json::{Value, json};
 use sha1::{Digest, Sha1};
 use std::path::{Path, PathBuf};
@@ -60,7 +62,7 @@ pub fn run(args: &PostersArgs) -> Result<PostersOutcome, String> {
     // The posters' file names the page shows, which the folder keeps.
     let mut shown = Vec::new();
     for figure in &boxes {
-        let (request, lesson, themed) = match check_box(figure, args.scale) {
+        let (request, state) = match check_box(figure, args.scale) {
             Ok(good) => good,
             Err(why) => {
                 problems.push(format!(
@@ -72,6 +74,7 @@ pub fn run(args: &PostersArgs) -> Result<PostersOutcome, String> {
                 continue;
             }
         };
+        let themed = state.theme != ThemeChoice::System;
         let dark = PosterRequest {
             dark: true,
             ..request.clone()
@@ -82,7 +85,7 @@ pub fn run(args: &PostersArgs) -> Result<PostersOutcome, String> {
             .zip([Some(&request), (!themed).then_some(&dark)])
         {
             let Some(request) = request else { continue };
-            let name = poster_name(&lesson, request);
+            let name = poster_name(&state.lesson, request);
             let file = folder.join(&name);
             let made = !file.exists();
             if made {
@@ -109,7 +112,12 @@ pub fn run(args: &PostersArgs) -> Result<PostersOutcome, String> {
             *slot = Some(name);
         }
         let [light, dark] = names.map(|name| name.map(|name| format!("{folder_name}/{name}")));
-        posters.push(Some(Posters { light, dark }));
+        posters.push(light.map(|light| PosterMarkup {
+            light,
+            dark,
+            alt: alt_text(figure, &state),
+            size: figure.size,
+        }));
     }
     let rewritten = with_posters(&html, &boxes, &posters);
     let changed = rewritten != html;
@@ -171,9 +179,9 @@ fn posters_folder(page: &Path) -> Result<(PathBuf, String), String> {
     Ok((page.with_file_name(&name), name))
 }
 
-/// What a box's poster shows, its lesson and whether its link sets the
-/// theme (then one poster serves every reader), or what is wrong with it.
-fn check_box(figure: &FigureBox, scale: f32) -> Result<(PosterRequest<'_>, String, bool), String> {
+/// What a box's poster shows, and the state of its link, or what is wrong
+/// with it.
+fn check_box(figure: &FigureBox, scale: f32) -> Result<(PosterRequest<'_>, State), String> {
     let state = super::render::whole_state(&figure.link)
         .map_err(|problems| format!("data-gimbal: {problems}"))?;
     let controls =
@@ -191,7 +199,25 @@ fn check_box(figure: &FigureBox, scale: f32) -> Result<(PosterRequest<'_>, Strin
             figure.size[0], figure.size[1]
         )
     })?;
-    Ok((request, state.lesson, state.theme != ThemeChoice::System))
+    Ok((request, state))
+}
+
+/// A poster's `alt`: the box's own label, else what the figure shows (its
+/// lesson) in its language, as its live figure is named.
+fn alt_text(figure: &FigureBox, state: &State) -> String {
+    figure
+        .label
+        .as_ref()
+        .filter(|label| !label.trim().is_empty())
+        .cloned()
+        .unwrap_or_else(|| {
+            crate::words::speaking(state.lang.unwrap_or_default(), || {
+                crate::words::fill(
+                    crate::words::tr().poster_alt,
+                    &[crate::lessons::by_id(&state.lesson).title()],
+                )
+            })
+        })
 }
 
 /// Goes into every poster's name: a new one when posters are drawn or

@@ -109,6 +109,9 @@ pub struct GimbalApp {
     folded_open: Option<bool>,
     /// The Save window: a picture, or (desktop) the scene.
     save: crate::share::export::SaveDialog,
+    /// The still of the settled views that an embed's page prints.
+    #[cfg(target_arch = "wasm32")]
+    stills: crate::web::still::Stills,
     gpu_available: bool,
     probe: FrameProbe,
     /// Whether the issues shown are of a state refused whole (else of a
@@ -180,6 +183,8 @@ impl GimbalApp {
             panel_open: true,
             folded_open: None,
             save: crate::share::export::SaveDialog::default(),
+            #[cfg(target_arch = "wasm32")]
+            stills: crate::web::still::Stills::default(),
             gpu_available: backend.is_some(),
             probe: FrameProbe::new(backend),
             written_fragment,
@@ -526,6 +531,10 @@ impl eframe::App for GimbalApp {
             .and_then(|port| port.take_image_request())
         {
             crate::share::export::save_image(gpu, &self.state, request, &self.save.outcome);
+        }
+        #[cfg(target_arch = "wasm32")]
+        if let Some((slot, size)) = self.port.as_ref().and_then(|port| port.stills()) {
+            self.stills.frame(gpu, &self.state, size, &slot);
         }
         if let Some(gpu) = gpu
             && self.save.outcome.waiting()

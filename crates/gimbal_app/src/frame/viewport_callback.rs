@@ -1,16 +1,20 @@
 //! The viewport's wgpu side, through egui_wgpu's paint callbacks: `prepare`
 //! draws the scene into an offscreen target (its own depth and MSAA, which
-//! egui's pass does not have), `paint` copies it into egui's pass.
+//! egui's pass does not have), `paint` copies it into egui's pass. A view
+//! whose scene, camera and size are those it last drew is not drawn again:
+//! most frames (a hover, a panel, a caret) change only the panels, and on a
+//! phone, or in a browser that renders on the CPU, the 3D view is the cost.
 
 use gimbal_render::{BlitPipeline, OrbitCamera, Scene, SceneRenderer, SceneTarget};
 use std::collections::HashMap;
 
-/// One view's offscreen target, its blit bind group, and the last frame
-/// that drew it.
+/// One view's offscreen target, its blit bind group, the last frame that
+/// showed it, and what the target holds.
 struct ViewTarget {
     target: SceneTarget,
     bind_group: wgpu::BindGroup,
     last_frame: u64,
+    drawn: Option<(Scene, OrbitCamera)>,
 }
 
 /// GPU state of the viewports, kept in egui_wgpu's callback resources: one
@@ -90,11 +94,19 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
                     target,
                     bind_group,
                     last_frame: frame,
+                    drawn: None,
                 },
             );
         }
         if let Some(view) = resources.targets.get_mut(self.view_id) {
             view.last_frame = frame;
+            let unchanged = view
+                .drawn
+                .as_ref()
+                .is_some_and(|(scene, camera)| *scene == self.scene && *camera == self.camera);
+            if unchanged {
+                return Vec::new();
+            }
             resources.renderer.render(
                 device,
                 queue,
@@ -103,6 +115,7 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
                 &self.scene,
                 &self.camera,
             );
+            view.drawn = Some((self.scene.clone(), self.camera));
         }
         Vec::new()
     }

@@ -73,6 +73,13 @@ pub trait LinkPort {
         None
     }
 
+    /// Where the still of the settled views that the page keeps for print
+    /// goes, and its size in pixels, if the page keeps one.
+    #[cfg(target_arch = "wasm32")]
+    fn stills(&self) -> Option<(crate::web::still::StillSlot, [u32; 2])> {
+        None
+    }
+
     /// An exercise's answer was judged (an embed tells its host page).
     fn answered(&mut self, event: &crate::exercises::AnswerEvent) {
         let _ = event;

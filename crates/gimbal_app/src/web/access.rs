@@ -128,8 +128,9 @@ impl Access {
     }
 
     /// An action from assistive technology or the keyboard on the node `node`
-    /// (its id as the mirror wrote it): `click`, `focus`, `set` (to `text`
-    /// for a text field, else to `number`), `increment`, `decrement`, or
+    /// (its id as the mirror wrote it): `click`, `focus`, `scroll` (into
+    /// view, in the scroll areas that hold it), `set` (to `text` for a text
+    /// field, else to `number`), `increment`, `decrement`, or
     /// `key` (the key `text`, as the DOM names it, e.g. `ArrowLeft`, with
     /// Shift when `number` is 1), which the focused 3D view takes.
     pub fn action(&self, node: &str, action: &str, text: Option<String>, number: Option<f64>) {
@@ -148,6 +149,7 @@ impl Access {
         let events = match action {
             "click" => vec![request(Action::Click, None)],
             "focus" => vec![request(Action::Focus, None)],
+            "scroll" => vec![request(Action::ScrollIntoView, None)],
             "increment" => vec![request(Action::Increment, None)],
             "decrement" => vec![request(Action::Decrement, None)],
             "set" => match (text, number) {

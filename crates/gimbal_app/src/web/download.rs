@@ -46,7 +46,23 @@ pub fn save_figure(
 }
 
 /// Puts RGBA `pixels` into a canvas and downloads it as PNG `name`.
-fn download_png(pixels: &[u8], [width, height]: [u32; 2], name: &str) -> Result<(), String> {
+fn download_png(pixels: &[u8], size: [u32; 2], name: &str) -> Result<(), String> {
+    let js = |err: wasm_bindgen::JsValue| format!("{err:?}");
+    let url = png_data_url(pixels, size)?;
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let link: web_sys::HtmlAnchorElement =
+        document.create_element("a").map_err(js)?.unchecked_into();
+    link.set_href(&url);
+    link.set_download(name);
+    link.click();
+    Ok(())
+}
+
+/// RGBA `pixels` of `width` × `height` as a PNG `data:` URL, encoded by a
+/// 2D canvas (no PNG encoder in the bundle).
+pub fn png_data_url(pixels: &[u8], [width, height]: [u32; 2]) -> Result<String, String> {
     let js = |err: wasm_bindgen::JsValue| format!("{err:?}");
     let document = web_sys::window()
         .and_then(|w| w.document())
@@ -66,11 +82,5 @@ fn download_png(pixels: &[u8], [width, height]: [u32; 2], name: &str) -> Result<
         web_sys::ImageData::new_with_u8_clamped_array_and_sh(Clamped(pixels), width, height)
             .map_err(js)?;
     context.put_image_data(&image, 0.0, 0.0).map_err(js)?;
-    let url = canvas.to_data_url_with_type("image/png").map_err(js)?;
-    let link: web_sys::HtmlAnchorElement =
-        document.create_element("a").map_err(js)?.unchecked_into();
-    link.set_href(&url);
-    link.set_download(name);
-    link.click();
-    Ok(())
+    canvas.to_data_url_with_type("image/png").map_err(js)
 }

@@ -43,6 +43,10 @@ struct Host {
     visual_scale: Cell<f32>,
     /// A picture the page asked for, for the next frame.
     image_request: RefCell<Option<crate::share::export::ImageRequest>>,
+    /// The size in pixels of the still the page keeps for print, once it asks.
+    still_size: Cell<Option<[u32; 2]>>,
+    /// Where the still of the settled views lands (`web/still.rs`).
+    still: crate::web::still::StillSlot,
     /// The embed is the page (`embed.html`): it publishes the probe the
     /// page's tests read, `window.__gimbal`.
     is_page: bool,
@@ -79,6 +83,10 @@ impl LinkPort for HostPort {
 
     fn take_image_request(&mut self) -> Option<crate::share::export::ImageRequest> {
         self.0.image_request.borrow_mut().take()
+    }
+
+    fn stills(&self) -> Option<(crate::web::still::StillSlot, [u32; 2])> {
+        Some((self.0.still.clone(), self.0.still_size.get()?))
     }
 
     fn visual_scale(&self) -> f32 {
@@ -198,6 +206,8 @@ impl Embed {
             link_issues: Cell::new(0),
             visual_scale: Cell::new(1.0),
             image_request: RefCell::new(None),
+            still_size: Cell::new(None),
+            still: crate::web::still::StillSlot::default(),
             is_page,
         });
         let mut options = eframe::WebOptions::default();
@@ -293,6 +303,27 @@ impl Embed {
         });
         self.host.wake();
         Ok(())
+    }
+
+    /// Keeps a still of the views, `width` × `height` pixels (clamped to 16
+    /// to 2048), drawn each time they settle, for print: a canvas prints
+    /// blank, and print gives no time for a GPU read-back.
+    pub fn keep_stills(&self, width: u32, height: u32) {
+        // No frame asked for: the next one draws it once the view is settled.
+        self.host.still_size.set(Some([width, height]));
+    }
+
+    /// The last still of the settled views (a PNG `data:` URL), if one has
+    /// been drawn since [`Self::keep_stills`].
+    #[must_use]
+    pub fn still(&self) -> Option<String> {
+        self.host.still.latest()
+    }
+
+    /// How many stills have been kept (each a settled view), for tests.
+    #[must_use]
+    pub fn stills(&self) -> u32 {
+        self.host.still.kept()
     }
 
     /// How much larger than its layout size the page shows the canvas

@@ -70,6 +70,7 @@ pub static DE: Catalog = Catalog {
     scene_newer: "diese Szenendatei hat Version {}, von einem neueren Gimbal; dieses liest Version {}",
     scene_too_large: "eine Szenendatei hat höchstens {} Bytes, und diese hat {}",
     figure_size: "eine Abbildung ist {} bis {} Pixel je Seite groß, nicht {}x{}",
+    poster_alt: "Eine Gimbal-Abbildung: {}",
     close: "Schließen",
     dismiss: "Ausblenden",
     unit: "Winkel in",

@@ -69,6 +69,7 @@ catalog! {
     scene_newer: "this scene file is version {}, from a newer Gimbal; this one reads version {}",
     scene_too_large: "a scene file is at most {} bytes, and this one is {}",
     figure_size: "a figure is {} to {} pixels on each side, not {}x{}",
+    poster_alt: "A Gimbal figure: {}",
     close: "Close",
     dismiss: "Dismiss",
     unit: "Angles in",

@@ -4,10 +4,9 @@
 
 use crate::common;
 
-use egui::accesskit::{Role, TreeUpdate};
+use egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use gimbal_app::access::mirror::Mirror;
-use std::sync::{Arc, Mutex};
 
 fn open(lesson: &str) -> egui_kittest::Harness<'static, gimbal_app::GimbalApp> {
     let mut h = common::desktop(egui::Theme::Light);
@@ -84,48 +83,16 @@ fn arrow_keys_orbit_the_focused_view_and_shift_moves_the_handle() {
     );
 }
 
-/// Keeps each frame's tree before the harness consumes it.
-struct TreeTap(Arc<Mutex<Option<TreeUpdate>>>);
-
-impl egui::Plugin for TreeTap {
-    fn debug_name(&self) -> &'static str {
-        "tree tap"
-    }
-
-    fn output_hook(&mut self, _ctx: &egui::Context, output: &mut egui::FullOutput) {
-        if let (Ok(mut last), Some(update)) =
-            (self.0.lock(), &output.platform_output.accesskit_update)
-        {
-            *last = Some(update.clone());
-        }
-    }
-}
-
 #[test]
 fn the_mirror_of_the_euler_lesson_names_every_control_and_changes_little() {
     let mut h = open("euler");
-    let tapped = Arc::new(Mutex::new(None));
-    h.ctx.add_plugin(TreeTap(Arc::clone(&tapped)));
+    let tapped = common::TreeTap::add(&h);
     h.run();
-    let tree = |tapped: &Arc<Mutex<Option<TreeUpdate>>>| {
-        tapped
-            .lock()
-            .ok()
-            .and_then(|t| t.clone())
-            .expect("a tree was tapped")
-    };
     let mut mirror = Mirror::default();
-    let first = mirror.changes(&tree(&tapped), 1.0).expect("the whole tree");
+    let first = mirror.changes(&tapped.last(), 1.0).expect("the whole tree");
     let json: serde_json::Value = serde_json::from_str(&first).expect("JSON");
     let nodes = json["nodes"].as_array().expect("nodes");
-    let unnamed: Vec<&serde_json::Value> = nodes
-        .iter()
-        .filter(|n| {
-            ["button", "check", "radio", "range", "spin", "text", "view"]
-                .contains(&n["k"].as_str().unwrap_or(""))
-        })
-        .filter(|n| n["n"].as_str().unwrap_or("").is_empty())
-        .collect();
+    let unnamed = common::unnamed_controls(&tapped.last());
     assert!(unnamed.is_empty(), "controls without a name: {unnamed:#?}");
     let sliders: Vec<&str> = nodes
         .iter()
@@ -142,11 +109,11 @@ fn the_mirror_of_the_euler_lesson_names_every_control_and_changes_little() {
     // A frame that changes nothing writes nothing; the lock changes the
     // slider, the view and the panel's warning, not the whole tree.
     h.run();
-    assert_eq!(mirror.changes(&tree(&tapped), 1.0), None);
+    assert_eq!(mirror.changes(&tapped.last(), 1.0), None);
     h.get_by_label_contains("Gimbal lock: θ₂ = 90").click();
     h.run();
     h.run();
-    let after_json = mirror.changes(&tree(&tapped), 1.0).expect("changes");
+    let after_json = mirror.changes(&tapped.last(), 1.0).expect("changes");
     let after: serde_json::Value = serde_json::from_str(&after_json).expect("JSON");
     let changed = after["nodes"].as_array().map_or(0, Vec::len);
     assert!(

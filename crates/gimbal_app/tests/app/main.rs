@@ -23,6 +23,7 @@ mod layout;
 mod lessons;
 mod limits;
 mod link;
+mod mirror_names;
 mod posters;
 mod quat;
 mod render;

@@ -94,19 +94,26 @@ fn a_page_gets_its_posters_once_and_keeps_everything_else() {
         .iter()
         .find(|n| n.starts_with("matrix-"))
         .expect("matrix");
-    // Only the two attributes were added; every other byte is as it was.
+    // Each box got its poster as an image first inside it (with the dark
+    // one in a picture where the figure follows the reader's theme); every
+    // other byte is as it was.
     let expected = PAGE
         .replace(
-            "axis:0,0,1,90\"\n",
+            "height: 200px\"></div>\n<p>",
             &format!(
-                "axis:0,0,1,90\" data-poster=\"notes.posters/{quat}\" \
-                 data-poster-dark=\"notes.posters/{quat_dark}\"\n"
+                "height: 200px\"><picture class=\"gimbal-poster\">\
+                 <source media=\"(prefers-color-scheme: dark)\" srcset=\"notes.posters/{quat_dark}\">\
+                 <img src=\"notes.posters/{quat}\" width=\"320\" height=\"200\" \
+                 alt=\"A Gimbal figure: Quaternions\" decoding=\"async\" fetchpriority=\"high\">\
+                 </picture></div>\n<p>"
             ),
         )
         .replace(
-            "data-gimbal='lesson=matrix&amp;theme=dark'",
+            "height=\"160\"></div>",
             &format!(
-                "data-gimbal='lesson=matrix&amp;theme=dark' data-poster=\"notes.posters/{matrix}\""
+                "height=\"160\"><img class=\"gimbal-poster\" src=\"notes.posters/{matrix}\" \
+                 width=\"240\" height=\"160\" alt=\"A Gimbal figure: Rotation matrices\" \
+                 decoding=\"async\" fetchpriority=\"high\"></div>"
             ),
         );
     assert_eq!(html, expected);

@@ -215,3 +215,61 @@ pub fn overlapping(h: &Harness<'_, GimbalApp>) -> Vec<String> {
     }
     pairs
 }
+
+/// Keeps each frame's accessibility tree before the harness consumes it:
+/// what the web page's mirror is made from.
+#[derive(Clone)]
+pub struct TreeTap(std::sync::Arc<std::sync::Mutex<Option<egui::accesskit::TreeUpdate>>>);
+
+impl TreeTap {
+    /// Taps `h`'s frames from its next one on.
+    pub fn add(h: &Harness<'_, GimbalApp>) -> Self {
+        let tap = Self(std::sync::Arc::default());
+        h.ctx.add_plugin(tap.clone());
+        tap
+    }
+
+    /// The tree of the last frame.
+    pub fn last(&self) -> egui::accesskit::TreeUpdate {
+        self.0
+            .lock()
+            .ok()
+            .and_then(|tree| tree.clone())
+            .expect("a frame's tree was tapped")
+    }
+}
+
+impl egui::Plugin for TreeTap {
+    fn debug_name(&self) -> &'static str {
+        "tree tap"
+    }
+
+    fn output_hook(&mut self, _ctx: &egui::Context, output: &mut egui::FullOutput) {
+        if let (Ok(mut last), Some(update)) =
+            (self.0.lock(), &output.platform_output.accesskit_update)
+        {
+            *last = Some(update.clone());
+        }
+    }
+}
+
+/// The controls of `tree` that the web page's mirror would show without a
+/// name (axe-core's `label` and `button-name`), each as its JSON.
+pub fn unnamed_controls(tree: &egui::accesskit::TreeUpdate) -> Vec<String> {
+    let mut mirror = gimbal_app::access::mirror::Mirror::default();
+    let changes = mirror
+        .changes(tree, 1.0)
+        .expect("a first frame writes the whole tree");
+    let json: serde_json::Value = serde_json::from_str(&changes).expect("the mirror writes JSON");
+    json["nodes"]
+        .as_array()
+        .expect("nodes")
+        .iter()
+        .filter(|n| {
+            ["button", "check", "radio", "range", "spin", "text", "view"]
+                .contains(&n["k"].as_str().unwrap_or(""))
+        })
+        .filter(|n| n["n"].as_str().unwrap_or("").trim().is_empty())
+        .map(ToString::to_string)
+        .collect()
+}
