@@ -149,8 +149,12 @@ export function printStills(views) {
           position: 'absolute', inset: '0', margin: '0', padding: '1em', zIndex: '3',
           font: '14px/1.4 system-ui, sans-serif', overflowWrap: 'anywhere', background: '#fff', color: '#000',
         });
+        // What the box says on screen ("starts when you scroll here") is
+        // not for paper: hidden under the line while it prints.
+        const hidden = [...element.children].filter((child) => child.style.visibility !== 'hidden');
+        for (const child of hidden) child.style.visibility = 'hidden';
         element.append(words);
-        added.push({ node: words });
+        added.push({ node: words, hidden });
         continue;
       }
       const shown = still ?? stillOf(canvas) ?? poster;
@@ -168,9 +172,10 @@ export function printStills(views) {
     }
   });
   window.addEventListener('afterprint', () => {
-    for (const { node, canvas } of added.splice(0)) {
+    for (const { node, canvas, hidden = [] } of added.splice(0)) {
       node.remove();
       if (canvas) canvas.style.visibility = '';
+      for (const child of hidden) child.style.visibility = '';
     }
   });
 }
