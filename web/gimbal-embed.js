@@ -33,8 +33,8 @@ import {
   describe, hasWebGl2, instantiateWhenBuilt, mayRunWebGpu, onPanic, preload, stoppedNotice, webGpuAdapter,
 } from './bundle.js';
 import {
-  adoptPoster, afterFirstFrame, clearHint, onFirstInteraction, postersInSight, printStills, showHint, showPoster,
-  writtenPoster,
+  PRINT_SCALE, adoptPoster, afterFirstFrame, clearHint, onFirstInteraction, postersInSight, printStills, showHint,
+  showPoster, writtenPoster,
 } from './poster.js';
 import { languageOf, wordsIn } from './words.js';
 import { accessAsked, offerAccess } from './access.js';
@@ -55,6 +55,9 @@ const POSTERS_FIRST_MS = 2000;
 
 /// Where `index.html` is, for "Open in Gimbal".
 const APP_FOLDER = new URL('./', import.meta.url).href;
+
+/// The address of the lab at the view of `link`.
+const labAt = (link) => new URL(`index.html#${link}`, APP_FOLDER).href;
 
 let glue = null;
 
@@ -333,7 +336,7 @@ class View {
   /// An exercise's answer was judged: each `answer` listener hears of it,
   /// with the address that opens the exercise (`url`, an xAPI object id).
   answered(answer) {
-    const event = Object.freeze({ ...answer, url: new URL(`index.html#${answer.link}`, APP_FOLDER).href });
+    const event = Object.freeze({ ...answer, url: labAt(answer.link) });
     tell(this.answerListeners, event, 'an answer');
   }
 
@@ -398,7 +401,7 @@ class View {
     if (this.destroyed || this.crashed) return;
     this.crashed = true;
     const words = wordsIn(languageOf(this.state));
-    const link = new URL(`index.html#${this.state}`, APP_FOLDER).href;
+    const link = labAt(this.state);
     const notice = stoppedNotice(words, why, link);
     Object.assign(notice.style, { margin: '0', padding: '1em', font: '14px system-ui, sans-serif', color: '#b00020' });
     // The wasm has aborted: its runner cannot be called to stop.
@@ -465,13 +468,9 @@ function fitCanvas(canvas, embed) {
   if (canvas.width !== pixels[0]) canvas.width = pixels[0];
   if (canvas.height !== pixels[1]) canvas.height = pixels[1];
   embed.set_visual_scale(scale);
-  // For print, a still at the box's size, twice as sharp as one CSS pixel
-  // (paper has more dots than a screen), drawn whenever the view settles.
+  // For print, a still at the box's size, drawn whenever the view settles.
   embed.keep_stills(Math.round(width * PRINT_SCALE), Math.round(height * PRINT_SCALE));
 }
-
-/// Pixels a CSS pixel of the still kept for print.
-const PRINT_SCALE = 2;
 
 /// How often a view in sight checks that its canvas still fits: a deck
 /// scales its slides when it starts and on its own events, which neither
@@ -532,13 +531,12 @@ function mountMarked() {
 // On paper, each live figure prints what it shows (a canvas prints blank).
 printStills(() => [...views.values()].filter((view) => !view.crashed).map((view) => {
   const words = wordsIn(languageOf(view.state));
-  const link = new URL(`index.html#${view.state}`, APP_FOLDER).href;
   return {
     element: view.element,
     canvas: view.canvas,
     still: view.embed?.still() ?? null,
     poster: view.posterImage?.currentSrc || view.posterImage?.src || null,
-    line: words.printedLink(view.element.getAttribute('aria-label') || words.figure, link),
+    line: words.printedLink(view.element.getAttribute('aria-label') || words.figure, labAt(view.state)),
   };
 }));
 

@@ -11,7 +11,7 @@ import {
 } from './bundle.js';
 import { languageOf, wordsIn } from './words.js';
 import { accessAsked, offerAccess } from './access.js';
-import { printStills } from './poster.js';
+import { PRINT_SCALE, printStills } from './poster.js';
 
 mark('loader');
 
@@ -64,10 +64,11 @@ async function run(glue, bundle, target) {
   running = { glue, bundle, lab, canvas: target, access };
   window.__gimbalBundle = bundle;
   watchContext(target);
-  // For print, a still of the views at the window's size (twice as sharp
-  // as a CSS pixel), drawn whenever they settle: a canvas prints blank.
+  // For print, a still of the views at the window's size, drawn whenever
+  // they settle: a canvas prints blank.
   const keepStills = () => {
-    if (running?.lab === lab) lab.keep_stills(Math.round(target.offsetWidth * 2), Math.round(target.offsetHeight * 2));
+    if (running?.lab !== lab) return;
+    lab.keep_stills(Math.round(target.offsetWidth * PRINT_SCALE), Math.round(target.offsetHeight * PRINT_SCALE));
   };
   keepStills();
   new ResizeObserver(keepStills).observe(target);

@@ -129,6 +129,10 @@ export function afterFirstFrame(hasDrawn, done) {
   requestAnimationFrame(tick);
 }
 
+/// Pixels a CSS pixel of the still each live view keeps for print (paper
+/// has more dots than a screen).
+export const PRINT_SCALE = 2;
+
 /// For print: each live view's canvas gives way to a still of what it
 /// shows now (a canvas prints blank), until the print is over. `views`
 /// yields `{ element, canvas, still, poster, line }`: `still` the one the

@@ -88,11 +88,12 @@ pub struct Lab {
 
 #[wasm_bindgen]
 impl Lab {
-    /// Keeps a still of the views, `width` × `height` pixels (clamped to 16
-    /// to 2048), drawn each time they settle, for print (a canvas prints
-    /// blank).
+    /// Keeps a still of the views, `width` × `height` pixels (scaled down
+    /// to fit 16 to 2048 a side), drawn each time they settle, for print (a
+    /// canvas prints blank).
     pub fn keep_stills(&self, width: u32, height: u32) {
         self.stills.size.set(Some([width, height]));
+        self.stills.slot.poll();
     }
 
     /// The last still of the settled views (a PNG `data:` URL), if any.

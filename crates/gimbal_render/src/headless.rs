@@ -98,11 +98,7 @@ impl HeadlessGpu {
         self.device
             .poll(wgpu::PollType::wait_indefinitely())
             .expect("waiting for the GPU");
-        let mapped = readback
-            .buffer
-            .get_mapped_range(..)
-            .expect("the buffer was just mapped");
-        readback.packed(&mapped)
+        readback.take_pixels().expect("the buffer was just mapped")
     }
 
     /// Renders `scene` seen by `camera` at `width × height` and returns the

@@ -1,8 +1,9 @@
 //! Copying a texture back to the CPU, in two halves so that both the
 //! headless tests (which wait for the GPU) and the web (where the browser
 //! maps the buffer later, in a callback) share them: [`copy_to_buffer`]
-//! records and submits the copy, [`Readback::packed`] drops the row padding
-//! once the buffer is mapped.
+//! records and submits the copy, [`Readback::read_async`] (or, once the
+//! buffer is mapped, [`Readback::take_pixels`]) hands back the pixels
+//! without the row padding.
 
 /// A texture's pixels on their way to the CPU.
 #[derive(Debug)]
@@ -56,6 +57,39 @@ pub fn copy_to_buffer(
 }
 
 impl Readback {
+    /// Maps the buffer and calls `done` with the pixels, rows tightly
+    /// packed, or why not, once the GPU has them: on the web in a later
+    /// task (WebGL2 maps a buffer only within a device poll), natively
+    /// within a poll.
+    pub fn read_async(
+        self,
+        done: impl FnOnce(Result<Vec<u8>, String>) + wgpu::WasmNotSend + 'static,
+    ) {
+        let buffer = self.buffer.clone();
+        buffer.map_async(wgpu::MapMode::Read, .., move |result| {
+            done(
+                result
+                    .map_err(|err| err.to_string())
+                    .and_then(|()| self.take_pixels()),
+            );
+        });
+    }
+
+    /// The mapped buffer's pixels, rows tightly packed; unmaps it.
+    ///
+    /// # Errors
+    /// The buffer is not mapped.
+    pub fn take_pixels(&self) -> Result<Vec<u8>, String> {
+        let mapped = self
+            .buffer
+            .get_mapped_range(..)
+            .map_err(|err| err.to_string())?;
+        let pixels = self.packed(&mapped);
+        drop(mapped);
+        self.buffer.unmap();
+        Ok(pixels)
+    }
+
     /// The pixels, rows tightly packed, from the buffer's mapped bytes.
     #[must_use]
     pub fn packed(&self, mapped: &[u8]) -> Vec<u8> {

@@ -532,10 +532,6 @@ impl eframe::App for GimbalApp {
         {
             crate::share::export::save_image(gpu, &self.state, request, &self.save.outcome);
         }
-        #[cfg(target_arch = "wasm32")]
-        if let Some((slot, size)) = self.port.as_ref().and_then(|port| port.stills()) {
-            self.stills.frame(gpu, &self.state, size, &slot);
-        }
         if let Some(gpu) = gpu
             && self.save.outcome.waiting()
         {
@@ -550,8 +546,13 @@ impl eframe::App for GimbalApp {
         if on_screen && lesson.is_animating(&self.state, &self.live) {
             ctx.request_repaint();
         }
-        if self.state != state_before {
+        let settled = self.state == state_before;
+        if !settled {
             ctx.request_repaint();
+        }
+        #[cfg(target_arch = "wasm32")]
+        if let Some((slot, size)) = self.port.as_ref().and_then(|port| port.stills()) {
+            self.stills.frame(gpu, &self.state, settled, size, &slot);
         }
         let link = to_fragment(&self.state);
         self.class.end_frame(&link, &ctx);

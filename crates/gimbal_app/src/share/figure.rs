@@ -15,6 +15,25 @@ use crate::link::state::{State, ThemeChoice};
 /// WebGL2 texture limit the renderer keeps to everywhere.
 pub const SIDES: std::ops::RangeInclusive<u32> = 16..=2048;
 
+/// `size` scaled down, if need be, to fit [`SIDES`] with its shape kept
+/// (a projector's window at twice its pixels, as a page keeps for print,
+/// is wider than a figure may be), then each side at least the smallest.
+#[must_use]
+pub fn within_sides([width, height]: [u32; 2]) -> [u32; 2] {
+    let longest = width.max(height).max(1);
+    let most = *SIDES.end();
+    let fit = |side: u32| {
+        let side = if longest > most {
+            // At most `most`: `side` ≤ `longest`.
+            u32::try_from(u64::from(side) * u64::from(most) / u64::from(longest)).unwrap_or(most)
+        } else {
+            side
+        };
+        side.max(*SIDES.start())
+    };
+    [fit(width), fit(height)]
+}
+
 /// The format egui draws into: plain RGBA, read back as the PNG's bytes.
 pub(crate) const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
@@ -212,6 +231,16 @@ pub(crate) fn draw(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_size_fits_the_sides_with_its_shape_kept() {
+        assert_eq!(within_sides([1560, 840]), [1560, 840]);
+        // A projector's window at twice its pixels.
+        assert_eq!(within_sides([3840, 2160]), [2048, 1152]);
+        assert_eq!(within_sides([1000, 4096]), [500, 2048]);
+        assert_eq!(within_sides([0, 10]), [16, 16]);
+        assert_eq!(within_sides([40_000, 10]), [2048, 16]);
+    }
 
     #[test]
     #[cfg(not(target_arch = "wasm32"))]

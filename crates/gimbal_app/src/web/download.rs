@@ -19,30 +19,30 @@ pub fn save_figure(
     name: String,
     outcome: &Outcome,
 ) {
-    let texture = draw_figure(&gpu.device, &gpu.queue, state, size, look);
-    let readback = gimbal_render::readback::copy_to_buffer(&gpu.device, &gpu.queue, &texture, 4);
     outcome.wait();
     let outcome = outcome.clone();
-    let buffer = readback.buffer.clone();
-    buffer.map_async(wgpu::MapMode::Read, .., move |result| {
-        let news = result
-            .map_err(|err| err.to_string())
-            .and_then(|()| {
-                let range = readback
-                    .buffer
-                    .get_mapped_range(..)
-                    .map_err(|err| err.to_string())?;
-                let pixels = readback.packed(&range);
-                drop(range);
-                readback.buffer.unmap();
-                download_png(&pixels, size, &name)
-            })
+    read_figure(gpu, state, size, look, move |pixels| {
+        let news = pixels
+            .and_then(|pixels| download_png(&pixels, size, &name))
             .map(|()| fill(tr().save_downloading, &[&name]));
         if let Err(why) = &news {
             log::warn!("Gimbal could not save {name}: {why}");
         }
         outcome.set(Some(news));
     });
+}
+
+/// Draws `state`'s views at `size` on the app's device and calls `done`
+/// with their RGBA pixels, or why not, once they are read back.
+pub fn read_figure(
+    gpu: &egui_wgpu::RenderState,
+    state: &State,
+    size: [u32; 2],
+    look: Look,
+    done: impl FnOnce(Result<Vec<u8>, String>) + wgpu::WasmNotSend + 'static,
+) {
+    let texture = draw_figure(&gpu.device, &gpu.queue, state, size, look);
+    gimbal_render::readback::copy_to_buffer(&gpu.device, &gpu.queue, &texture, 4).read_async(done);
 }
 
 /// Puts RGBA `pixels` into a canvas and downloads it as PNG `name`.

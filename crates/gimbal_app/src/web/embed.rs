@@ -305,12 +305,15 @@ impl Embed {
         Ok(())
     }
 
-    /// Keeps a still of the views, `width` × `height` pixels (clamped to 16
-    /// to 2048), drawn each time they settle, for print: a canvas prints
-    /// blank, and print gives no time for a GPU read-back.
+    /// Keeps a still of the views, `width` × `height` pixels (scaled down
+    /// to fit 16 to 2048 a side), drawn each time they settle, for print: a
+    /// canvas prints blank, and print gives no time for a GPU read-back.
     pub fn keep_stills(&self, width: u32, height: u32) {
         // No frame asked for: the next one draws it once the view is settled.
         self.host.still_size.set(Some([width, height]));
+        // The page calls this as it fits the canvas, twice a second while
+        // the view is in sight: a WebGL2 read-back lands here.
+        self.host.still.poll();
     }
 
     /// The last still of the settled views (a PNG `data:` URL), if one has
