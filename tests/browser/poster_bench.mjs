@@ -62,7 +62,11 @@ function benchFiles(dir) {
   return files;
 }
 
-const server = await serveDirectory(dist, { files: benchFiles(pagesDir), precompressed: true });
+const ONE_WORD = '<!doctype html><html lang="en"><title>One word</title><p>One</p></html>';
+const server = await serveDirectory(dist, {
+  files: { ...benchFiles(pagesDir), '/bench/one-word.html': ONE_WORD },
+  precompressed: true,
+});
 
 /// A page on the throttled network, with the wasm bytes it fetches
 /// counted: in a browser started for it (cold), or in a fresh context of
@@ -90,22 +94,26 @@ async function coldPage(conditions, initScript = null, open = null) {
 
 /// Records on `window.__allShown` when every `[data-gimbal]` box shows its
 /// figure: its poster decoded, or its live view drawn. From the first
-/// animation frame on, as the page is parsed; the module is asked only
-/// about boxes without a poster shown (importing it would wait for it).
+/// animation frame on, as the page is parsed. The module is asked about
+/// boxes without a poster shown only once it has loaded by itself: a tick
+/// that waited for its import would see a poster that showed meanwhile
+/// only when the module had arrived, and time the module, not the poster.
 function watchBoxes() {
   const posterShown = (box) => {
     const poster = box.querySelector(':scope > .gimbal-poster');
     const image = poster?.matches('img') ? poster : poster?.querySelector('img');
     return image?.complete === true && image.naturalWidth > 0;
   };
-  const tick = async () => {
+  let embed = null;
+  const tick = () => {
     const boxes = [...document.querySelectorAll('[data-gimbal]')];
     const waiting = boxes.filter((box) => !posterShown(box));
     let shown = boxes.length - waiting.length;
-    if (waiting.length > 0 && document.readyState !== 'loading') {
-      const { viewOf } = await import('/gimbal-embed.js');
-      shown += waiting.filter((box) => (viewOf(box)?.status().frames ?? 0) > 0).length;
+    if (waiting.length > 0 && document.readyState !== 'loading' && embed === null) {
+      embed = {};
+      import('/gimbal-embed.js').then((module) => { embed = module; });
     }
+    if (embed?.viewOf) shown += waiting.filter((box) => (embed.viewOf(box)?.status().frames ?? 0) > 0).length;
     if (document.readyState !== 'loading' && boxes.length > 0 && shown === boxes.length) {
       window.__allShown = performance.now();
     } else {
@@ -152,7 +160,23 @@ const median = (values) => {
 
 // A browser started for each load pays its own first paint (about 0.6 s
 // for any page, even one word) on top of the page's; a reader's browser
-// is already running. Both are measured, nothing cached in either.
+// is already running. Both are measured, nothing cached in either, and
+// the first paint's share is printed: no page shows sooner than that.
+{
+  const times = [];
+  for (let run = 0; run < runs; run++) {
+    const session = await launch('webgpu', { width: 1280, height: 800 });
+    try {
+      await session.page.addInitScript(() => requestAnimationFrame(() => { window.__firstFrame = performance.now(); }));
+      await session.page.goto(`${server.url}/bench/one-word.html`);
+      await session.page.waitForFunction(() => window.__firstFrame !== undefined);
+      times.push(await session.page.evaluate(() => window.__firstFrame));
+    } finally {
+      await session.close();
+    }
+  }
+  console.log(`\nfirst frame of a one-word page in a browser started for it, unthrottled: ${median(times).toFixed(0)} ms (${times.map((t) => t.toFixed(0)).join(', ')})`);
+}
 const open = await runningBrowser();
 for (const { words, conditions } of NETWORKS) {
   for (const [browser, started] of [['a browser started for each load', null], ['a browser already running', open]]) {
