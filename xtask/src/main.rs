@@ -9,6 +9,7 @@ mod dist;
 mod fuzz;
 mod guide;
 mod process;
+mod python_libraries;
 mod serve;
 mod setup;
 mod sheet;

@@ -128,8 +128,48 @@ const APT_NEEDS: &[AptNeed] = &[
         package: "libxml2-utils",
         present: || process::have("xmllint"),
     },
+    // The library tests (`gimbal code --program`): glm and Eigen built with
+    // g++, GLSL checked by glslangValidator, mathutils built for the venv.
+    AptNeed {
+        package: "g++",
+        present: || process::have("g++"),
+    },
+    AptNeed {
+        package: "libglm-dev",
+        present: || Path::new("/usr/include/glm/glm.hpp").is_file(),
+    },
+    AptNeed {
+        package: "libeigen3-dev",
+        present: || Path::new("/usr/include/eigen3/Eigen/Geometry").is_file(),
+    },
+    AptNeed {
+        package: "glslang-tools",
+        present: || process::have("glslangValidator"),
+    },
+    AptNeed {
+        package: "python3-venv",
+        present: || python_has("import ensurepip"),
+    },
+    AptNeed {
+        package: "python3-dev",
+        present: || {
+            python_has(
+                "import os, sysconfig; assert os.path.isfile(sysconfig.get_paths()['include'] + '/Python.h')",
+            )
+        },
+    },
     BINARYEN,
 ];
+
+/// Whether `python3 -c code` succeeds.
+fn python_has(code: &str) -> bool {
+    Command::new("python3")
+        .args(["-c", code])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .status()
+        .is_ok_and(|status| status.success())
+}
 
 /// Every bundle that ships is optimised: wasm-opt saves about 0.25 MB gzip.
 const BINARYEN: AptNeed = AptNeed {
@@ -234,12 +274,7 @@ pub fn browser_tests_dir() -> std::path::PathBuf {
 /// `npm ci` in `tests/browser` unless its lockfile's packages are installed.
 pub fn ensure_npm_packages() -> Result<(), String> {
     let dir = browser_tests_dir();
-    if dir
-        .join("node_modules/playwright-core/package.json")
-        .is_file()
-        && dir.join("node_modules/pngjs/package.json").is_file()
-        && dir.join("node_modules/mqtt/package.json").is_file()
-    {
+    if npm_dependencies_installed(&dir) {
         return Ok(());
     }
     if !process::have("npm") || !process::have("node") {
@@ -251,4 +286,22 @@ pub fn ensure_npm_packages() -> Result<(), String> {
             .args(["ci", "--no-audit", "--no-fund"])
             .current_dir(&dir),
     )
+}
+
+/// Whether every dependency that `dir`'s package.json names is installed
+/// at the version it names (the lockfile's, as the versions are exact).
+fn npm_dependencies_installed(dir: &Path) -> bool {
+    let read = |path: std::path::PathBuf| -> Option<serde_json::Value> {
+        serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()
+    };
+    let Some(manifest) = read(dir.join("package.json")) else {
+        return false;
+    };
+    let Some(dependencies) = manifest["dependencies"].as_object() else {
+        return false;
+    };
+    dependencies.iter().all(|(name, version)| {
+        read(dir.join("node_modules").join(name).join("package.json"))
+            .is_some_and(|installed| installed["version"] == *version)
+    })
 }

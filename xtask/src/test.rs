@@ -104,6 +104,20 @@ pub fn run(args: &[String]) -> Result<(), String> {
         tally.check("setup: system packages", setup::ensure_apt_packages());
         tally.check("setup: npm packages", setup::ensure_npm_packages());
     });
+    let python = time.time(
+        "setup: the library tests' Python",
+        crate::python_libraries::ensure,
+    );
+    let python = match python {
+        Ok(python) => Some(python),
+        Err(err) => {
+            tally.check(
+                "setup: the library tests' Python (numpy, scipy, mathutils)",
+                Err(err),
+            );
+            None
+        }
+    };
 
     step("cargo fmt --check");
     let fmt = time.time("cargo fmt --check", || {
@@ -143,6 +157,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let mut test = cargo();
     test.args(["test", "--workspace", "--no-fail-fast"]);
     desktop::software_rendering_env(&mut test);
+    if let Some(python) = &python {
+        test.env("GIMBAL_PYTHON", python);
+    }
     let tested = time.time("cargo test", || {
         process::run_capturing(linted(&mut test, lints_then))
     });

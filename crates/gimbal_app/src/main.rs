@@ -74,6 +74,7 @@ fn main() -> std::process::ExitCode {
             Err(message) => text_exit(Err(message)),
         },
         Some(Command::Sheet(args)) => text_exit(gimbal_app::cli::sheet::run(&args)),
+        Some(Command::Code(args)) => text_exit(gimbal_app::cli::code::run(&args)),
     }
 }
 

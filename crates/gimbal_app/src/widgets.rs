@@ -3,7 +3,8 @@
 
 use crate::link::state::{AngleUnit, State};
 use crate::words::tr;
-use gimbal_math::export::{Representation, glam_code, latex, scipy_code, spec};
+use gimbal_math::code::{CodeFrame, Library};
+use gimbal_math::export::{Representation, latex, spec};
 use gimbal_math::rotation::Rotation;
 
 /// An editable number shown with the state's decimals (never `-0.000`);
@@ -173,7 +174,10 @@ pub fn rotation_spec_edit(
     edit
 }
 
-/// A "Copy" menu for one representation: text spec, LaTeX, glam, scipy.
+/// A "Copy" menu for one representation: text spec, LaTeX, and code for
+/// each library [`gimbal_math::code`] writes, in Gimbal's frame or y-up.
+/// The spec as typed is used where it is this representation, so that its
+/// angles are copied as typed.
 pub fn copy_menu(
     ui: &mut egui::Ui,
     rotation: &Rotation,
@@ -188,16 +192,46 @@ pub fn copy_menu(
                 t.copy_latex,
                 latex(rotation, representation, state.decimals()),
             ),
-            (t.copy_glam, glam_code(rotation, representation)),
-            (t.copy_scipy, scipy_code(rotation, representation)),
         ];
         for (label, text) in choices {
-            if ui.button(label).on_hover_text(&text).clicked() {
-                ui.ctx().copy_text(text);
-                ui.close();
-            }
+            copy_button(ui, label, text);
         }
+        // The y-up box keeps the submenu open; a library's button closes it.
+        let keep_open = egui::containers::menu::MenuConfig::new()
+            .close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside);
+        let code_menu = egui::containers::menu::SubMenuButton::new(t.copy_code).config(keep_open);
+        code_menu.ui(ui, |ui| {
+            let y_up_id = egui::Id::unique("copy-code-y-up");
+            let mut y_up = ui.data(|d| d.get_temp::<bool>(y_up_id)).unwrap_or(false);
+            if ui.checkbox(&mut y_up, t.copy_y_up).changed() {
+                ui.data_mut(|d| d.insert_temp(y_up_id, y_up));
+            }
+            ui.separator();
+            let typed = *state.rotation.spec();
+            for library in Library::ALL {
+                let frame = if y_up && !library.frame_is_fixed() {
+                    CodeFrame::YUp
+                } else {
+                    CodeFrame::ZUp
+                };
+                let text = if typed.representation() == representation {
+                    gimbal_math::code::typed_snippet(library, &typed, frame).unwrap_or_default()
+                } else {
+                    gimbal_math::code::snippet(library, rotation, representation, frame)
+                        .unwrap_or_default()
+                };
+                copy_button(ui, library.title(), text);
+            }
+        });
     });
+}
+
+/// A menu button that copies `text` (shown as its tooltip) and closes the menu.
+fn copy_button(ui: &mut egui::Ui, label: &str, text: String) {
+    if ui.button(label).on_hover_text(&text).clicked() {
+        ui.ctx().copy_text(text);
+        ui.close();
+    }
 }
 
 /// A coloured note: warnings in the theme's warning colour, errors in red.

@@ -1,10 +1,8 @@
-//! A rotation written for somewhere else: LaTeX for slides and notes, and
-//! code for glam (Rust) and scipy (Python).
+//! A rotation written for somewhere else: Gimbal's text format, and LaTeX
+//! for slides and notes ([`crate::code`] writes it for libraries).
 //!
-//! Code carries every digit (Rust's shortest round-trip form of each `f64`),
-//! so that it rebuilds exactly the rotation shown; LaTeX carries the decimals
-//! the UI shows, since it is read by people. Mind scipy's quaternion order:
-//! `Rotation.from_quat` takes `[x, y, z, w]`, scalar last.
+//! LaTeX carries the decimals the UI shows, since it is read by people; the
+//! text format carries every digit, so that it parses back to the rotation.
 
 use crate::euler::{EulerSequence, Frame};
 use crate::format::{fixed, rows3};
@@ -63,6 +61,20 @@ pub fn spec(rotation: &Rotation, representation: Representation) -> RotationSpec
     }
 }
 
+impl RotationSpec {
+    /// The representation this spec is written in.
+    #[must_use]
+    pub fn representation(&self) -> Representation {
+        match self {
+            Self::Quat(_) => Representation::Quaternion,
+            Self::Matrix(_) => Representation::Matrix,
+            Self::AxisAngle { .. } => Representation::AxisAngle,
+            Self::RotVec(_) => Representation::RotationVector,
+            Self::Euler { sequence, .. } => Representation::Euler(*sequence),
+        }
+    }
+}
+
 impl Representation {
     /// Every representation, the Euler angles in all 24 conventions.
     #[must_use]
@@ -77,21 +89,6 @@ impl Representation {
         all.extend(EulerSequence::ALL.map(Self::Euler));
         all
     }
-}
-
-/// Every digit of `v`, with `-0` written as `0`, and a `.0` on whole numbers
-/// so the text is a float literal in Rust and Python.
-fn literal(v: f64) -> String {
-    let v = if v == 0.0 { 0.0 } else { v };
-    format!("{v:?}")
-}
-
-fn literals(values: &[f64]) -> String {
-    values
-        .iter()
-        .map(|v| literal(*v))
-        .collect::<Vec<_>>()
-        .join(", ")
 }
 
 /// `\begin{pmatrix} … \end{pmatrix}` of `rows`, entries with `decimals` digits.
@@ -187,122 +184,10 @@ pub fn latex(rotation: &Rotation, representation: Representation, decimals: usiz
     }
 }
 
-/// glam's `EulerRot` variant of `sequence`: `XYZ` intrinsic, `XYZEx` extrinsic.
-#[must_use]
-pub fn glam_euler_rot(sequence: EulerSequence) -> String {
-    let upper = sequence.name().to_uppercase();
-    match sequence.frame() {
-        Frame::Intrinsic => upper,
-        Frame::Extrinsic => format!("{upper}Ex"),
-    }
-}
-
-/// Rust code that builds `rotation` with glam's `f64` types.
-///
-/// ```
-/// # use gimbal_math::export::{glam_code, Representation};
-/// # use gimbal_math::rotation::Rotation;
-/// let code = glam_code(&Rotation::IDENTITY, Representation::Quaternion);
-/// assert_eq!(code, "let q = glam::DQuat::from_xyzw(0.0, 0.0, 0.0, 1.0);");
-/// ```
-#[must_use]
-pub fn glam_code(rotation: &Rotation, representation: Representation) -> String {
-    match representation {
-        Representation::Quaternion => {
-            let q = rotation.quat();
-            format!(
-                "let q = glam::DQuat::from_xyzw({});",
-                literals(&[q.x, q.y, q.z, q.w])
-            )
-        }
-        Representation::Matrix => format!(
-            "// Column-major: the columns are the images of x, y and z.\nlet r = glam::DMat3::from_cols_array(&[{}]);",
-            literals(&rotation.matrix().to_cols_array())
-        ),
-        Representation::Matrix4 => format!(
-            "// Column-major.\nlet m = glam::DMat4::from_cols_array(&[{}]);",
-            literals(&glam::DMat4::from_mat3(rotation.matrix()).to_cols_array())
-        ),
-        Representation::AxisAngle => {
-            let aa = rotation.axis_angle();
-            format!(
-                "let q = glam::DQuat::from_axis_angle(glam::DVec3::new({}), {}_f64.to_radians());",
-                literals(&aa.axis.to_array()),
-                literal(aa.angle_rad.to_degrees())
-            )
-        }
-        Representation::RotationVector => format!(
-            "let q = glam::DQuat::from_scaled_axis(glam::DVec3::new({}));",
-            literals(&rotation.rotvec().to_array())
-        ),
-        Representation::Euler(sequence) => {
-            let [a, b, c] = rotation.euler(sequence).angles_rad.map(f64::to_degrees);
-            format!(
-                "let q = glam::DQuat::from_euler(glam::EulerRot::{}, {}_f64.to_radians(), {}_f64.to_radians(), {}_f64.to_radians());",
-                glam_euler_rot(sequence),
-                literal(a),
-                literal(b),
-                literal(c)
-            )
-        }
-    }
-}
-
-/// Python code that builds `rotation` with `scipy.spatial.transform.Rotation`.
-///
-/// ```
-/// # use gimbal_math::export::{scipy_code, Representation};
-/// # use gimbal_math::rotation::Rotation;
-/// let code = scipy_code(&Rotation::IDENTITY, Representation::Quaternion);
-/// assert!(code.ends_with("R.from_quat([0.0, 0.0, 0.0, 1.0])  # x, y, z, w: scalar last"));
-/// ```
-#[must_use]
-pub fn scipy_code(rotation: &Rotation, representation: Representation) -> String {
-    let import = "from scipy.spatial.transform import Rotation as R\n";
-    let body = match representation {
-        Representation::Quaternion => {
-            let q = rotation.quat();
-            format!(
-                "r = R.from_quat([{}])  # x, y, z, w: scalar last",
-                literals(&[q.x, q.y, q.z, q.w])
-            )
-        }
-        Representation::Matrix | Representation::Matrix4 => {
-            let rows = rows3(&rotation.matrix());
-            let rows = rows
-                .iter()
-                .map(|row| format!("[{}]", literals(row)))
-                .collect::<Vec<_>>()
-                .join(", ");
-            format!("r = R.from_matrix([{rows}])")
-        }
-        Representation::AxisAngle => {
-            let aa = rotation.axis_angle();
-            format!(
-                "import numpy as np\nr = R.from_rotvec(np.deg2rad({}) * np.array([{}]))",
-                literal(aa.angle_rad.to_degrees()),
-                literals(&aa.axis.to_array())
-            )
-        }
-        Representation::RotationVector => format!(
-            "r = R.from_rotvec([{}])  # radians",
-            literals(&rotation.rotvec().to_array())
-        ),
-        Representation::Euler(sequence) => {
-            let angles = rotation.euler(sequence).angles_rad.map(f64::to_degrees);
-            format!(
-                "r = R.from_euler('{sequence}', [{}], degrees=True)",
-                literals(&angles)
-            )
-        }
-    };
-    format!("{import}{body}")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use glam::{DQuat, EulerRot};
+    use glam::DQuat;
 
     #[test]
     fn specs_parse_back_to_the_same_rotation() {
@@ -316,39 +201,6 @@ mod tests {
                 .rotation()
                 .expect("a rotation");
             assert!(back.angle_to(&rotation) < 1e-12, "{text}");
-        }
-    }
-
-    #[test]
-    fn literals_are_floats_with_every_digit() {
-        assert_eq!(literal(1.0), "1.0");
-        assert_eq!(literal(-0.0), "0.0");
-        assert_eq!(literal(0.1 + 0.2), "0.30000000000000004");
-        assert_eq!(literal(1e-20), "1e-20");
-    }
-
-    #[test]
-    fn glam_euler_variants_mean_the_same_rotation() {
-        let angles = [0.3, -0.7, 1.1];
-        let variants = [
-            ("XYZ", EulerRot::XYZ),
-            ("ZYX", EulerRot::ZYX),
-            ("ZXZ", EulerRot::ZXZ),
-            ("XYZEx", EulerRot::XYZEx),
-            ("ZYXEx", EulerRot::ZYXEx),
-            ("YXYEx", EulerRot::YXYEx),
-        ];
-        for (name, variant) in variants {
-            let sequence = EulerSequence::ALL
-                .into_iter()
-                .find(|s| glam_euler_rot(*s) == name)
-                .expect("a sequence for each variant");
-            let ours = Rotation::from_euler(sequence, angles).expect("finite");
-            let glams = DQuat::from_euler(variant, angles[0], angles[1], angles[2]);
-            assert!(
-                ours.quat().dot(glams).abs() > 1.0 - 1e-14,
-                "{sequence} vs glam {name}"
-            );
         }
     }
 

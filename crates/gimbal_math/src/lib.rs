@@ -31,7 +31,9 @@
 //! - [`interpolate`]: matrix, Euler and quaternion lerps, nlerp, slerp, with
 //!   the metrics that show why they fail or work.
 //! - [`spec`]: the text format; [`format`]: numbers as the UI shows them;
-//!   [`export`]: LaTeX and glam/scipy code.
+//!   [`export`]: LaTeX; [`code`]: the rotation as code for glm, Eigen,
+//!   three.js, gl-matrix, Unity, Blender, GLSL, WGSL, numpy, scipy, glam
+//!   and nalgebra.
 //!
 //! Everything is checked against scipy (`tests/scipy_conformance.rs`).
 //!
@@ -67,6 +69,7 @@
 //!   the crate with raw glam.
 
 pub mod affine;
+pub mod code;
 pub mod decompose;
 pub mod euler;
 pub mod euler_formulas;

@@ -7,4 +7,5 @@
 mod ghosts_planes_trails;
 mod golden_render;
 mod gpu_parity;
+mod libraries;
 mod shader_validation;

@@ -4,6 +4,7 @@
 //! and a message that names the argument and what is wrong with it.
 
 pub mod affine;
+pub mod code;
 pub mod convert;
 pub mod exercise;
 pub mod grade;
@@ -17,6 +18,7 @@ use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
 pub use affine::AffineArgs;
+pub use code::CodeArgs;
 pub use convert::ConvertArgs;
 pub use exercise::ExerciseCommand;
 pub use grade::GradeArgs;
@@ -85,6 +87,8 @@ pub enum Command {
     Interpolate(InterpolateArgs),
     /// A transform's 4×4 matrix, inverse, decomposition, and images of vectors
     Affine(AffineArgs),
+    /// A rotation as code for glm, Eigen, three.js, gl-matrix, Unity, Blender, GLSL, WGSL, numpy, scipy, glam, nalgebra
+    Code(CodeArgs),
     /// Draw a link's views into a PNG, with no window (figures for notes and slides)
     Render(RenderArgs),
     /// Posters for every `data-gimbal` box of an HTML page: PNGs beside it, an image in each box

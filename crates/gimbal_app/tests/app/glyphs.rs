@@ -6,9 +6,10 @@ use egui::FontId;
 use gimbal_app::link::fragment::state_from_fragment;
 use gimbal_app::link::state::State;
 use gimbal_app::words::{Lang, math, speaking};
+use gimbal_math::code::{CodeFrame, Library, snippet};
 use gimbal_math::euler::EulerSequence;
 use gimbal_math::euler_formulas::RecoveryFormulas;
-use gimbal_math::export::{Representation, glam_code, latex, scipy_code};
+use gimbal_math::export::{Representation, latex};
 use gimbal_math::rotation::Rotation;
 use gimbal_math::spec::{RotationSpec, TransformSpec};
 use gimbal_math::symbolic::SymbolicMatrix;
@@ -41,8 +42,11 @@ fn every_ui_string() -> Vec<String> {
     for kind in Representation::all() {
         // The copy menu shows each as a tooltip.
         all.push(latex(&rotation, kind, 4));
-        all.push(glam_code(&rotation, kind));
-        all.push(scipy_code(&rotation, kind));
+        for library in Library::ALL {
+            for frame in [CodeFrame::ZUp, CodeFrame::YUp] {
+                all.extend(snippet(library, &rotation, kind, frame).ok());
+            }
+        }
     }
     // Typed errors and warnings, as the paste box and the panels show them.
     for text in [

@@ -102,7 +102,7 @@ fn paste_applies_a_spec_and_a_bad_paste_explains_itself() {
 }
 
 #[test]
-fn copy_menus_put_latex_and_code_on_the_clipboard() {
+fn copy_menus_put_latex_and_each_librarys_code_on_the_clipboard() {
     let mut h = open("matrix", egui::Theme::Light);
     h.state_mut()
         .state_mut()
@@ -110,23 +110,45 @@ fn copy_menus_put_latex_and_code_on_the_clipboard() {
         .set("axis:0,0,1,90".parse().expect("spec"))
         .expect("valid");
     h.run();
-    let copied = |h: &mut egui_kittest::Harness<'_, gimbal_app::GimbalApp>, entry: &str| {
-        // The quaternion row's menu is the second "Copy" (after the matrix's).
+    // The quaternion row's menu is the second "Copy" (after the matrix's);
+    // `path` is the entries to click in it, the last one copies.
+    let copied = |h: &mut egui_kittest::Harness<'_, gimbal_app::GimbalApp>, path: &[&str]| {
         let buttons: Vec<_> = h.get_all_by_label("Copy").collect();
         buttons[1].click();
         h.run();
-        h.get_by_label(entry).click();
+        let (last, opening) = path.split_last().expect("an entry");
+        for entry in opening {
+            h.get_by_label(entry).click();
+            h.run();
+        }
+        h.get_by_label(last).click();
+        // The copy is in the frame of the click.
         h.step();
         common::copied_text(h)
     };
-    let scipy = copied(&mut h, "as Python (scipy)");
+    let scipy = copied(&mut h, &["as code for", "scipy"]);
     assert!(
         scipy.contains("R.from_quat([0.0, 0.0, 0.7071067811865475, 0.7071067811865476])"),
         "scalar last: {scipy}"
     );
     h.run();
-    let latex = copied(&mut h, "as LaTeX");
+    let latex = copied(&mut h, &["as LaTeX"]);
     assert!(latex.starts_with("q = 0.7071 + 0.0000"), "{latex}");
+    h.run();
+    // y up: Gimbal's z is three.js's y.
+    let three = copied(
+        &mut h,
+        &[
+            "as code for",
+            "y up (three.js, glTF): converted",
+            "three.js",
+        ],
+    );
+    assert!(
+        three.contains("new THREE.Quaternion(0.0, 0.7071067811865475, 0.0, 0.7071067811865476)")
+            && three.contains("Converted from Gimbal's z-up frame to y-up"),
+        "{three}"
+    );
 }
 
 #[test]

@@ -13,6 +13,7 @@ mod class;
 mod class_mosquitto;
 mod class_screens;
 mod cli;
+mod code;
 mod embed;
 mod exercises;
 mod frame;
