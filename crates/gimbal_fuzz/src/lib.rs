@@ -26,7 +26,7 @@ pub struct Target {
 }
 
 /// Every target, in the order of the report.
-pub const TARGETS: [Target; 12] = [
+pub const TARGETS: [Target; 13] = [
     Target {
         name: "rotation_spec",
         door: "the text format's rotations (`euler:ZYX:30,20,10`, …)",
@@ -46,6 +46,11 @@ pub const TARGETS: [Target; 12] = [
         name: "number",
         door: "a number typed into a field, in either language",
         run: targets::specs::number,
+    },
+    Target {
+        name: "library_printing",
+        door: "a library's printing pasted (glm's `mat3x3(…)`, numpy's `array(…)`, …), from any library",
+        run: targets::specs::printing,
     },
     Target {
         name: "link",

@@ -55,6 +55,7 @@ macro_rules! short_passes {
 short_passes!(
     rotation_spec,
     transform_spec,
+    library_printing,
     affine_stack,
     number,
     link,

@@ -312,3 +312,287 @@ fn wgsl_constants_validate_and_hold_the_matrix() {
         .unwrap_or_else(|e| panic!("{}: {e:?}", case.what));
     }
 }
+
+/// A library's own printing of a rotation: the snippet that builds it in
+/// `representation`, then `print` (a statement that prints the variable
+/// the snippet leaves, as the library prints it).
+struct Printing {
+    library: Library,
+    representation: Representation,
+    print: &'static str,
+    /// How far the printing's digits may leave the rotation (radians).
+    tolerance: f64,
+}
+
+const PRINTINGS: &[Printing] = &[
+    Printing {
+        library: Library::Glm,
+        representation: Representation::Matrix,
+        print: "std::cout << glm::to_string(r) << '\\n';",
+        tolerance: 5e-6,
+    },
+    Printing {
+        library: Library::Glm,
+        representation: Representation::Matrix4,
+        print: "std::cout << glm::to_string(m) << '\\n';",
+        tolerance: 5e-6,
+    },
+    Printing {
+        library: Library::Glm,
+        representation: Representation::Quaternion,
+        print: "std::cout << glm::to_string(q) << '\\n';",
+        tolerance: 5e-6,
+    },
+    Printing {
+        library: Library::Eigen,
+        representation: Representation::Matrix,
+        print: "std::cout << r << '\\n';",
+        tolerance: 5e-6,
+    },
+    Printing {
+        library: Library::Eigen,
+        representation: Representation::Matrix4,
+        print: "std::cout << m << '\\n';",
+        tolerance: 5e-6,
+    },
+    Printing {
+        library: Library::Eigen,
+        representation: Representation::Quaternion,
+        print: "std::cout << q << '\\n';",
+        tolerance: 5e-6,
+    },
+    Printing {
+        library: Library::Three,
+        representation: Representation::Quaternion,
+        print: "console.log(JSON.stringify(q.toArray()));",
+        tolerance: 1e-12,
+    },
+    Printing {
+        library: Library::Three,
+        representation: Representation::Matrix,
+        print: "console.log(r.elements);",
+        tolerance: 1e-12,
+    },
+    Printing {
+        library: Library::Three,
+        representation: Representation::Matrix4,
+        print: "console.log(JSON.stringify(m.elements));",
+        tolerance: 1e-12,
+    },
+    Printing {
+        library: Library::GlMatrix,
+        representation: Representation::Quaternion,
+        print: "console.log(quat.str(q));",
+        tolerance: 1e-12,
+    },
+    Printing {
+        library: Library::GlMatrix,
+        representation: Representation::Matrix,
+        print: "console.log(r);",
+        tolerance: 1e-12,
+    },
+    Printing {
+        library: Library::GlMatrix,
+        representation: Representation::Matrix4,
+        print: "console.log(mat4.str(m));",
+        tolerance: 1e-12,
+    },
+    Printing {
+        library: Library::Numpy,
+        representation: Representation::Matrix,
+        print: "print(repr(r))",
+        tolerance: 1e-6,
+    },
+    Printing {
+        library: Library::Scipy,
+        representation: Representation::Quaternion,
+        print: "print(repr(r.as_quat()))",
+        tolerance: 1e-6,
+    },
+    Printing {
+        library: Library::Blender,
+        representation: Representation::Quaternion,
+        print: "print(repr(q))",
+        tolerance: 1e-6,
+    },
+    Printing {
+        library: Library::Blender,
+        representation: Representation::Matrix,
+        print: "print(repr(r))",
+        tolerance: 1e-6,
+    },
+    Printing {
+        library: Library::Blender,
+        representation: Representation::Matrix4,
+        print: "print(repr(m))",
+        tolerance: 1e-6,
+    },
+];
+
+/// The rotations printed: a general one, gimbal lock, 180°.
+const PRINTED: [&str; 3] = ["euler:ZYX:30,45,20", "euler:ZYX:10,90,20", "axis:1,1,0,180"];
+
+/// The Euler printings, whose snippets leave an `Euler` object: three.js's
+/// `toArray()` (intrinsic) and mathutils' `repr` (extrinsic), in
+/// conventions each has.
+const EULER_PRINTINGS: [(Library, &str, &str); 4] = [
+    (
+        Library::Three,
+        "euler:ZYX:30,45,20",
+        "console.log(e.toArray());",
+    ),
+    (
+        Library::Three,
+        "euler:yxz:-20,70,15",
+        "console.log(e.toArray());",
+    ),
+    (Library::Blender, "euler:ZYX:30,45,20", "print(repr(e))"),
+    (Library::Blender, "euler:xzy:-20,70,15", "print(repr(e))"),
+];
+
+/// Runs each printing's program with its library; what it prints, one block each.
+fn printed(library: Library, programs: &[String]) -> Vec<String> {
+    let dir = scratch(&format!("printed-{}", library.name()));
+    let output = match library {
+        Library::Glm | Library::Eigen => {
+            let mut text = String::from(
+                "#define GLM_ENABLE_EXPERIMENTAL\n#include <iostream>\n#include <glm/glm.hpp>\n#include <glm/gtc/quaternion.hpp>\n#include <glm/gtx/euler_angles.hpp>\n#include <glm/gtx/string_cast.hpp>\n#include <Eigen/Geometry>\n",
+            );
+            for (i, program) in programs.iter().enumerate() {
+                text.push_str(&format!("void case_{i}() {{\n{program}\n}}\n"));
+            }
+            text.push_str("int main() {\n");
+            for i in 0..programs.len() {
+                text.push_str(&format!("    case_{i}();\n    std::cout << \"---\\n\";\n"));
+            }
+            text.push_str("}\n");
+            std::fs::write(dir.join("print.cpp"), text).expect("written");
+            run(
+                Command::new("g++").current_dir(&dir).args([
+                    "-std=c++17",
+                    "print.cpp",
+                    "-o",
+                    "print",
+                    "-I/usr/include/eigen3",
+                ]),
+                "g++",
+            );
+            run(&mut Command::new(dir.join("print")), "the printing program")
+        }
+        Library::Three | Library::GlMatrix => {
+            std::os::unix::fs::symlink(node_modules(), dir.join("node_modules")).expect("linked");
+            let mut driver = String::new();
+            for (i, program) in programs.iter().enumerate() {
+                std::fs::write(dir.join(format!("case_{i}.mjs")), program).expect("written");
+                driver.push_str(&format!(
+                    "await import('./case_{i}.mjs');\nconsole.log('---');\n"
+                ));
+            }
+            std::fs::write(dir.join("driver.mjs"), driver).expect("written");
+            run(
+                Command::new("node").current_dir(&dir).arg("driver.mjs"),
+                "node",
+            )
+        }
+        _ => {
+            let mut driver = String::from("import runpy\n");
+            for (i, program) in programs.iter().enumerate() {
+                std::fs::write(dir.join(format!("case_{i}.py")), program).expect("written");
+                driver.push_str(&format!("runpy.run_path('case_{i}.py')\nprint('---')\n"));
+            }
+            std::fs::write(dir.join("driver.py"), driver).expect("written");
+            run(
+                Command::new(python()).current_dir(&dir).arg("driver.py"),
+                "python",
+            )
+        }
+    };
+    output.split("---\n").map(str::to_owned).collect()
+}
+
+/// Reads `text` from `library`, which must give `expected`, and
+/// automatically, which must give it too or, where the text cannot tell
+/// (a bare list of numbers), name the From choice that does.
+fn assert_reads_back(library: Library, text: &str, expected: &Rotation, tolerance: f64) {
+    use gimbal_math::code::read::{From, read};
+    let angle_of = |from: From| {
+        let (spec, note) = read(text, from, CodeFrame::ZUp)
+            .unwrap_or_else(|e| panic!("{library:?} {from:?}: {e}\n{text}"));
+        let (rotation, _) = spec
+            .rotation()
+            .unwrap_or_else(|e| panic!("{library:?} {from:?}: {e}\n{text}"));
+        (rotation.angle_to(expected), spec, note)
+    };
+    let (angle, spec, note) = angle_of(From::Library(library));
+    assert!(
+        angle <= tolerance,
+        "{library:?}: read as {spec} ({note}), off by {angle:e}\n{text}"
+    );
+    let (angle, spec, note) = angle_of(From::Automatic);
+    if angle > tolerance {
+        let (other, _) = note.other.unwrap_or_else(|| panic!("{library:?} Automatic: read as {spec} ({note}), off by {angle:e}, and no other choice named\n{text}"));
+        let (angle, spec, note) = angle_of(From::Library(other));
+        assert!(
+            angle <= tolerance,
+            "{library:?} Automatic's other choice {other:?}: read as {spec} ({note}), off by {angle:e}\n{text}"
+        );
+    }
+}
+
+#[test]
+fn what_each_library_prints_reads_back_as_the_rotation() {
+    for library in [
+        Library::Glm,
+        Library::Eigen,
+        Library::Three,
+        Library::GlMatrix,
+        Library::Numpy,
+        Library::Scipy,
+        Library::Blender,
+    ] {
+        let mut programs = Vec::new();
+        let mut expected = Vec::new();
+        for printing in PRINTINGS.iter().filter(|p| p.library == library) {
+            for spec in PRINTED {
+                let (_, r) = rotation(spec);
+                let code = gimbal_math::code::snippet(
+                    library,
+                    &r,
+                    printing.representation,
+                    CodeFrame::ZUp,
+                )
+                .expect("code");
+                programs.push(format!("{code}{}\n", printing.print));
+                expected.push((r, printing.tolerance));
+            }
+        }
+        for (euler_library, spec, print) in EULER_PRINTINGS.iter().filter(|(l, _, _)| *l == library)
+        {
+            let (parsed, r) = rotation(spec);
+            let code = gimbal_math::code::typed_snippet(*euler_library, &parsed, CodeFrame::ZUp)
+                .expect("code");
+            programs.push(format!("{code}{print}\n"));
+            expected.push((
+                r,
+                if library == Library::Blender {
+                    1e-6
+                } else {
+                    1e-12
+                },
+            ));
+        }
+        let blocks = printed(library, &programs);
+        assert_eq!(
+            blocks.len(),
+            programs.len() + 1,
+            "{library:?}: a block a printing"
+        );
+        for ((block, (r, tolerance)), program) in blocks.iter().zip(&expected).zip(&programs) {
+            assert!(
+                !block.trim().is_empty(),
+                "{library:?} printed nothing for\n{program}"
+            );
+            assert_reads_back(library, block.trim(), r, *tolerance);
+        }
+    }
+}

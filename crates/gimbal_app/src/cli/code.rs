@@ -52,7 +52,7 @@ fn library(text: &str) -> Result<Target, String> {
         })
 }
 
-fn frame(text: &str) -> Result<CodeFrame, String> {
+pub(crate) fn frame(text: &str) -> Result<CodeFrame, String> {
     CodeFrame::from_name(text)
         .ok_or_else(|| format!("'{text}' is not a frame: write z-up (Gimbal's) or y-up"))
 }

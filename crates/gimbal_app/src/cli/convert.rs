@@ -1,6 +1,8 @@
 //! `gimbal convert SPEC` and `gimbal convert --batch`.
 
 use super::json;
+use gimbal_math::code::read::{From, read};
+use gimbal_math::code::{CodeFrame, Library};
 use gimbal_math::euler::EulerSequence;
 use gimbal_math::spec::RotationSpec;
 use serde_json::{Map, Value, json};
@@ -9,7 +11,7 @@ use std::io::BufRead;
 /// One spec, or many from standard input.
 #[derive(Clone, Debug, PartialEq, Eq, clap::Args)]
 pub struct ConvertArgs {
-    /// The rotation, e.g. axis:0,0,1,90 (see the formats below)
+    /// The rotation, e.g. axis:0,0,1,90 (see the formats below); with --from, what a library printed
     #[arg(
         value_name = "SPEC",
         required_unless_present = "batch",
@@ -19,6 +21,39 @@ pub struct ConvertArgs {
     /// Read one SPEC per line from standard input; write one JSON line per line
     #[arg(long)]
     pub batch: bool,
+    /// Read a library's printing instead of a SPEC: auto (recognised by its shape), or one of
+    /// glm, eigen, three, gl-matrix, unity, blender, glsl, wgsl, numpy, scipy, glam, nalgebra
+    #[arg(long, value_name = "LIB", value_parser = from_choice)]
+    pub from: Option<From>,
+    /// With --from: the frame the printing's numbers are in (y-up is converted to Gimbal's z-up)
+    #[arg(long, value_name = "z-up|y-up", value_parser = super::code::frame, default_value = "z-up", requires = "from")]
+    pub frame: CodeFrame,
+}
+
+fn from_choice(text: &str) -> Result<From, String> {
+    if ["auto", "automatic"].contains(&text.to_ascii_lowercase().as_str()) {
+        return Ok(From::Automatic);
+    }
+    Library::from_name(text).map(From::Library).ok_or_else(|| {
+        let names: Vec<&str> = Library::ALL.iter().map(|l| l.name()).collect();
+        format!(
+            "'{text}' is not a library Gimbal reads; it reads auto, {}",
+            names.join(", ")
+        )
+    })
+}
+
+/// What a library printed, read `from` it in `frame`: the rotation in every
+/// representation, as [`convert`], with `read` saying how it was read.
+///
+/// # Errors
+/// The printing's error, or its rotation's (a zero quaternion).
+pub fn convert_printing(text: &str, from: From, frame: CodeFrame) -> Result<Value, String> {
+    let (spec, note) = read(text, from, frame).map_err(|e| e.to_string())?;
+    let mut value = convert(&spec.to_string())?;
+    value["read"] = json!(note.to_string());
+    value["spec"] = json!(spec.to_string());
+    Ok(value)
 }
 
 /// A rotation in every representation, or the reason it is none.
@@ -62,9 +97,13 @@ pub fn run(
     input: &mut dyn BufRead,
     output: &mut dyn std::io::Write,
 ) -> Result<(), String> {
+    let one = |text: &str| match args.from {
+        Some(from) => convert_printing(text, from, args.frame),
+        None => convert(text),
+    };
     match &args.spec {
         Some(spec) if !args.batch => {
-            let value = convert(spec)?;
+            let value = one(spec)?;
             writeln!(output, "{value}").map_err(|e| e.to_string())
         }
         _ => {
@@ -73,7 +112,7 @@ pub fn run(
                 let value = if line.trim().is_empty() {
                     json!({ "error": format!("line {} is empty: write one rotation SPEC per line", number + 1) })
                 } else {
-                    convert(&line).unwrap_or_else(|error| json!({ "error": error }))
+                    one(&line).unwrap_or_else(|error| json!({ "error": error }))
                 };
                 writeln!(output, "{value}").map_err(|e| e.to_string())?;
             }
@@ -108,6 +147,8 @@ mod tests {
             &ConvertArgs {
                 spec: None,
                 batch: true,
+                from: None,
+                frame: CodeFrame::ZUp,
             },
             &mut input.as_bytes(),
             &mut out,
@@ -133,5 +174,25 @@ mod tests {
                 .contains("no `:`")
         );
         assert_eq!(lines[3]["euler"]["ZXZ"]["gimbal_lock"], json!(true));
+    }
+
+    #[test]
+    fn a_printing_is_read_from_its_library_and_says_how() {
+        let v = convert_printing(
+            "dquat(0.7071068, {0, 0, 0.7071068})",
+            From::Automatic,
+            CodeFrame::ZUp,
+        )
+        .expect("reads");
+        assert!((v["axis_angle"]["angle_deg"].as_f64().expect("angle") - 90.0).abs() < 1e-4);
+        assert!(v["read"].as_str().expect("read").contains("glm"), "{v}");
+        let error =
+            convert_printing("1 2 3 4 5", From::Automatic, CodeFrame::ZUp).expect_err("five");
+        assert!(error.contains("5 numbers"), "{error}");
+        assert!(
+            from_choice("fortran")
+                .expect_err("unknown")
+                .contains("it reads auto")
+        );
     }
 }

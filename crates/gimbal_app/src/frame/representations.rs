@@ -7,6 +7,8 @@ use crate::link::state::State;
 use crate::widgets::{angle_edit, copy_menu, error, number_edit, number_grid, secondary, warning};
 use crate::words::{fill, tr};
 use egui::accesskit::Role;
+use gimbal_math::code::read::{From, ReadError, ReadNote, read};
+use gimbal_math::code::{CodeFrame, Library};
 use gimbal_math::euler::EulerSequence;
 use gimbal_math::export::Representation;
 use gimbal_math::spec::{RotationSpec, SpecError};
@@ -31,12 +33,28 @@ pub enum Row {
 
 /// What the panel keeps between frames: the paste box, and why the last
 /// edit was refused.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct PasteBox {
     /// The text being typed.
     pub text: String,
+    /// Whose printing the text is: Automatic (Gimbal's text format, or a
+    /// printing recognised by its shape) or one library's.
+    pub from: From,
     /// The row whose edit was refused, and why.
     pub error: Option<(Row, SpecError)>,
+    /// How the last pasted printing was read, or why it could not be.
+    pub read: Option<Result<ReadNote, ReadError>>,
+}
+
+impl Default for PasteBox {
+    fn default() -> Self {
+        Self {
+            text: String::new(),
+            from: From::Automatic,
+            error: None,
+            read: None,
+        }
+    }
 }
 
 /// Makes `spec` the rotation; on an error (a typed zero quaternion or zero
@@ -249,7 +267,7 @@ fn sequence_picker(ui: &mut egui::Ui, sequence: &mut EulerSequence) {
     crate::widgets::named(picker.response, tr().rep_convention);
 }
 
-/// Type or paste any text-format spec.
+/// Type or paste any text-format spec, or what a library printed.
 fn paste_box(ui: &mut egui::Ui, state: &mut State, paste: &mut PasteBox) {
     let t = tr();
     ui.label(egui::RichText::new(t.paste_heading).strong());
@@ -269,16 +287,69 @@ fn paste_box(ui: &mut egui::Ui, state: &mut State, paste: &mut PasteBox) {
         apply |= response.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
         apply |= ui.button(t.paste_apply).clicked();
     });
+    from_choice(ui, &mut paste.from);
     if apply {
-        let result = paste
-            .text
-            .trim()
-            .parse::<RotationSpec>()
-            .and_then(|spec| state.rotation.set(spec));
-        paste.error = result.err().map(|e| (Row::Paste, e));
+        apply_paste(state, paste);
     }
     row_error(ui, paste, Row::Paste);
+    match &paste.read {
+        Some(Ok(note)) => secondary(ui, state, &crate::words::printing::read_note(note)),
+        Some(Err(problem)) => error(ui, &crate::words::printing::read_error(problem)),
+        None => {}
+    }
     secondary(ui, state, t.paste_note);
+}
+
+/// The paste box's "From" choice: Automatic, or a library.
+fn from_choice(ui: &mut egui::Ui, from: &mut From) {
+    let t = tr();
+    let name = |from: From| match from {
+        From::Automatic => t.paste_from_automatic,
+        From::Library(library) => library.title(),
+    };
+    ui.horizontal(|ui| {
+        ui.label(t.paste_from);
+        let picker = egui::ComboBox::from_id_salt("paste-from")
+            .selected_text(name(*from))
+            .height(600.0)
+            .show_ui(ui, |ui| {
+                for choice in
+                    std::iter::once(From::Automatic).chain(Library::ALL.map(From::Library))
+                {
+                    ui.selectable_value(from, choice, name(choice));
+                }
+            });
+        crate::widgets::named(picker.response, t.paste_from);
+    });
+}
+
+/// Reads the paste box: Gimbal's text format first where From is
+/// Automatic (its reader stays strict), then a library's printing.
+fn apply_paste(state: &mut State, paste: &mut PasteBox) {
+    let text = paste.text.trim();
+    paste.read = None;
+    let spec = match paste.from {
+        From::Automatic => text.parse::<RotationSpec>(),
+        From::Library(_) => Err(SpecError::Empty),
+    };
+    let spec = match (spec, paste.from) {
+        (Ok(spec), _) => Ok(spec),
+        // A spec's `kind:` that went wrong: its own message says how.
+        (Err(problem), From::Automatic) if text.contains(':') || text.is_empty() => Err(problem),
+        (Err(_), from) => match read(text, from, CodeFrame::ZUp) {
+            Ok((spec, note)) => {
+                paste.read = Some(Ok(note));
+                Ok(spec)
+            }
+            Err(problem) => {
+                paste.read = Some(Err(problem));
+                paste.error = None;
+                return;
+            }
+        },
+    };
+    let result = spec.and_then(|spec| state.rotation.set(spec));
+    paste.error = result.err().map(|e| (Row::Paste, e));
 }
 
 /// The row-major entries of `m`.

@@ -25,6 +25,7 @@ pub mod feedback;
 pub mod fonts;
 pub mod math;
 pub mod numbers;
+pub mod printing;
 
 pub use en::Catalog;
 use serde::{Deserialize, Serialize};

@@ -84,12 +84,13 @@ fn every_library_and_frame_gives_code_and_bad_input_its_reason() {
 #[test]
 fn the_code_menu_lists_the_libraries_and_shows_each_ones_code_in_german() {
     use egui_kittest::kittest::Queryable as _;
-    // A desktop's width: a laptop folds the representations under the lesson.
-    let mut h = crate::common::app(
-        egui::vec2(1920.0, 1080.0),
-        gimbal_app::words::Lang::De,
-        "lesson=matrix&rotation=axis:0,0,1,90",
-    );
+    let mut h = wide(gimbal_app::words::Lang::De);
+    h.state_mut()
+        .state_mut()
+        .rotation
+        .set("axis:0,0,1,90".parse().expect("spec"))
+        .expect("valid");
+    h.run();
     // The quaternion's menu: the second "Kopieren" (after the matrix's).
     let buttons: Vec<_> = h.get_all_by_label("Kopieren").collect();
     buttons[1].click();
@@ -105,4 +106,85 @@ fn the_code_menu_lists_the_libraries_and_shows_each_ones_code_in_german() {
     h.get_by_label("three.js").hover();
     h.run();
     h.snapshot_options("copy_code_menu_de", &crate::common::snapshot_options());
+}
+
+/// The app on the matrix lesson on a desktop's screen (a laptop folds the
+/// representations under the lesson), in `lang`.
+fn wide(lang: gimbal_app::words::Lang) -> egui_kittest::Harness<'static, gimbal_app::GimbalApp> {
+    crate::common::app(egui::vec2(1920.0, 1080.0), lang, "lesson=matrix")
+}
+
+/// Types `text` into the paste box and applies it, in `lang`'s words.
+fn paste(
+    h: &mut egui_kittest::Harness<'_, gimbal_app::GimbalApp>,
+    lang: gimbal_app::words::Lang,
+    text: &str,
+) {
+    use egui::accesskit::Role;
+    use egui_kittest::kittest::Queryable as _;
+    let words = lang.catalog();
+    h.get_by_role_and_label(Role::TextInput, words.paste_heading)
+        .click();
+    h.run();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.get_by_role_and_label(Role::TextInput, words.paste_heading)
+        .type_text(text);
+    h.run();
+    h.get_by_label(words.paste_apply).click();
+    h.run();
+}
+
+#[test]
+fn the_paste_box_reads_a_librarys_printing_and_says_how() {
+    use egui_kittest::kittest::Queryable as _;
+    use gimbal_app::words::Lang;
+    let mut h = wide(Lang::En);
+    let half = std::f64::consts::FRAC_1_SQRT_2;
+    paste(&mut h, Lang::En, "dquat(0.7071068, {0, 0, 0.7071068})");
+    let q = h.state().state().rotation.rotation().quat();
+    assert!((q.z - half).abs() < 1e-6, "{q}");
+    assert!(
+        h.query_by_label_contains("read as glm's to_string")
+            .is_some()
+    );
+    // A bare list of four: w first (about z here) unless From says whose
+    // it is: three.js's is x, y, z, w (about x).
+    paste(&mut h, Lang::En, "0.7071068, 0, 0, 0.7071068");
+    let q = h.state().state().rotation.rotation().quat();
+    assert!((q.z - half).abs() < 1e-6, "scalar first: {q}");
+    assert!(h.query_by_label_contains("choose From: scipy").is_some());
+    h.get_by_role_and_label(egui::accesskit::Role::ComboBox, "From")
+        .click();
+    h.run();
+    h.get_by_label("three.js").click();
+    h.run();
+    paste(&mut h, Lang::En, "0.7071068, 0, 0, 0.7071068");
+    let q = h.state().state().rotation.rotation().quat();
+    assert!((q.x - half).abs() < 1e-6, "scalar last: {q}");
+    // What no library prints says so, and the rotation stays.
+    paste(&mut h, Lang::En, "1 2 3 4 5");
+    assert!(
+        h.query_by_label_contains("5 numbers: three.js prints")
+            .is_some()
+    );
+    let q = h.state().state().rotation.rotation().quat();
+    assert!((q.x - half).abs() < 1e-6, "kept: {q}");
+}
+
+#[test]
+fn the_paste_box_says_in_german_how_it_read() {
+    use egui_kittest::kittest::Queryable as _;
+    use gimbal_app::words::Lang;
+    let mut h = wide(Lang::De);
+    paste(
+        &mut h,
+        Lang::De,
+        "Quaternion((0.7071068, 0.0, 0.0, 0.7071068))",
+    );
+    assert!(
+        h.query_by_label_contains("gelesen als Quaternion von Blender (mathutils)")
+            .is_some()
+    );
+    paste(&mut h, Lang::De, "array([1, 2])");
+    assert!(h.query_by_label_contains("2 Zahlen").is_some());
 }

@@ -38,6 +38,37 @@ pub fn rotation(data: &[u8]) {
     }
 }
 
+/// A library's printing, read from every library and automatically (in
+/// both frames): what reads gives a spec that Gimbal's text format reads
+/// back as written, and, if it names a rotation, a finite unit one.
+pub fn printing(data: &[u8]) {
+    use gimbal_math::code::read::{From, read};
+    use gimbal_math::code::{CodeFrame, Library};
+    let text = text(data);
+    let froms = std::iter::once(From::Automatic).chain(Library::ALL.map(From::Library));
+    for from in froms {
+        for frame in [CodeFrame::ZUp, CodeFrame::YUp] {
+            let Ok((spec, note)) = read(&text, from, frame) else {
+                continue;
+            };
+            assert!(!note.to_string().is_empty());
+            let written = spec.to_string();
+            assert_eq!(
+                written.parse::<RotationSpec>().as_ref(),
+                Ok(&spec),
+                "{text:?} from {from:?}: {written}"
+            );
+            if let Ok((rotation, _)) = spec.rotation() {
+                let q = rotation.quat();
+                assert!(
+                    q.is_finite() && (q.length() - 1.0).abs() < 1e-9,
+                    "{text:?} from {from:?}: {q:?}"
+                );
+            }
+        }
+    }
+}
+
 /// A transform spec that parses reads back from its own text as it was, and
 /// a matrix it gives is finite.
 pub fn transform(data: &[u8]) {

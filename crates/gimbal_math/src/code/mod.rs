@@ -24,9 +24,11 @@ mod literal;
 mod mathutils;
 mod nalgebra;
 mod numpy;
+pub mod read;
 mod scipy;
 mod shader;
 mod three;
+mod tokens;
 mod unity;
 
 pub use frame::CodeFrame;
