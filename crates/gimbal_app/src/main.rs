@@ -75,6 +75,7 @@ fn main() -> std::process::ExitCode {
         },
         Some(Command::Sheet(args)) => text_exit(gimbal_app::cli::sheet::run(&args)),
         Some(Command::Code(args)) => text_exit(gimbal_app::cli::code::run(&args)),
+        Some(Command::Compare(args)) => text_exit(gimbal_app::cli::compare::run(&args)),
     }
 }
 

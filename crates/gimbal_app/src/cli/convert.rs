@@ -30,7 +30,7 @@ pub struct ConvertArgs {
     pub frame: CodeFrame,
 }
 
-fn from_choice(text: &str) -> Result<From, String> {
+pub(crate) fn from_choice(text: &str) -> Result<From, String> {
     if ["auto", "automatic"].contains(&text.to_ascii_lowercase().as_str()) {
         return Ok(From::Automatic);
     }

@@ -5,6 +5,7 @@
 
 pub mod affine;
 pub mod code;
+pub mod compare;
 pub mod convert;
 pub mod exercise;
 pub mod grade;
@@ -19,6 +20,7 @@ use std::path::PathBuf;
 
 pub use affine::AffineArgs;
 pub use code::CodeArgs;
+pub use compare::CompareArgs;
 pub use convert::ConvertArgs;
 pub use exercise::ExerciseCommand;
 pub use grade::GradeArgs;
@@ -89,6 +91,8 @@ pub enum Command {
     Affine(AffineArgs),
     /// A rotation as code for glm, Eigen, three.js, gl-matrix, Unity, Blender, GLSL, WGSL, numpy, scipy, glam, nalgebra
     Code(CodeArgs),
+    /// What I wanted, what my code gives: the same rotation, or the likely mistake between them
+    Compare(CompareArgs),
     /// Draw a link's views into a PNG, with no window (figures for notes and slides)
     Render(RenderArgs),
     /// Posters for every `data-gimbal` box of an HTML page: PNGs beside it, an image in each box

@@ -14,6 +14,7 @@
 //! `f64`), so a double-precision library rebuilds the rotation shown to
 //! the last bit of its arithmetic.
 
+pub mod compare;
 pub mod conventions;
 mod eigen;
 mod frame;
