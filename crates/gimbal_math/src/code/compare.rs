@@ -7,6 +7,7 @@
 //! mirrored axis. Each is tried in that order, as the exercises try theirs.
 
 use crate::euler::{Axis, EulerSequence};
+use crate::exercise::Diagnosis;
 use crate::gimbal::other_frame;
 use crate::rotation::Rotation;
 use crate::spec::RotationSpec;
@@ -16,37 +17,14 @@ use glam::{DMat3, DQuat, DVec3};
 /// printing has six digits (glm, Eigen), so 10⁻⁵ rad, 0.0006°.
 pub const SAME_WITHIN: f64 = 1e-5;
 
-/// The likely mistake between the wanted rotation and the obtained one.
+/// The likely mistake between the wanted rotation and the obtained one:
+/// one of the exercises' diagnoses (the inverse, the other frame, the
+/// swapped angles, another convention, radians, degrees, the scalar last,
+/// the half angle), or one that only code makes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Mistake {
-    /// The inverse: Rᵀ (a row-major matrix read as column-major), q*.
-    Inverse,
-    /// The wanted Euler angles in the other frame (intrinsic ↔ extrinsic).
-    Extrinsic {
-        /// The wanted convention.
-        asked: EulerSequence,
-    },
-    /// The wanted convention with the first and third angles swapped.
-    AngleOrder {
-        /// The wanted convention.
-        asked: EulerSequence,
-    },
-    /// The wanted angles in another convention.
-    Convention {
-        /// The one the obtained rotation fits.
-        used: EulerSequence,
-        /// The wanted one.
-        asked: EulerSequence,
-    },
-    /// The wanted degrees used as radians.
-    Radians,
-    /// Radians given where degrees were taken (converted twice).
-    Degrees,
-    /// The quaternion's parts shifted: x, y, z, w read as w, x, y, z, or
-    /// the reverse.
-    ScalarLast,
-    /// The angle doubled or halved (θ where θ/2 belongs in a quaternion).
-    HalfAngle,
+    /// An exercises' diagnosis, read for code.
+    Diagnosis(Diagnosis),
     /// Written in a frame with y and z exchanged: a y-up engine's numbers
     /// read in a z-up frame, or the reverse.
     Axes,
@@ -85,14 +63,7 @@ impl Mistake {
     #[must_use]
     pub fn code(&self) -> &'static str {
         match self {
-            Self::Inverse => "inverse",
-            Self::Extrinsic { .. } => "extrinsic",
-            Self::AngleOrder { .. } => "angle_order",
-            Self::Convention { .. } => "convention",
-            Self::Radians => "radians",
-            Self::Degrees => "degrees",
-            Self::ScalarLast => "scalar_last",
-            Self::HalfAngle => "half_angle",
+            Self::Diagnosis(diagnosis) => diagnosis.code(),
             Self::Axes => "axes",
             Self::Handedness { .. } => "handedness",
         }
@@ -114,14 +85,15 @@ impl Verdict {
 impl std::fmt::Display for Mistake {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::Inverse => f.write_str("your code gives the inverse (Rᵀ, q*): a row-major matrix read as column-major, a conjugated quaternion, or R⁻¹ where R was meant"),
-            Self::Extrinsic { asked } => write!(f, "your code reads the angles as {} ({}): the same letters in the other frame", other_frame(*asked), frame_word(other_frame(*asked))),
-            Self::AngleOrder { asked } => write!(f, "your code takes the angles of {asked} in the reverse order: the first and the third swapped"),
-            Self::Convention { used, asked } => write!(f, "your code reads the angles as {used} ({}), not {asked}", frame_word(*used)),
-            Self::Radians => f.write_str("your code takes the degrees as radians: convert them (glm::radians, THREE.MathUtils.degToRad, np.deg2rad)"),
-            Self::Degrees => f.write_str("your code converts to radians twice, or gives radians where the library takes degrees (Unity, gl-matrix's fromEuler, scipy's degrees=True)"),
-            Self::ScalarLast => f.write_str("your code reads the quaternion's parts shifted: x, y, z, w where w, x, y, z was meant, or the reverse (glm's constructor is w first, its storage and three.js's x, y, z, w)"),
-            Self::HalfAngle => f.write_str("your code turns by twice or half the angle: a quaternion holds cos(θ/2) and sin(θ/2)"),
+            Self::Diagnosis(Diagnosis::Inverse) => f.write_str("your code gives the inverse (Rᵀ, q*): a row-major matrix read as column-major, a conjugated quaternion, or R⁻¹ where R was meant"),
+            Self::Diagnosis(Diagnosis::Extrinsic { asked }) => write!(f, "your code reads the angles as {} ({}): the same letters in the other frame", other_frame(*asked), frame_word(other_frame(*asked))),
+            Self::Diagnosis(Diagnosis::AngleOrder { asked }) => write!(f, "your code takes the angles of {asked} in the reverse order: the first and the third swapped"),
+            Self::Diagnosis(Diagnosis::Convention { used, asked }) => write!(f, "your code reads the angles as {used} ({}), not {asked}", frame_word(*used)),
+            Self::Diagnosis(Diagnosis::Radians) => f.write_str("your code takes the degrees as radians: convert them (glm::radians, THREE.MathUtils.degToRad, np.deg2rad)"),
+            Self::Diagnosis(Diagnosis::Degrees) => f.write_str("your code converts to radians twice, or gives radians where the library takes degrees (Unity, gl-matrix's fromEuler, scipy's degrees=True)"),
+            Self::Diagnosis(Diagnosis::ScalarLast) => f.write_str("your code reads the quaternion's parts shifted: x, y, z, w where w, x, y, z was meant, or the reverse (glm's constructor is w first, its storage and three.js's x, y, z, w)"),
+            Self::Diagnosis(Diagnosis::HalfAngle) => f.write_str("your code turns by twice or half the angle: a quaternion holds cos(θ/2) and sin(θ/2)"),
+            Self::Diagnosis(other) => write!(f, "{other}"),
             Self::Axes => f.write_str("your code's rotation is written in a frame with y and z exchanged: a y-up engine's numbers (three.js, glTF, Unity) read in a z-up frame, or the reverse"),
             Self::Handedness { axis } => write!(f, "your code's rotation has the {} axis mirrored: a left-handed frame's rotation (Unity's) read in a right-handed one, which turns it the other way", axis.name()),
         }
@@ -164,16 +136,19 @@ pub fn mistakes(wanted: &RotationSpec) -> Vec<(Mistake, Rotation)> {
     let Ok((right, _)) = wanted.rotation() else {
         return Vec::new();
     };
-    let mut out: Vec<(Mistake, Option<Rotation>)> = vec![(Mistake::Inverse, Some(right.inverse()))];
+    let mut out: Vec<(Mistake, Option<Rotation>)> = vec![(
+        Mistake::Diagnosis(Diagnosis::Inverse),
+        Some(right.inverse()),
+    )];
     let euler = euler_of(wanted);
     if let Some((asked, degrees)) = euler {
         let radians = degrees.map(f64::to_radians);
         out.push((
-            Mistake::Extrinsic { asked },
+            Mistake::Diagnosis(Diagnosis::Extrinsic { asked }),
             from_euler(other_frame(asked), radians),
         ));
         out.push((
-            Mistake::AngleOrder { asked },
+            Mistake::Diagnosis(Diagnosis::AngleOrder { asked }),
             from_euler(asked, [radians[2], radians[1], radians[0]]),
         ));
         for used in EulerSequence::ALL
@@ -181,7 +156,7 @@ pub fn mistakes(wanted: &RotationSpec) -> Vec<(Mistake, Rotation)> {
             .filter(|s| *s != asked && *s != other_frame(asked))
         {
             out.push((
-                Mistake::Convention { used, asked },
+                Mistake::Diagnosis(Diagnosis::Convention { used, asked }),
                 from_euler(used, radians),
             ));
         }
@@ -191,25 +166,28 @@ pub fn mistakes(wanted: &RotationSpec) -> Vec<(Mistake, Rotation)> {
     let axis_angle = right.axis_angle();
     match (wanted, euler) {
         (_, Some((sequence, degrees))) => {
-            out.push((Mistake::Radians, from_euler(sequence, degrees)));
             out.push((
-                Mistake::Degrees,
+                Mistake::Diagnosis(Diagnosis::Radians),
+                from_euler(sequence, degrees),
+            ));
+            out.push((
+                Mistake::Diagnosis(Diagnosis::Degrees),
                 from_euler(sequence, degrees.map(|d| d.to_radians().to_radians())),
             ));
         }
         (RotationSpec::AxisAngle { axis, angle_deg }, None) => {
             out.push((
-                Mistake::Radians,
+                Mistake::Diagnosis(Diagnosis::Radians),
                 Rotation::from_axis_angle(*axis, *angle_deg).ok(),
             ));
             out.push((
-                Mistake::Degrees,
+                Mistake::Diagnosis(Diagnosis::Degrees),
                 Rotation::from_axis_angle(*axis, angle_deg.to_radians().to_radians()).ok(),
             ));
         }
         (RotationSpec::RotVec(v), None) => {
             out.push((
-                Mistake::Degrees,
+                Mistake::Diagnosis(Diagnosis::Degrees),
                 Rotation::from_rotvec(*v * (1.0_f64).to_radians()).ok(),
             ));
         }
@@ -222,11 +200,14 @@ pub fn mistakes(wanted: &RotationSpec) -> Vec<(Mistake, Rotation)> {
         DQuat::from_xyzw(q.w, q.x, q.y, q.z),
     ];
     for q in shifted {
-        out.push((Mistake::ScalarLast, Rotation::from_quat(q).ok()));
+        out.push((
+            Mistake::Diagnosis(Diagnosis::ScalarLast),
+            Rotation::from_quat(q).ok(),
+        ));
     }
     for factor in [2.0, 0.5] {
         out.push((
-            Mistake::HalfAngle,
+            Mistake::Diagnosis(Diagnosis::HalfAngle),
             Rotation::from_axis_angle(axis_angle.axis, axis_angle.angle_rad * factor).ok(),
         ));
     }
@@ -248,7 +229,7 @@ pub fn mistakes(wanted: &RotationSpec) -> Vec<(Mistake, Rotation)> {
 /// [`SAME_WITHIN`] of `obtained`.
 ///
 /// ```
-/// # use gimbal_math::code::compare::{compare, Mistake, Verdict};
+/// # use gimbal_math::code::compare::compare;
 /// let wanted = "euler:ZYX:30,45,20".parse().unwrap();
 /// let obtained = "euler:zyx:30,45,20".parse().unwrap();
 /// let c = compare(&wanted, &obtained).unwrap();
