@@ -92,16 +92,14 @@ fn exchanged(m: DMat3, i: usize, j: usize) -> DMat3 {
     DMat3::from_cols_array_2d(&out)
 }
 
-/// `m` with axis `i` negated (its row and column).
+/// `m` with axis `i` negated (its row and column): M m M for the mirror M.
 fn mirrored(m: DMat3, i: usize) -> DMat3 {
-    let mut a = m.to_cols_array_2d();
-    for k in 0..3 {
-        if k != i {
-            a[i][k] = -a[i][k];
-            a[k][i] = -a[k][i];
-        }
-    }
-    DMat3::from_cols_array_2d(&a)
+    let mut mirror = [1.0; 3];
+    mirror[i] = -1.0;
+    let a = m.to_cols_array_2d();
+    let out: [[f64; 3]; 3] =
+        std::array::from_fn(|c| std::array::from_fn(|r| a[c][r] * mirror[c] * mirror[r]));
+    DMat3::from_cols_array_2d(&out)
 }
 
 /// The wanted spec and its mistakes, each made here: (code, obtained).

@@ -318,6 +318,7 @@ impl GimbalApp {
     pub fn views(&self, dark_mode: bool) -> Vec<crate::lessons::View> {
         let mut views = by_id(&self.state.lesson).views(&self.state, &self.live, dark_mode);
         crate::exercises::decorate(&mut views, &self.state, &self.exercise);
+        crate::frame::compare::decorate(&mut views, &self.state);
         crate::class::decorate(&mut views, &self.class);
         views
     }

@@ -18,6 +18,7 @@
 //! - `probe.rs`: what the browser tests read as `window.__gimbal`.
 
 pub mod app;
+pub mod compare;
 pub(crate) mod keys;
 pub mod layout;
 pub mod probe;

@@ -44,6 +44,8 @@ pub struct PasteBox {
     pub error: Option<(Row, SpecError)>,
     /// How the last pasted printing was read, or why it could not be.
     pub read: Option<Result<ReadNote, ReadError>>,
+    /// "Compare with what my code gives…".
+    pub compare: super::compare::CompareBox,
 }
 
 impl Default for PasteBox {
@@ -53,6 +55,7 @@ impl Default for PasteBox {
             from: From::Automatic,
             error: None,
             read: None,
+            compare: super::compare::CompareBox::default(),
         }
     }
 }
@@ -225,6 +228,8 @@ pub fn representations_panel(ui: &mut egui::Ui, state: &mut State, paste: &mut P
     ui.add_space(6.0);
     ui.separator();
     paste_box(ui, state, paste);
+    ui.add_space(4.0);
+    super::compare::compare_box(ui, state, &mut paste.compare);
 }
 
 /// A row of labelled numbers (accessible names "`what` `name`"); true when one changed.
@@ -267,27 +272,45 @@ fn sequence_picker(ui: &mut egui::Ui, sequence: &mut EulerSequence) {
     crate::widgets::named(picker.response, tr().rep_convention);
 }
 
+/// A one-line field named `name` with `button` beside it; whether Enter
+/// in the field or the button asked to apply it.
+pub(super) fn field_and_button(
+    ui: &mut egui::Ui,
+    text: &mut String,
+    hint: &str,
+    name: &str,
+    button: &str,
+) -> bool {
+    ui.horizontal(|ui| {
+        // The field takes what the button leaves, in any language: a field
+        // that overflowed would widen the panel, and so itself, every frame.
+        let width = crate::widgets::button_width(ui, button);
+        let response = crate::widgets::named(
+            ui.add(
+                egui::TextEdit::singleline(text)
+                    .hint_text(hint)
+                    .desired_width((ui.available_width() - width).max(120.0)),
+            ),
+            name,
+        );
+        let entered = response.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        ui.button(button).clicked() || entered
+    })
+    .inner
+}
+
 /// Type or paste any text-format spec, or what a library printed.
 fn paste_box(ui: &mut egui::Ui, state: &mut State, paste: &mut PasteBox) {
     let t = tr();
     ui.label(egui::RichText::new(t.paste_heading).strong());
-    let mut apply = false;
-    ui.horizontal(|ui| {
-        // The field takes what the button leaves, in any language: a field
-        // that overflowed would widen the panel, and so itself, every frame.
-        let button = crate::widgets::button_width(ui, t.paste_apply);
-        let response = crate::widgets::named(
-            ui.add(
-                egui::TextEdit::singleline(&mut paste.text)
-                    .hint_text(t.paste_hint)
-                    .desired_width((ui.available_width() - button).max(120.0)),
-            ),
-            t.paste_heading,
-        );
-        apply |= response.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-        apply |= ui.button(t.paste_apply).clicked();
-    });
-    from_choice(ui, &mut paste.from);
+    let apply = field_and_button(
+        ui,
+        &mut paste.text,
+        t.paste_hint,
+        t.paste_heading,
+        t.paste_apply,
+    );
+    from_choice(ui, &mut paste.from, "paste-from", t.paste_from);
     if apply {
         apply_paste(state, paste);
     }
@@ -300,8 +323,9 @@ fn paste_box(ui: &mut egui::Ui, state: &mut State, paste: &mut PasteBox) {
     secondary(ui, state, t.paste_note);
 }
 
-/// The paste box's "From" choice: Automatic, or a library.
-fn from_choice(ui: &mut egui::Ui, from: &mut From) {
+/// A paste box's "From" choice: Automatic, or a library.
+/// `name` is its name for screen readers (two boxes have one each).
+pub(super) fn from_choice(ui: &mut egui::Ui, from: &mut From, id: &str, name_for_readers: &str) {
     let t = tr();
     let name = |from: From| match from {
         From::Automatic => t.paste_from_automatic,
@@ -309,7 +333,7 @@ fn from_choice(ui: &mut egui::Ui, from: &mut From) {
     };
     ui.horizontal(|ui| {
         ui.label(t.paste_from);
-        let picker = egui::ComboBox::from_id_salt("paste-from")
+        let picker = egui::ComboBox::from_id_salt(id)
             .selected_text(name(*from))
             .height(600.0)
             .show_ui(ui, |ui| {
@@ -319,7 +343,7 @@ fn from_choice(ui: &mut egui::Ui, from: &mut From) {
                     ui.selectable_value(from, choice, name(choice));
                 }
             });
-        crate::widgets::named(picker.response, t.paste_from);
+        crate::widgets::named(picker.response, name_for_readers);
     });
 }
 

@@ -53,7 +53,7 @@ pub const KEYS: [&str; 8] = [
 
 /// The frame's keys written only when set: a link without `lang` speaks
 /// its reader's language.
-pub const OPTIONAL_KEYS: [&str; 5] = ["lang", "exercise", "seed", "room", "a11y"];
+pub const OPTIONAL_KEYS: [&str; 6] = ["lang", "exercise", "seed", "room", "a11y", "obtained"];
 
 /// What is wrong with one part of a link.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -124,7 +124,13 @@ pub fn to_fragment(state: &State) -> String {
         .into_iter()
         .chain(exercise)
         .chain(state.room.map(|room| ("room", room.to_string())))
-        .chain(state.access.then(|| ("a11y", "1".to_owned())));
+        .chain(state.access.then(|| ("a11y", "1".to_owned())))
+        .chain(
+            state
+                .obtained
+                .as_ref()
+                .map(|obtained| ("obtained", obtained.spec().to_string())),
+        );
     // Then the lessons' own settings, where they differ from the defaults.
     let lesson_keys = crate::lessons::LESSONS
         .iter()
@@ -288,6 +294,11 @@ fn apply_key(state: &mut State, key: &str, value: &str) -> Result<(), String> {
         }
         "present" => state.present = crate::link::values::flag(value)?,
         "a11y" => state.access = crate::link::values::flag(value)?,
+        "obtained" => {
+            let spec: RotationSpec = value.parse().map_err(|e| math::spec_error(&e))?;
+            state.obtained =
+                Some(CurrentRotation::from_spec(spec).map_err(|e| math::spec_error(&e))?);
+        }
         "theme" => {
             state.theme = match value {
                 "system" => ThemeChoice::System,

@@ -191,6 +191,10 @@ pub struct State {
     /// start (`a11y=1`), rather than once a reader asks for it.
     #[serde(default)]
     pub access: bool,
+    /// What the student's code gives, compared with the rotation
+    /// (`obtained=SPEC`; `compare` is the Euler lesson's key already).
+    #[serde(default)]
+    pub obtained: Option<CurrentRotation>,
 }
 
 /// An exercise as a link names it: `exercise=ID&seed=N`.
@@ -220,6 +224,7 @@ impl Default for State {
             exercise: None,
             room: None,
             access: false,
+            obtained: None,
         }
     }
 }

@@ -4,7 +4,10 @@
 
 use super::numbers::localized;
 use super::{Lang, lang};
+use gimbal_math::code::compare::Mistake;
 use gimbal_math::code::read::{Converted, ReadError, ReadNote, Reading};
+use gimbal_math::exercise::Diagnosis;
+use gimbal_math::gimbal::other_frame;
 
 /// How a printing was read.
 #[must_use]
@@ -21,6 +24,49 @@ pub fn read_error(error: &ReadError) -> String {
     match lang() {
         Lang::En => error.to_string(),
         Lang::De => german_error(error),
+    }
+}
+
+/// The likely mistake between what was wanted and what the code gives.
+#[must_use]
+pub fn mistake(mistake: &Mistake) -> String {
+    match lang() {
+        Lang::En => mistake.to_string(),
+        Lang::De => german_mistake(mistake),
+    }
+}
+
+fn frame_word(sequence: gimbal_math::euler::EulerSequence) -> &'static str {
+    match sequence.frame() {
+        gimbal_math::euler::Frame::Intrinsic => "intrinsisch",
+        gimbal_math::euler::Frame::Extrinsic => "extrinsisch",
+    }
+}
+
+fn german_mistake(mistake: &Mistake) -> String {
+    match mistake {
+        Mistake::Diagnosis(Diagnosis::Inverse) => "Ihr Code liefert die Inverse (Rᵀ, q*): eine zeilenweise Matrix spaltenweise gelesen, ein konjugiertes Quaternion, oder R⁻¹, wo R gemeint war".into(),
+        Mistake::Diagnosis(Diagnosis::Extrinsic { asked }) => format!(
+            "Ihr Code liest die Winkel als {} ({}): dieselben Buchstaben im anderen System",
+            other_frame(*asked),
+            frame_word(other_frame(*asked))
+        ),
+        Mistake::Diagnosis(Diagnosis::AngleOrder { asked }) => {
+            format!("Ihr Code nimmt die Winkel von {asked} in umgekehrter Reihenfolge: der erste und der dritte vertauscht")
+        }
+        Mistake::Diagnosis(Diagnosis::Convention { used, asked }) => {
+            format!("Ihr Code liest die Winkel als {used} ({}), nicht als {asked}", frame_word(*used))
+        }
+        Mistake::Diagnosis(Diagnosis::Radians) => "Ihr Code nimmt die Grad als Bogenmaß: rechnen Sie sie um (glm::radians, THREE.MathUtils.degToRad, np.deg2rad)".into(),
+        Mistake::Diagnosis(Diagnosis::Degrees) => "Ihr Code rechnet zweimal ins Bogenmaß um, oder gibt Bogenmaß, wo die Bibliothek Grad nimmt (Unity, gl-matrix' fromEuler, scipys degrees=True)".into(),
+        Mistake::Diagnosis(Diagnosis::ScalarLast) => "Ihr Code liest die Teile des Quaternions verschoben: x, y, z, w, wo w, x, y, z gemeint war, oder umgekehrt (glms Konstruktor nimmt w zuerst, sein Speicher und three.js x, y, z, w)".into(),
+        Mistake::Diagnosis(Diagnosis::HalfAngle) => "Ihr Code dreht um den doppelten oder halben Winkel: ein Quaternion enthält cos(θ/2) und sin(θ/2)".into(),
+        Mistake::Diagnosis(other) => super::feedback::diagnosis(other),
+        Mistake::Axes => "Die Drehung Ihres Codes ist in einem System mit vertauschten y und z geschrieben: die Zahlen einer Engine mit y nach oben (three.js, glTF, Unity) in einem System mit z nach oben gelesen, oder umgekehrt".into(),
+        Mistake::Handedness { axis } => format!(
+            "Die Drehung Ihres Codes hat die {}-Achse gespiegelt: die Drehung eines linkshändigen Systems (Unitys) in einem rechtshändigen gelesen, wo sie andersherum dreht",
+            axis.name()
+        ),
     }
 }
 

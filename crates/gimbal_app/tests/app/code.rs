@@ -188,3 +188,88 @@ fn the_paste_box_says_in_german_how_it_read() {
     paste(&mut h, Lang::De, "array([1, 2])");
     assert!(h.query_by_label_contains("2 Zahlen").is_some());
 }
+
+#[test]
+fn compare_names_the_mistake_draws_both_ghosts_and_goes_in_the_link() {
+    use egui::accesskit::Role;
+    use egui_kittest::kittest::Queryable as _;
+    use gimbal_app::words::Lang;
+    let mut h = crate::common::app(
+        egui::vec2(1920.0, 1080.0),
+        Lang::En,
+        "lesson=euler&rotation=euler:ZYX:30,45,20",
+    );
+    let ghosts = |h: &egui_kittest::Harness<'_, gimbal_app::GimbalApp>| {
+        h.state().views(false)[0].scene.moving_ghosts.len()
+    };
+    let before = ghosts(&h);
+    h.get_by_label("Compare with what my code gives…").click();
+    h.run();
+    h.get_by_role_and_label(Role::TextInput, "What my code gives")
+        .click();
+    h.run();
+    // three.js's Euler.toArray() of the same angles about the fixed axes.
+    let (a, b, c) = (
+        30_f64.to_radians(),
+        45_f64.to_radians(),
+        20_f64.to_radians(),
+    );
+    let printed = gimbal_math::rotation::Rotation::from_euler(
+        gimbal_math::euler::EulerSequence::parse("zyx").expect("valid"),
+        [a, b, c],
+    )
+    .expect("finite")
+    .quat();
+    let text = format!(
+        "[{}, {}, {}, {}]",
+        printed.x, printed.y, printed.z, printed.w
+    );
+    h.get_by_role_and_label(Role::TextInput, "What my code gives")
+        .type_text(&text);
+    h.run();
+    h.get_by_role_and_label(Role::ComboBox, "From, for what my code gives")
+        .click();
+    h.run();
+    let three: Vec<_> = h.get_all_by_label("three.js").collect();
+    three.last().expect("in the list").click();
+    h.run();
+    h.get_by_label("Compare").click();
+    h.run();
+    assert!(
+        h.query_by_label_contains("your code reads the angles as zyx (extrinsic)")
+            .is_some(),
+        "the verdict names the mistake"
+    );
+    assert_eq!(ghosts(&h), before + 2, "the wanted and the obtained ghosts");
+    assert!(
+        h.state().link().contains("obtained=quat:"),
+        "{}",
+        h.state().link()
+    );
+    h.snapshot_options("compare_extrinsic", &crate::common::snapshot_options());
+    h.get_by_label("Clear the comparison").click();
+    h.run();
+    assert_eq!(ghosts(&h), before);
+    assert!(!h.state().link().contains("obtained="));
+}
+
+#[test]
+fn a_link_opens_the_comparison_in_german() {
+    use egui_kittest::kittest::Queryable as _;
+    let h = crate::common::app(
+        egui::vec2(1920.0, 1080.0),
+        gimbal_app::words::Lang::De,
+        "lesson=matrix&rotation=axis:0,0,1,90&obtained=axis:0,0,1,-90",
+    );
+    assert!(
+        h.query_by_label_contains("Ihr Code liefert die Inverse")
+            .is_some()
+    );
+    let issues = h.state().link_issues();
+    assert!(issues.is_empty(), "{issues:?}");
+    let (_, issues) = gimbal_app::link::fragment::state_from_fragment(
+        &gimbal_app::link::state::State::default(),
+        "obtained=quat:0,0,0,0",
+    );
+    assert_eq!(issues.len(), 1, "a zero quaternion is refused: {issues:?}");
+}
