@@ -129,13 +129,6 @@ impl Library {
     pub fn frame_is_fixed(self) -> bool {
         matches!(self, Self::Unity | Self::Blender)
     }
-
-    /// Whether [`program`] prints numbers (the shader languages' programs
-    /// are shaders that compile, and print nothing).
-    #[must_use]
-    pub fn program_prints(self) -> bool {
-        !matches!(self, Self::Glsl | Self::Wgsl)
-    }
 }
 
 /// Why no snippet was written.
