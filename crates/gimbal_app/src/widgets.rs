@@ -214,10 +214,13 @@ pub fn copy_menu(
                 } else {
                     CodeFrame::ZUp
                 };
+                // The comments in the reader's language.
+                let words = crate::words::printing::fact;
                 let text = if typed.representation() == representation {
-                    gimbal_math::code::typed_snippet(library, &typed, frame).unwrap_or_default()
+                    gimbal_math::code::typed_snippet_in(library, &typed, frame, words)
+                        .unwrap_or_default()
                 } else {
-                    gimbal_math::code::snippet(library, rotation, representation, frame)
+                    gimbal_math::code::snippet_in(library, rotation, representation, frame, words)
                         .unwrap_or_default()
                 };
                 copy_button(ui, library.title(), text);

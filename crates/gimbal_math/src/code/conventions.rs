@@ -1,5 +1,5 @@
 //! What each library takes and stores, in one table: each snippet opens
-//! with its library's row as comments ([`comment_lines`]), and the guide's
+//! with its library's row as comments ([`super::Fact`]), and the guide's
 //! table ("Your code and Gimbal") is [`markdown_table`].
 
 use super::Library;
@@ -130,7 +130,7 @@ const NALGEBRA: Conventions = Conventions {
 };
 
 /// A library's frame when it has none: it is the program's.
-const NONE: &str = "none of its own";
+pub(crate) const NONE: &str = "none of its own";
 
 /// `library`'s conventions.
 #[must_use]
@@ -149,22 +149,6 @@ pub fn of(library: Library) -> &'static Conventions {
         Library::Glam => &GLAM,
         Library::Nalgebra => &NALGEBRA,
     }
-}
-
-/// `library`'s conventions as a snippet's comment lines: matrices,
-/// quaternions, angles, and the frame where the library has one.
-#[must_use]
-pub fn comment_lines(library: Library) -> Vec<String> {
-    let c = of(library);
-    let mut lines = vec![
-        format!("Matrices: {}.", c.matrices),
-        format!("Quaternions: {}.", c.quaternions),
-        format!("Angles: {}.", c.angles),
-    ];
-    if c.frame != NONE {
-        lines.push(format!("Frame: {}.", c.frame));
-    }
-    lines
 }
 
 /// The table of every library's conventions, in Markdown, as the guide

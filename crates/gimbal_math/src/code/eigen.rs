@@ -1,6 +1,7 @@
 //! Eigen (C++), its Geometry module: `AngleAxisd` products for Euler
 //! angles in any of the 24 conventions.
 
+use super::Fact;
 use super::literal::{grouped, literal, literals, rows, rows4};
 use super::{Holds, IntrinsicTurns, Library, Snippet, Source, comments, indent};
 use crate::export::Representation;
@@ -15,7 +16,7 @@ fn unit(axis: crate::euler::Axis) -> &'static str {
 
 pub(super) fn snippet(source: &Source) -> Snippet {
     let rotation = &source.rotation;
-    let mut facts: Vec<String> = Vec::new();
+    let mut facts: Vec<Fact> = Vec::new();
     let deg = "const double deg = EIGEN_PI / 180.0;\n";
     let (body, holds) = match source.representation {
         Representation::Quaternion => {

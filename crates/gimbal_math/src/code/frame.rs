@@ -48,14 +48,6 @@ pub(crate) enum Target {
     Unity,
 }
 
-const Y_UP_NOTE: &str = "Converted from Gimbal's z-up frame to y-up (as three.js and glTF):\n\
-    a point (x, y, z) in Gimbal is (x, z, -y) here, and the numbers below\n\
-    are this rotation's in the y-up frame.";
-
-const UNITY_NOTE: &str = "Converted from Gimbal (right-handed, z up) to Unity (left-handed, y up):\n\
-    a point (x, y, z) in Gimbal is (x, z, y) in Unity. The mirror turns each\n\
-    angle the other way, so the quaternion (w, x, y, z) is (w, -x, -z, -y) here.";
-
 impl Target {
     /// `rotation`, written in this frame: `C R Cᵀ` for the change of
     /// coordinates `C`. Its quaternion's parts are Gimbal's, moved and
@@ -73,11 +65,11 @@ impl Target {
     }
 
     /// The comment that says what was converted, if anything was.
-    pub fn note(self) -> Option<&'static str> {
+    pub fn note(self) -> Option<super::Fact> {
         match self {
             Self::Reader(CodeFrame::ZUp) => None,
-            Self::Reader(CodeFrame::YUp) => Some(Y_UP_NOTE),
-            Self::Unity => Some(UNITY_NOTE),
+            Self::Reader(CodeFrame::YUp) => Some(super::Fact::ConvertedToYUp),
+            Self::Unity => Some(super::Fact::ConvertedToUnity),
         }
     }
 }

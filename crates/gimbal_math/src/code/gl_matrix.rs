@@ -1,6 +1,7 @@
 //! gl-matrix (JavaScript): `quat.fromEuler` for the twelve Tait–Bryan
 //! conventions, a quaternion for the proper ones.
 
+use super::Fact;
 use super::literal::{columns, columns4, literal, literals};
 use super::no_proper_orders;
 use super::{Holds, IntrinsicTurns, Library, Snippet, Source, comments, reversed_note};
@@ -8,7 +9,7 @@ use crate::export::Representation;
 
 pub(super) fn snippet(source: &Source) -> Snippet {
     let rotation = &source.rotation;
-    let mut facts: Vec<String> = Vec::new();
+    let mut facts: Vec<Fact> = Vec::new();
     let quaternion = || {
         let q = rotation.quat();
         format!(
@@ -47,11 +48,9 @@ pub(super) fn snippet(source: &Source) -> Snippet {
             let turns = IntrinsicTurns::of(source, sequence);
             match turns.by_axis() {
                 Some(by_axis) => {
-                    facts.push(format!(
-                        "quat.fromEuler takes the degrees about x, y and z; its order '{}' is intrinsic {}.",
-                        turns.order().to_ascii_lowercase(),
-                        turns.order()
-                    ));
+                    facts.push(Fact::GlMatrixEuler {
+                        order: turns.order(),
+                    });
                     facts.extend(reversed_note(sequence));
                     (
                         format!(
@@ -63,7 +62,7 @@ pub(super) fn snippet(source: &Source) -> Snippet {
                     )
                 }
                 None => {
-                    facts.push(no_proper_orders("gl-matrix", sequence));
+                    facts.push(no_proper_orders(Library::GlMatrix, sequence));
                     (quaternion(), Holds::Quat)
                 }
             }

@@ -1,12 +1,13 @@
 //! glm (C++): double-precision types, so that every digit survives.
 
+use super::Fact;
 use super::literal::{columns, columns4, literal, literals};
 use super::{Holds, IntrinsicTurns, Library, Snippet, Source, comments, indent, reversed_note};
 use crate::export::Representation;
 
 pub(super) fn snippet(source: &Source) -> Snippet {
     let rotation = &source.rotation;
-    let mut facts: Vec<String> = Vec::new();
+    let mut facts: Vec<Fact> = Vec::new();
     let (body, holds) = match source.representation {
         Representation::Quaternion => {
             let q = rotation.quat();
@@ -36,13 +37,9 @@ pub(super) fn snippet(source: &Source) -> Snippet {
         }
         Representation::Euler(sequence) => {
             let turns = IntrinsicTurns::of(source, sequence);
-            facts.push(format!(
-                "glm::eulerAngle{0}(a, b, c) is the product R{1}(a) R{2}(b) R{3}(c): intrinsic {0}.",
-                turns.order(),
-                turns.axes[0].name(),
-                turns.axes[1].name(),
-                turns.axes[2].name()
-            ));
+            facts.push(Fact::GlmEuler {
+                order: turns.order(),
+            });
             facts.extend(reversed_note(sequence));
             let [a, b, c] = turns.degrees.map(literal);
             (

@@ -3,10 +3,10 @@
 //! sequence is written with its order reversed; proper ones (ZXZ…) as a
 //! quaternion.
 
+use super::Fact;
 use super::literal::{grouped, literal, literals, rows, rows4};
 use super::no_proper_orders;
 use super::{Holds, IntrinsicTurns, Library, Snippet, Source, comments, indent};
-use crate::euler::Frame;
 use crate::export::Representation;
 
 fn radians(degrees: f64) -> String {
@@ -15,7 +15,7 @@ fn radians(degrees: f64) -> String {
 
 pub(super) fn snippet(source: &Source) -> Snippet {
     let rotation = &source.rotation;
-    let mut facts: Vec<String> = Vec::new();
+    let mut facts: Vec<Fact> = Vec::new();
     let quaternion = || {
         let q = rotation.quat();
         format!("q = Quaternion(({}))", literals(&[q.w, q.x, q.y, q.z]))
@@ -52,18 +52,10 @@ pub(super) fn snippet(source: &Source) -> Snippet {
             match turns.by_axis() {
                 Some(by_axis) => {
                     let order: String = turns.order().chars().rev().collect();
-                    facts.push(format!(
-                        "Euler(angles about x, y, z, '{order}') turns about the fixed axes in the order {order}:\n\
-                         Gimbal's extrinsic {}, which is intrinsic {}.",
-                        order.to_ascii_lowercase(),
-                        turns.order()
-                    ));
-                    if sequence.frame() == Frame::Intrinsic {
-                        facts.push(format!(
-                            "So intrinsic {} is written '{order}' here.",
-                            sequence.name()
-                        ));
-                    }
+                    facts.push(Fact::BlenderEuler {
+                        order: order.clone(),
+                        intrinsic: turns.order(),
+                    });
                     (
                         format!(
                             "e = Euler(({}), '{order}')",
@@ -73,7 +65,7 @@ pub(super) fn snippet(source: &Source) -> Snippet {
                     )
                 }
                 None => {
-                    facts.push(no_proper_orders("Blender", sequence));
+                    facts.push(no_proper_orders(Library::Blender, sequence));
                     (quaternion(), Holds::Quat)
                 }
             }

@@ -17,6 +17,7 @@
 pub mod compare;
 pub mod conventions;
 mod eigen;
+mod fact;
 mod frame;
 mod gl_matrix;
 mod glam;
@@ -32,6 +33,7 @@ mod three;
 mod tokens;
 mod unity;
 
+pub use fact::{Fact, Words, axes as fact_axes, english};
 pub use frame::CodeFrame;
 
 use crate::export::Representation;
@@ -163,8 +165,10 @@ pub(crate) struct Source {
     pub rotation: Rotation,
     /// The representation the student is looking at.
     pub representation: Representation,
-    /// Comment lines on the frame (none in Gimbal's own).
-    pub frame_note: Option<&'static str>,
+    /// The comment on the frame (none in Gimbal's own).
+    pub frame_note: Option<Fact>,
+    /// How the comments are said.
+    pub words: Words,
     /// The spec as the student typed it, where no frame changed its
     /// numbers: its angles are written as typed (30, not 29.999999999999996).
     pub typed: Option<RotationSpec>,
@@ -189,13 +193,12 @@ impl Source {
     /// [`Self::axis_degrees`], for a snippet of the axis and angle or of
     /// the rotation vector; for the latter, the fact that it is written as
     /// its angle about its unit axis goes into `facts`.
-    pub fn axis_angle_written(&self, facts: &mut Vec<String>) -> (::glam::DVec3, f64) {
+    pub fn axis_angle_written(&self, facts: &mut Vec<Fact>) -> (::glam::DVec3, f64) {
         if self.representation == Representation::RotationVector {
-            facts.push(format!(
-                "The rotation vector {} rad is the angle {} rad about its unit axis.",
-                literal::literals(&self.rotation.rotvec().to_array()),
-                literal::literal(self.rotation.axis_angle().angle_rad)
-            ));
+            facts.push(Fact::RotationVector {
+                vector: self.rotation.rotvec().to_array(),
+                angle_rad: self.rotation.axis_angle().angle_rad,
+            });
         }
         self.axis_degrees()
     }
@@ -233,16 +236,13 @@ pub(crate) enum Holds {
     Euler,
 }
 
-/// A snippet in Gimbal's frame for a library whose scenes are y up.
-const Z_UP_IN_Y_UP: &str =
-    "These numbers are in Gimbal's z-up frame: choose y-up (--frame y-up) to convert.";
-
 fn source(
     library: Library,
     rotation: &Rotation,
     representation: Representation,
     frame: CodeFrame,
     typed: Option<&RotationSpec>,
+    words: Words,
 ) -> Result<Source, CodeError> {
     if library.frame_is_fixed() && frame != CodeFrame::ZUp {
         return Err(CodeError::FixedFrame(library));
@@ -258,7 +258,8 @@ fn source(
         // three.js scenes are y up, so its z-up snippet says what it holds.
         frame_note: target
             .note()
-            .or((library == Library::Three).then_some(Z_UP_IN_Y_UP)),
+            .or((library == Library::Three).then_some(Fact::ZUpForYUp)),
+        words,
         typed: typed.copied().filter(|_| target.note().is_none()),
     })
 }
@@ -300,7 +301,21 @@ pub fn snippet(
     representation: Representation,
     frame: CodeFrame,
 ) -> Result<String, CodeError> {
-    let source = source(library, rotation, representation, frame, None)?;
+    snippet_in(library, rotation, representation, frame, english)
+}
+
+/// As [`snippet`], its comments said by `words` (the app's language).
+///
+/// # Errors
+/// As [`snippet`].
+pub fn snippet_in(
+    library: Library,
+    rotation: &Rotation,
+    representation: Representation,
+    frame: CodeFrame,
+    words: Words,
+) -> Result<String, CodeError> {
+    let source = source(library, rotation, representation, frame, None, words)?;
     Ok(write(library, &source).code)
 }
 
@@ -317,7 +332,7 @@ pub fn program(
     representation: Representation,
     frame: CodeFrame,
 ) -> Result<String, CodeError> {
-    let source = source(library, rotation, representation, frame, None)?;
+    let source = source(library, rotation, representation, frame, None, english)?;
     Ok(program_of(library, &source))
 }
 
@@ -338,7 +353,20 @@ pub fn typed_snippet(
     spec: &RotationSpec,
     frame: CodeFrame,
 ) -> Result<String, String> {
-    let source = typed_source(library, spec, frame)?;
+    typed_snippet_in(library, spec, frame, english)
+}
+
+/// As [`typed_snippet`], its comments said by `words` (the app's language).
+///
+/// # Errors
+/// As [`typed_snippet`].
+pub fn typed_snippet_in(
+    library: Library,
+    spec: &RotationSpec,
+    frame: CodeFrame,
+    words: Words,
+) -> Result<String, String> {
+    let source = typed_source(library, spec, frame, words)?;
     Ok(write(library, &source).code)
 }
 
@@ -351,13 +379,26 @@ pub fn typed_program(
     spec: &RotationSpec,
     frame: CodeFrame,
 ) -> Result<String, String> {
-    let source = typed_source(library, spec, frame)?;
+    let source = typed_source(library, spec, frame, english)?;
     Ok(program_of(library, &source))
 }
 
-fn typed_source(library: Library, spec: &RotationSpec, frame: CodeFrame) -> Result<Source, String> {
+fn typed_source(
+    library: Library,
+    spec: &RotationSpec,
+    frame: CodeFrame,
+    words: Words,
+) -> Result<Source, String> {
     let (rotation, _) = spec.rotation().map_err(|e| e.to_string())?;
-    source(library, &rotation, spec.representation(), frame, Some(spec)).map_err(|e| e.to_string())
+    source(
+        library,
+        &rotation,
+        spec.representation(),
+        frame,
+        Some(spec),
+        words,
+    )
+    .map_err(|e| e.to_string())
 }
 
 fn program_of(library: Library, source: &Source) -> String {
@@ -394,20 +435,27 @@ pub(crate) fn indent(lines: &str, prefix: &str) -> String {
 }
 
 /// The comment lines of a snippet, each behind `marker` (`//` or `#`):
-/// the library's [`conventions`], then `extra`, then the frame's note.
-pub(crate) fn comments(
-    marker: &str,
-    library: Library,
-    extra: &[String],
-    source: &Source,
-) -> String {
-    conventions::comment_lines(library)
+/// the library's [`conventions`], then `extra`, then the frame's note,
+/// each said by the source's words.
+pub(crate) fn comments(marker: &str, library: Library, extra: &[Fact], source: &Source) -> String {
+    let mut facts = vec![
+        Fact::Matrices(library),
+        Fact::Quaternions(library),
+        Fact::Angles(library),
+    ];
+    if conventions::of(library).frame != conventions::NONE {
+        facts.push(Fact::Frame(library));
+    }
+    facts
         .iter()
         .chain(extra)
-        .map(String::as_str)
-        .chain(source.frame_note)
-        .flat_map(str::lines)
-        .map(|line| format!("{marker} {line}\n"))
+        .chain(&source.frame_note)
+        .map(source.words)
+        .flat_map(|text| {
+            text.lines()
+                .map(|line| format!("{marker} {line}\n"))
+                .collect::<Vec<_>>()
+        })
         .collect()
 }
 
@@ -438,11 +486,10 @@ impl IntrinsicTurns {
 
     /// The facts of a snippet that multiplies the turns out: the order, and
     /// how an extrinsic `sequence` became it.
-    pub fn product_facts(&self, sequence: crate::euler::EulerSequence) -> Vec<String> {
-        let mut facts = vec![format!(
-            "A product of turns about the body's axes, left to right: intrinsic {}.",
-            self.order()
-        )];
+    pub fn product_facts(&self, sequence: crate::euler::EulerSequence) -> Vec<Fact> {
+        let mut facts = vec![Fact::Turns {
+            order: self.order(),
+        }];
         facts.extend(reversed_note(sequence));
         facts
     }
@@ -470,26 +517,23 @@ impl IntrinsicTurns {
 
 /// The fact of a library without proper Euler orders (ZXZ…), whose
 /// snippet is a quaternion instead.
-pub(crate) fn no_proper_orders(title: &str, sequence: crate::euler::EulerSequence) -> String {
-    format!(
-        "{title} has no proper Euler orders such as {}: the same rotation as a quaternion.",
-        sequence.name()
-    )
+pub(crate) fn no_proper_orders(library: Library, sequence: crate::euler::EulerSequence) -> Fact {
+    Fact::NoProperOrders {
+        library,
+        sequence: sequence.name(),
+    }
 }
 
-/// The words that say how an extrinsic sequence was written, if it was.
-pub(crate) fn reversed_note(sequence: crate::euler::EulerSequence) -> Option<String> {
-    (sequence.frame() == crate::euler::Frame::Extrinsic).then(|| {
-        let intrinsic: String = sequence
+/// How an extrinsic sequence was written, if it was.
+pub(crate) fn reversed_note(sequence: crate::euler::EulerSequence) -> Option<Fact> {
+    (sequence.frame() == crate::euler::Frame::Extrinsic).then(|| Fact::Reversed {
+        extrinsic: sequence.name(),
+        intrinsic: sequence
             .axes()
             .iter()
             .rev()
             .map(|a| a.name())
             .collect::<String>()
-            .to_ascii_uppercase();
-        format!(
-            "Extrinsic {} (about the fixed axes) is intrinsic {intrinsic} with the angles reversed.",
-            sequence.name()
-        )
+            .to_ascii_uppercase(),
     })
 }

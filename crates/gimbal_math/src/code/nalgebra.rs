@@ -1,6 +1,7 @@
 //! nalgebra (Rust): `from_euler_angles` is extrinsic x-y-z only, so other
 //! conventions are products of turns.
 
+use super::Fact;
 use super::literal::{grouped, literal, literals, rows};
 use super::{Holds, IntrinsicTurns, Library, Snippet, Source, comments, indent};
 use crate::export::Representation;
@@ -15,7 +16,7 @@ fn axis(axis: crate::euler::Axis) -> &'static str {
 
 pub(super) fn snippet(source: &Source) -> Snippet {
     let rotation = &source.rotation;
-    let mut facts: Vec<String> = Vec::new();
+    let mut facts: Vec<Fact> = Vec::new();
     let (body, holds) = match source.representation {
         Representation::Quaternion => {
             let q = rotation.quat();

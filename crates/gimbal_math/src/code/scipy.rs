@@ -1,13 +1,14 @@
 //! scipy's `Rotation`: `from_euler` takes all 24 conventions by the names
 //! Gimbal uses (uppercase intrinsic, lowercase extrinsic).
 
+use super::Fact;
 use super::literal::{grouped, literal, literals, rows};
 use super::{Holds, Library, Snippet, Source, comments};
 use crate::export::Representation;
 
 pub(super) fn snippet(source: &Source) -> Snippet {
     let rotation = &source.rotation;
-    let mut facts: Vec<String> = Vec::new();
+    let mut facts: Vec<Fact> = Vec::new();
     let body = match source.representation {
         Representation::Quaternion => {
             let q = rotation.quat();
@@ -18,7 +19,7 @@ pub(super) fn snippet(source: &Source) -> Snippet {
         }
         Representation::Matrix | Representation::Matrix4 => {
             if source.representation == Representation::Matrix4 {
-                facts.push("scipy has no 4 x 4 matrices: its rotation part.".to_owned());
+                facts.push(Fact::NoFourByFour);
             }
             format!(
                 "r = R.from_matrix([\n    {},\n])",

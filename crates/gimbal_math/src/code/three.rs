@@ -1,6 +1,7 @@
 //! three.js: `Euler` for the twelve Tait–Bryan conventions, a quaternion
 //! for the proper ones (three.js has none of those).
 
+use super::Fact;
 use super::literal::{grouped, literal, literals, rows, rows4};
 use super::no_proper_orders;
 use super::{Holds, IntrinsicTurns, Library, Snippet, Source, comments, reversed_note};
@@ -13,7 +14,7 @@ pub(super) fn radians(degrees: f64) -> String {
 
 pub(super) fn snippet(source: &Source) -> Snippet {
     let rotation = &source.rotation;
-    let mut facts: Vec<String> = Vec::new();
+    let mut facts: Vec<Fact> = Vec::new();
     let quaternion = || {
         let q = rotation.quat();
         format!(
@@ -53,10 +54,7 @@ pub(super) fn snippet(source: &Source) -> Snippet {
             match turns.by_axis() {
                 Some(by_axis) => {
                     facts.extend(reversed_note(sequence));
-                    facts.push(
-                        "THREE.Euler takes the angles about x, y and z, whatever the order."
-                            .to_owned(),
-                    );
+                    facts.push(Fact::ThreeByAxis);
                     (
                         format!(
                             "const e = new THREE.Euler(\n  {},\n  '{}',\n);",
@@ -67,7 +65,7 @@ pub(super) fn snippet(source: &Source) -> Snippet {
                     )
                 }
                 None => {
-                    facts.push(no_proper_orders("three.js", sequence));
+                    facts.push(no_proper_orders(Library::Three, sequence));
                     (quaternion(), Holds::Quat)
                 }
             }

@@ -2,6 +2,7 @@
 //! `float`. Its Euler order is fixed (z, then x, then y, about the world's
 //! axes), so Euler angles are that order's angles of the same rotation.
 
+use super::Fact;
 use super::literal::float_literals;
 use super::{Holds, Library, Snippet, Source, comments, indent};
 use crate::euler::EulerSequence;
@@ -20,7 +21,7 @@ fn vector4(values: &[f64]) -> String {
 
 pub(super) fn snippet(source: &Source) -> Snippet {
     let rotation = &source.rotation;
-    let mut facts: Vec<String> = Vec::new();
+    let mut facts: Vec<Fact> = Vec::new();
     let (body, holds) = match source.representation {
         Representation::Quaternion => {
             let q = rotation.quat();
@@ -61,11 +62,9 @@ pub(super) fn snippet(source: &Source) -> Snippet {
                 .euler(unity_euler())
                 .angles_rad
                 .map(f64::to_degrees);
-            facts.push(format!(
-                "Quaternion.Euler(x, y, z) turns z, then x, then y degrees about the world's axes;\n\
-                 these are that order's angles of the rotation Gimbal shows in {}.",
-                sequence.name()
-            ));
+            facts.push(Fact::UnityEuler {
+                sequence: sequence.name(),
+            });
             (
                 format!(
                     "Quaternion q = Quaternion.Euler({});",
