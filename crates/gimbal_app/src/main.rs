@@ -74,6 +74,7 @@ fn main() -> std::process::ExitCode {
             Err(message) => text_exit(Err(message)),
         },
         Some(Command::Sheet(args)) => text_exit(gimbal_app::cli::sheet::run(&args)),
+        Some(Command::View(args)) => json_exit(gimbal_app::cli::view::run(&args).map(Some)),
         Some(Command::Code(args)) => text_exit(gimbal_app::cli::code::run(&args)),
         Some(Command::Compare(args)) => text_exit(gimbal_app::cli::compare::run(&args)),
     }

@@ -85,6 +85,7 @@ pub mod rodrigues;
 pub mod rotation;
 pub mod spec;
 pub mod symbolic;
+pub mod view;
 
 pub use euler_recover::{EulerAngles, GIMBAL_LOCK_THRESHOLD_RAD};
 

@@ -9,3 +9,4 @@ mod golden_render;
 mod gpu_parity;
 mod libraries;
 mod shader_validation;
+mod view_glm;

@@ -14,6 +14,7 @@ mod json;
 pub mod posters;
 pub mod render;
 pub mod sheet;
+pub mod view;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -28,6 +29,7 @@ pub use interpolate::InterpolateArgs;
 pub use posters::PostersArgs;
 pub use render::RenderArgs;
 pub use sheet::SheetArgs;
+pub use view::ViewArgs;
 
 /// The text formats, shown after `gimbal --help`.
 const FORMATS: &str = "\
@@ -105,6 +107,8 @@ pub enum Command {
     },
     /// Grade a class's answers: a CSV of student,link,answer with a header line
     Grade(GradeArgs),
+    /// A camera's view matrix, a projection (perspective or orthographic, either depth range), and points traced through the spaces
+    View(ViewArgs),
     /// Pack an exercise sheet as a SCORM package for the course's LMS (Moodle, ILIAS), or print its answer key
     Sheet(SheetArgs),
 }
