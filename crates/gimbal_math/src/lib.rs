@@ -33,7 +33,10 @@
 //! - [`spec`]: the text format; [`format`]: numbers as the UI shows them;
 //!   [`export`]: LaTeX; [`code`]: the rotation as code for glm, Eigen,
 //!   three.js, gl-matrix, Unity, Blender, GLSL, WGSL, numpy, scipy, glam
-//!   and nalgebra.
+//!   and nalgebra, the readers of their printings, and the compare of
+//!   what was wanted with what the code gives.
+//! - [`view`]: the camera as a rigid transform, the projections in both
+//!   depth ranges, and a point traced through the spaces (glm's numbers).
 //!
 //! Everything is checked against scipy (`tests/scipy_conformance.rs`).
 //!
