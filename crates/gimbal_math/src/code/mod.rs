@@ -2,11 +2,11 @@
 //! three.js, gl-matrix, Unity, Blender's `mathutils`, GLSL, WGSL, numpy,
 //! scipy, glam and nalgebra.
 //!
-//! A [snippet](snippet) builds the rotation from the representation the
+//! A [`snippet`] builds the rotation from the representation the
 //! student is looking at, in the library's own API where it has one, and
 //! says in comments what trips people up there (storage order, quaternion
 //! order, degrees or radians, the frame: [`conventions`]). A
-//! [program](program) wraps it so that it prints what the library then
+//! [`program`] wraps it so that it prints what the library then
 //! holds: its 3 × 3 matrix row by row, then its quaternion as `w x y z`,
 //! 17 significant digits, read back from the library's own objects.
 //!
