@@ -293,7 +293,6 @@ fn automatic(parts: &Parts) -> Result<Choice, ReadError> {
     let n = parts.numbers.len();
     let size = |n: usize| if n == 16 { 4 } else { 3 };
     let head = parts.head.as_deref().unwrap_or("");
-    let matrix_count = n == 9 || n == 16;
     Ok(match head {
         "mat3x3" | "dmat3x3" | "mat4x4" | "dmat4x4" => (
             Some(Library::Glm),
@@ -400,13 +399,13 @@ fn automatic(parts: &Parts) -> Result<Choice, ReadError> {
             Reading::ScalarFirst,
             Some((Library::Scipy, Reading::ScalarLast)),
         ),
-        _ if !matrix_count => {
+        // Any other count: no printing has it.
+        _ => {
             return Err(ReadError::Count {
                 found: n,
                 library: None,
             });
         }
-        _ => unreachable!("9 and 16 are read above"),
     })
 }
 
