@@ -84,13 +84,11 @@ fn every_library_and_frame_gives_code_and_bad_input_its_reason() {
 #[test]
 fn the_code_menu_lists_the_libraries_and_shows_each_ones_code_in_german() {
     use egui_kittest::kittest::Queryable as _;
-    let mut h = wide(gimbal_app::words::Lang::De);
-    h.state_mut()
-        .state_mut()
-        .rotation
-        .set("axis:0,0,1,90".parse().expect("spec"))
-        .expect("valid");
-    h.run();
+    let mut h = crate::common::app(
+        egui::vec2(1920.0, 1080.0),
+        gimbal_app::words::Lang::De,
+        "lesson=matrix&rotation=axis:0,0,1,90",
+    );
     // The quaternion's menu: the second "Kopieren" (after the matrix's).
     let buttons: Vec<_> = h.get_all_by_label("Kopieren").collect();
     buttons[1].click();
