@@ -253,3 +253,10 @@ pub fn secondary(ui: &mut egui::Ui, state: &State, text: &str) {
         ui.weak(text);
     }
 }
+
+/// A tick's number, with as many decimals as its step needs (egui_plot's
+/// rule), in the language's decimal mark.
+pub fn plot_tick(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
+    let decimals = (-mark.step_size.log10().round()).max(0.0) as usize;
+    crate::words::numbers::fixed(mark.value, decimals)
+}

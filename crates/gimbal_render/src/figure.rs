@@ -11,6 +11,10 @@ pub const BACK_COLOR: [f32; 4] = [0.52, 0.38, 0.82, 1.0];
 /// The colour of the edges' faces (top, bottom, sides): cream.
 pub const SIDE_COLOR: [f32; 4] = [0.86, 0.84, 0.78, 1.0];
 
+/// Half the size of the F's bounding box, which is centred on the origin:
+/// 0.8 wide (x), 0.2 thick (y), 1.2 tall (z).
+pub const HALF_EXTENTS: [f64; 3] = [0.4, 0.1, 0.6];
+
 /// The "F" in local space: upright along +z, arms towards +x, 0.2 thick in y,
 /// reading correctly from −y. Its bounding box is centred on the origin so
 /// that it turns about its middle.
@@ -57,6 +61,12 @@ mod tests {
             assert!((min[k] + max[k]).abs() < 1e-6, "axis {k} is not centred");
         }
         assert!(max[2] - min[2] > max[0] - min[0], "taller than wide");
+        for k in 0..3 {
+            assert!(
+                (f64::from(max[k]) - HALF_EXTENTS[k]).abs() < 1e-6,
+                "axis {k}'s extent"
+            );
+        }
     }
 
     #[test]

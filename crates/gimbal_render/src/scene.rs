@@ -89,8 +89,13 @@ pub struct ScenePoint {
 /// One frame's content.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
-    /// The object's `world_from_local` transform.
+    /// The object's `world_from_local` transform. It may be projective (a
+    /// last row other than 0, 0, 0, 1): the vertex shader divides by w, so
+    /// the object can be drawn as a projection sees it, provided every
+    /// vertex lands in front of the eye (w > 0).
     pub world_from_object: DMat4,
+    /// The object itself (the letter F).
+    pub show_object: bool,
     /// The ground grid in the `z = 0` plane.
     pub show_grid: bool,
     /// The world's x, y, z axes from the origin.
@@ -129,6 +134,7 @@ impl Default for Scene {
     fn default() -> Self {
         Self {
             world_from_object: DMat4::IDENTITY,
+            show_object: true,
             show_grid: true,
             show_world_axes: true,
             show_object_basis: true,
@@ -206,7 +212,11 @@ impl Scene {
     #[must_use]
     pub fn draw_list(&self) -> DrawList {
         let mut list = DrawList {
-            figure: vec![MeshInstance::new(self.world_from_object, [1.0; 4])],
+            figure: if self.show_object {
+                vec![MeshInstance::new(self.world_from_object, [1.0; 4])]
+            } else {
+                Vec::new()
+            },
             ..DrawList::default()
         };
         let boldness = if self.bold { BOLD_FACTOR } else { 1.0 };

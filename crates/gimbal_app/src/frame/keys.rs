@@ -1,4 +1,4 @@
-//! The keyboard: 1–6 switch lessons, `R` resets, `P` presents, `?` shows the
+//! The keyboard: 1–7 switch lessons, `R` resets, `P` presents, `?` shows the
 //! help (the arrow keys nudge a focused number, as egui's widgets do). No
 //! shortcut fires while a text field has focus, so typing a spec is safe.
 
@@ -33,10 +33,15 @@ pub fn actions(ctx: &egui::Context) -> Vec<KeyAction> {
         Key::Num4,
         Key::Num5,
         Key::Num6,
+        Key::Num7,
+        Key::Num8,
+        Key::Num9,
     ];
+    // One key a lesson, as many as there are (up to nine).
+    let digits = &digits[..crate::lessons::LESSONS.len().min(9)];
     let mut actions = Vec::new();
     ctx.input_mut(|input| {
-        for (index, key) in digits.into_iter().enumerate() {
+        for (index, &key) in digits.iter().enumerate() {
             if input.consume_key(Modifiers::NONE, key) {
                 actions.push(KeyAction::Lesson(index));
             }

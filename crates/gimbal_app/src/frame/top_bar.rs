@@ -26,22 +26,28 @@ pub fn top_bar(
     let mut share = egui::Rect::NOTHING;
     egui::Panel::top("top-bar").show(ui, |ui| {
         // The lessons as a row of buttons when the whole bar fits on one
-        // line, else as a drop-down: a wrapped bar would eat the viewport,
-        // and a clipped one would hide lessons.
-        let one_line = layout != Layout::Stacked && bar_width(ui, layout) <= ui.available_width();
+        // line, with their titles or else their short titles, and otherwise
+        // as a drop-down: a wrapped bar would eat the viewport, and a
+        // clipped one would hide lessons.
+        let fits = |titles| {
+            layout != Layout::Stacked && bar_width(ui, layout, titles) <= ui.available_width()
+        };
+        let one_line = [Titles::Full, Titles::Short]
+            .into_iter()
+            .find(|&titles| fits(titles));
         ui.horizontal_wrapped(|ui| {
             if layout != Layout::Stacked {
                 ui.strong(t.app_name);
                 ui.separator();
             }
-            if !one_line {
+            if let Some(titles) = one_line {
+                lesson_buttons(ui, state, titles);
+            } else {
                 let current = crate::lessons::by_id(&state.lesson).title();
                 let picker = egui::ComboBox::from_id_salt("lesson-picker")
                     .selected_text(current)
-                    .show_ui(ui, |ui| lesson_buttons(ui, state));
+                    .show_ui(ui, |ui| lesson_buttons(ui, state, Titles::Full));
                 crate::widgets::named(picker.response, t.lesson_picker);
-            } else {
-                lesson_buttons(ui, state);
             }
             ui.separator();
             if layout != Layout::Stacked {
@@ -104,8 +110,26 @@ pub fn top_bar(
     share
 }
 
+/// Which of a lesson's names its button shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Titles {
+    /// The title, as its heading.
+    Full,
+    /// The short title, where the titles do not fit.
+    Short,
+}
+
+/// A lesson button's text: its key and its name.
+fn button_text(index: usize, lesson: &dyn crate::lessons::Lesson, titles: Titles) -> String {
+    let name = match titles {
+        Titles::Full => lesson.title(),
+        Titles::Short => lesson.short_title(),
+    };
+    format!("{} {name}", index + 1)
+}
+
 /// The width of the bar on one line with a button per lesson, in points.
-fn bar_width(ui: &egui::Ui, layout: Layout) -> f32 {
+fn bar_width(ui: &egui::Ui, layout: Layout, titles: Titles) -> f32 {
     let t = tr();
     let spacing = ui.spacing();
     let button = |text: String| {
@@ -119,7 +143,7 @@ fn bar_width(ui: &egui::Ui, layout: Layout) -> f32 {
     let lessons: f32 = LESSONS
         .iter()
         .enumerate()
-        .map(|(i, lesson)| button(format!("{} {}", i + 1, lesson.title())))
+        .map(|(i, lesson)| button(button_text(i, *lesson, titles)))
         .sum();
     let toggle = if layout == Layout::Wide {
         t.toggle_representations
@@ -134,12 +158,16 @@ fn bar_width(ui: &egui::Ui, layout: Layout) -> f32 {
     lessons + rest + separators
 }
 
-/// One button per lesson, numbered as their keys.
-fn lesson_buttons(ui: &mut egui::Ui, state: &mut State) {
+/// One button per lesson, numbered as their keys; a short title tells
+/// the whole one on hover.
+fn lesson_buttons(ui: &mut egui::Ui, state: &mut State, titles: Titles) {
     for (index, lesson) in LESSONS.iter().enumerate() {
         let selected = state.lesson == lesson.id();
-        let label = format!("{} {}", index + 1, lesson.title());
-        if ui.selectable_label(selected, label).clicked() {
+        let mut button = ui.selectable_label(selected, button_text(index, *lesson, titles));
+        if titles == Titles::Short {
+            button = button.on_hover_text(lesson.title());
+        }
+        if button.clicked() {
             state.lesson = lesson.id().to_owned();
         }
     }

@@ -63,6 +63,7 @@ impl Lesson for AffineLesson {
         Words {
             id: "affine",
             title: t.affine_title,
+            short_title: t.affine_short_title,
             intro: t.affine_intro,
             try_this: t.affine_try,
         }

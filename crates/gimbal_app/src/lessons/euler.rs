@@ -165,6 +165,7 @@ impl Lesson for EulerLesson {
         Words {
             id: "euler",
             title: t.euler_title,
+            short_title: t.euler_short_title,
             intro: t.euler_intro,
             try_this: t.euler_try,
         }

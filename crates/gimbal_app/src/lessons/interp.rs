@@ -147,6 +147,7 @@ impl Lesson for InterpLesson {
         Words {
             id: "interp",
             title: t.interp_title,
+            short_title: t.interp_short_title,
             intro: t.interp_intro,
             try_this: t.interp_try,
         }

@@ -70,6 +70,7 @@ impl Lesson for MatrixLesson {
         Words {
             id: "matrix",
             title: t.matrix_title,
+            short_title: t.matrix_short_title,
             intro: t.matrix_intro,
             try_this: t.matrix_try,
         }

@@ -1,5 +1,5 @@
 //! The lessons: one file each, behind the small [`Lesson`] trait, listed in
-//! [`LESSONS`] (the lesson bar and the keys 1–6 follow that order).
+//! [`LESSONS`] (the lesson bar and the keys 1–7 follow that order).
 //!
 //! Adding a lesson: a file (or folder) here with a unit struct implementing
 //! [`Lesson`] and its `Settings` (and, if it keeps any, its transient
@@ -10,7 +10,8 @@
 //! A large lesson keeps its parts in a folder of the same name:
 //! `euler/scene.rs`, `affine/stack.rs` and `panel.rs`, `rodrigues/scene.rs`
 //! and `inverse.rs`, `quat/reflections.rs` and `complex.rs`,
-//! `interp/paths.rs`, `panel.rs` and `plots.rs`. Each lesson owns its
+//! `interp/paths.rs`, `panel.rs` and `plots.rs`, `view/scene.rs`,
+//! `panel.rs` and `depth_plot.rs`. Each lesson owns its
 //! `Settings` (in the state and the link) and, if it keeps any, its
 //! `Transient` state (hover, animation clocks, cached plots); the `lessons!`
 //! list declares `LESSONS` and both per-lesson structs from one line per
@@ -23,6 +24,7 @@ pub mod interp;
 pub mod matrix;
 pub mod quat;
 pub mod rodrigues;
+pub mod view;
 
 use crate::link::state::State;
 use gimbal_render::Scene;
@@ -77,8 +79,10 @@ pub struct View {
 pub struct Words {
     /// The id in links (`lesson=…`).
     pub id: &'static str,
-    /// The name in the lesson bar.
+    /// The name in the lesson bar and the lesson's heading.
     pub title: &'static str,
+    /// A word for the lesson bar where the titles do not fit.
+    pub short_title: &'static str,
     /// Two lines that say what the lesson shows.
     pub intro: &'static str,
     /// Something to try, in Gimbal's own words.
@@ -96,6 +100,10 @@ pub trait Lesson: Sync {
     /// The name in the lesson bar.
     fn title(&self) -> &'static str {
         self.words().title
+    }
+    /// A word for the lesson bar where the titles do not fit.
+    fn short_title(&self) -> &'static str {
+        self.words().short_title
     }
     /// Two lines that say what the lesson shows.
     fn intro(&self) -> &'static str {
@@ -154,7 +162,8 @@ macro_rules! lessons {
     ($($id:ident: $lesson:expr $(, transient $transient:ty)?;)*) => {
         /// Every lesson, in the lesson bar's order, which is the lecture's:
         /// homogeneous 4 × 4 transforms first, then the rotation matrix,
-        /// Euler angles, axis and angle, quaternions and interpolation.
+        /// Euler angles, axis and angle, quaternions and interpolation, and
+        /// the next lecture's viewing and perspective.
         pub static LESSONS: &[&dyn Lesson] = &[$(&$lesson,)*];
 
         /// Every lesson's own settings, one field each, named as its module.
@@ -186,6 +195,7 @@ lessons! {
     rodrigues: rodrigues::RodriguesLesson;
     quat: quat::QuatLesson;
     interp: interp::InterpLesson, transient interp::Transient;
+    view: view::ViewLesson;
 }
 
 /// The lesson a first visit opens: the rotation matrix with its three
@@ -230,6 +240,17 @@ pub fn basis_labels(world_from_object: &DMat4, names: [&str; 3]) -> Vec<Label> {
             topmost_of: Vec::new(),
         })
         .collect()
+}
+
+/// A label of `text` at a point, in a scene colour.
+#[must_use]
+pub fn label(position_world: DVec3, text: &str, color: [f32; 4]) -> Label {
+    Label {
+        position_world,
+        text: text.to_owned(),
+        color: color32(color),
+        topmost_of: Vec::new(),
+    }
 }
 
 /// The UI colour of axis `i` (x red, y green, z blue), as the 3D arrows.

@@ -115,6 +115,7 @@ impl Lesson for QuatLesson {
         Words {
             id: "quat",
             title: t.quat_title,
+            short_title: t.quat_short_title,
             intro: t.quat_intro,
             try_this: t.quat_try,
         }

@@ -90,6 +90,7 @@ impl Lesson for RodriguesLesson {
         Words {
             id: "rodrigues",
             title: t.rodrigues_title,
+            short_title: t.rodrigues_short_title,
             intro: t.rodrigues_intro,
             try_this: t.rodrigues_try,
         }

@@ -191,6 +191,47 @@ fn german_spec_error(error: &SpecError) -> String {
     }
 }
 
+/// Why eye, target and up give no camera.
+#[must_use]
+pub fn camera_error(error: &gimbal_math::view::CameraError) -> String {
+    use gimbal_math::view::CameraError;
+    match (lang(), error) {
+        (Lang::En, _) => error.to_string(),
+        (Lang::De, CameraError::NotFinite) => {
+            "die Zahlen der Kamera müssen endlich sein".into()
+        }
+        (Lang::De, CameraError::EyeAtTarget) => {
+            "das Auge liegt im Ziel: eine Kamera braucht eine Blickrichtung".into()
+        }
+        (Lang::De, CameraError::UpAlongView) => {
+            "„oben“ zeigt entlang der Blickrichtung (oder ist null): so lässt sich rechts nicht von links unterscheiden; wähle ein „oben“ quer zum Blick".into()
+        }
+    }
+}
+
+/// Why a projection is no projection.
+#[must_use]
+pub fn projection_error(error: &gimbal_math::view::ProjectionError) -> String {
+    use gimbal_math::view::ProjectionError;
+    match (lang(), error) {
+        (Lang::En, _) => error.to_string(),
+        (Lang::De, ProjectionError::NotFinite) => {
+            "die Zahlen der Projektion müssen endlich sein".into()
+        }
+        (Lang::De, ProjectionError::FieldOfView) => {
+            "der Öffnungswinkel muss echt zwischen 0° und 180° liegen".into()
+        }
+        (Lang::De, ProjectionError::Aspect) => {
+            "das Seitenverhältnis (Breite durch Höhe) muss positiv sein".into()
+        }
+        (Lang::De, ProjectionError::HalfHeight) => "die halbe Höhe muss positiv sein".into(),
+        (Lang::De, ProjectionError::Near) => {
+            "near muss positiv sein: die nahe Ebene liegt vor dem Auge".into()
+        }
+        (Lang::De, ProjectionError::Far) => "far muss größer als near sein".into(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

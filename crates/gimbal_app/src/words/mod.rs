@@ -169,7 +169,7 @@ pub fn fill(template: &str, args: &[&str]) -> String {
 pub fn key_help() -> [(&'static str, &'static str); 7] {
     let t = tr();
     [
-        ("1 – 6", t.key_lessons),
+        ("1 – 7", t.key_lessons),
         ("R", t.key_reset),
         ("P", t.key_present),
         ("?", t.key_help),

@@ -24,17 +24,18 @@ fn starts_on_the_rotation_matrix_with_the_identity() {
     // A 1280-point laptop has one panel: two would leave the view less
     // than half the screen.
     assert_eq!(h.state().viewport_rects().1, "narrow");
-    assert!(
-        h.query_all_by_label_contains("Rotation matrices").count() >= 2,
-        "lesson bar and heading"
-    );
+    // The heading, and the lesson bar's button: on a laptop the seven
+    // titles do not fit, so the bar shows the short ones.
+    assert!(h.query_by_label("Rotation matrices").is_some(), "heading");
+    assert!(h.query_by_label("2 Matrix").is_some(), "lesson bar");
 }
 
 #[test]
 fn number_keys_switch_lessons_p_presents_question_mark_helps_r_resets() {
     let mut h = harness(egui::Theme::Dark);
     h.run();
-    // The lecture's order: 1 affine, 2 matrix, 3 Euler, … 6 interpolation.
+    // The lecture's order: 1 affine, 2 matrix, 3 Euler, … 6 interpolation,
+    // 7 the next lecture's viewing.
     h.key_press(egui::Key::Num3);
     h.run();
     assert_eq!(h.state().state().lesson, "euler");
@@ -46,7 +47,10 @@ fn number_keys_switch_lessons_p_presents_question_mark_helps_r_resets() {
     assert_eq!(h.state().state().lesson, "interp");
     h.key_press(egui::Key::Num7);
     h.run();
-    assert_eq!(h.state().state().lesson, "interp", "no seventh lesson");
+    assert_eq!(h.state().state().lesson, "view");
+    h.key_press(egui::Key::Num8);
+    h.run();
+    assert_eq!(h.state().state().lesson, "view", "no eighth lesson");
     h.key_press(egui::Key::Num1);
     h.run();
     assert_eq!(h.state().state().lesson, "affine");

@@ -132,6 +132,9 @@ german_snapshots! {
     snapshot_rodrigues_in_german: "rodrigues", 1280.0 x 800.0, false, "rodrigues_light";
     snapshot_quat_in_german: "quat", 1280.0 x 800.0, false, "quat_light";
     snapshot_interp_in_german: "interp", 1280.0 x 800.0, false, "interp_light";
+    snapshot_view_in_german: "view", 1280.0 x 800.0, false, "view_light";
+    snapshot_view_in_german_on_a_phone: "view", 390.0 x 844.0, false, "view_phone_390x844";
+    snapshot_view_in_german_on_a_projector: "view", 1920.0 x 1080.0, true, "view_present_1920x1080";
     snapshot_german_on_a_phone: "euler", 390.0 x 844.0, false, "euler_phone_390x844";
     snapshot_german_on_a_projector: "euler", 1920.0 x 1080.0, true, "euler_present_1920x1080";
     snapshot_german_on_a_wide_desktop: "affine", 1920.0 x 1080.0, false, "affine_1920x1080";

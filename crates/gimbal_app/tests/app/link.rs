@@ -612,3 +612,93 @@ fn a11y_is_written_only_when_set_and_read_back() {
     assert!(to_fragment(&state).ends_with("&a11y=1"));
     assert!(!to_fragment(&State::default()).contains("a11y"));
 }
+
+mod view {
+    //! The viewing lesson's keys: `eye`, `target`, `up`, `proj`, `fovy`,
+    //! `ortho`, `near`, `far`, `depth`, `trace`.
+
+    use super::*;
+    use gimbal_app::lessons::view::{Depth, Kind, Settings, Setup};
+
+    fn vector() -> impl Strategy<Value = [f64; 3]> {
+        [finite(-9.0..=9.0), finite(-9.0..=9.0), finite(-9.0..=9.0)]
+    }
+
+    proptest! {
+        #[test]
+        fn the_view_settings_round_trip(
+            (eye, target, up) in (vector(), vector(), vector()),
+            ortho in any::<bool>(),
+            zero in any::<bool>(),
+            fovy in 0.5..179.5_f64,
+            half_height in 0.01..50.0_f64,
+            near in 0.001..10.0_f64,
+            depth_span in 0.001..1e4_f64,
+            point in vector(),
+        ) {
+            let settings = Settings {
+                eye,
+                target,
+                up,
+                kind: if ortho { Kind::Orthographic } else { Kind::Perspective },
+                fovy_deg: fovy,
+                half_height,
+                near,
+                far: near + depth_span,
+                depth: if zero { Depth::Zero } else { Depth::Gl },
+                point,
+            };
+            // Only cameras there are: a link of a bad one is refused.
+            prop_assume!(Setup::of(&settings).is_ok());
+            let state = State {
+                lesson: "view".into(),
+                lessons: gimbal_app::lessons::Settings {
+                    view: settings,
+                    ..Default::default()
+                },
+                ..State::default()
+            };
+            let fragment = to_fragment(&state);
+            let (back, issues) = state_from_fragment(&State::default(), &fragment);
+            prop_assert!(issues.is_empty(), "{fragment}: {issues:?}");
+            prop_assert_eq!(back, state);
+        }
+    }
+
+    #[test]
+    fn bad_view_keys_are_reported_by_key_and_the_rest_kept() {
+        for (fragment, key, word) in [
+            ("eye=1,2", "eye", "three finite numbers"),
+            (
+                "eye=1,1,1&target=1,1,1",
+                "target",
+                "the eye is at the target",
+            ),
+            ("up=0.3,-2.2,1.1", "up", "along the view direction"),
+            ("up=0,0,0", "up", "along the view direction"),
+            ("proj=fisheye", "proj", "none of"),
+            ("fovy=180", "fovy", "strictly between 0 and 180"),
+            ("fovy=-5", "fovy", "strictly between 0 and 180"),
+            ("fovy=wide", "fovy", "strictly between 0 and 180"),
+            ("ortho=0", "ortho", "positive"),
+            ("near=-1", "near", "positive"),
+            ("near=inf", "near", "positive"),
+            ("near=2&far=1", "far", "greater than near"),
+            ("far=0.1", "far", "greater than near"),
+            ("depth=reversed", "depth", "none of"),
+            ("trace=NaN,0,0", "trace", "three finite numbers"),
+        ] {
+            let link = format!("lesson=view&{fragment}");
+            let (state, issues) = state_from_fragment(&State::default(), &link);
+            assert_eq!(issues.len(), 1, "{link}: {issues:?}");
+            assert_eq!(issues[0].key, key, "{link}");
+            assert!(
+                issues[0].message.contains(word),
+                "{link}: `{}` lacks `{word}`",
+                issues[0].message
+            );
+            assert_eq!(state.lesson, "view", "{link}: the rest applies");
+            assert!(Setup::of(&state.lessons.view).is_ok(), "{link}");
+        }
+    }
+}

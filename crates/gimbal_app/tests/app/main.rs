@@ -32,3 +32,4 @@ mod rodrigues;
 mod save;
 mod sheet;
 mod sheet_mode;
+mod view;

@@ -15,5 +15,5 @@ mod projection;
 mod trace;
 
 pub use camera::{Camera, CameraError};
-pub use projection::{DepthRange, Projection, ProjectionError};
-pub use trace::{Trace, trace};
+pub use projection::{DepthRange, Projection, ProjectionError, Symbols};
+pub use trace::{ClipPlane, Trace, frustum_corners, trace};

@@ -182,6 +182,105 @@ impl Projection {
     }
 }
 
+/// The projection's matrix entries as the lecture writes them, row by row:
+/// `t = tan(θ/2)` for a vertical field of view θ, `a` the aspect, `h` the
+/// half-height, `n` and `f` the near and far distances.
+pub type Symbols = [[&'static str; 4]; 4];
+
+impl Projection {
+    /// The matrix of [`Self::clip_from_view`] in symbols, row by row.
+    #[must_use]
+    pub fn symbols(&self, depth: DepthRange) -> Symbols {
+        use DepthRange::{NegativeOneToOne, ZeroToOne};
+        match (self, depth) {
+            (Self::Perspective { .. }, NegativeOneToOne) => [
+                ["1/(a·t)", "0", "0", "0"],
+                ["0", "1/t", "0", "0"],
+                ["0", "0", "−(f+n)/(f−n)", "−2fn/(f−n)"],
+                ["0", "0", "−1", "0"],
+            ],
+            (Self::Perspective { .. }, ZeroToOne) => [
+                ["1/(a·t)", "0", "0", "0"],
+                ["0", "1/t", "0", "0"],
+                ["0", "0", "f/(n−f)", "−fn/(f−n)"],
+                ["0", "0", "−1", "0"],
+            ],
+            (Self::Orthographic { .. }, NegativeOneToOne) => [
+                ["1/(a·h)", "0", "0", "0"],
+                ["0", "1/h", "0", "0"],
+                ["0", "0", "−2/(f−n)", "−(f+n)/(f−n)"],
+                ["0", "0", "0", "1"],
+            ],
+            (Self::Orthographic { .. }, ZeroToOne) => [
+                ["1/(a·h)", "0", "0", "0"],
+                ["0", "1/h", "0", "0"],
+                ["0", "0", "−1/(f−n)", "−n/(f−n)"],
+                ["0", "0", "0", "1"],
+            ],
+        }
+    }
+
+    /// The NDC depth of a point `distance` in front of the eye on the view
+    /// axis, `(P · (0, 0, −distance, 1))` divided by its w; none when the
+    /// projection is bad or w ≤ 0.
+    ///
+    /// ```
+    /// # use gimbal_math::view::{DepthRange, Projection};
+    /// let p = Projection::Perspective { fovy_rad: 1.0, aspect: 1.0, near: 1.0, far: 100.0 };
+    /// let gl = DepthRange::NegativeOneToOne;
+    /// assert!((p.ndc_depth(gl, 1.0).unwrap() + 1.0).abs() < 1e-15);
+    /// // Twice the near distance is already most of the way to the far plane.
+    /// assert!(p.ndc_depth(gl, 2.0).unwrap() > 0.0);
+    /// ```
+    #[must_use]
+    pub fn ndc_depth(&self, depth: DepthRange, distance: f64) -> Option<f64> {
+        let m = self.clip_from_view(depth).ok()?;
+        let clip = m * DVec4::new(0.0, 0.0, -distance, 1.0);
+        (clip.w > 0.0).then(|| clip.z / clip.w)
+    }
+
+    /// The distance in front of the eye whose NDC depth is `ndc_z`: the
+    /// inverse of [`Self::ndc_depth`]; none when the projection is bad or no
+    /// distance in front of the eye gives it.
+    ///
+    /// ```
+    /// # use gimbal_math::view::{DepthRange, Projection};
+    /// let p = Projection::Perspective { fovy_rad: 1.0, aspect: 1.0, near: 1.0, far: 100.0 };
+    /// // Half of OpenGL's depth range is spent before 2nf/(n+f) ≈ 1.98.
+    /// let half = p.distance_at_ndc_depth(DepthRange::NegativeOneToOne, 0.0).unwrap();
+    /// assert!((half - 200.0 / 101.0).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn distance_at_ndc_depth(&self, depth: DepthRange, ndc_z: f64) -> Option<f64> {
+        let m = self.clip_from_view(depth).ok()?;
+        // ndc_z · (−m₃₂ d + m₃₃) = −m₂₂ d + m₂₃, solved for d.
+        let numerator = m.w_axis.z - ndc_z * m.w_axis.w;
+        let denominator = m.z_axis.z - ndc_z * m.z_axis.w;
+        let distance = numerator / denominator;
+        (distance.is_finite() && distance > 0.0).then_some(distance)
+    }
+}
+
+impl DepthRange {
+    /// The NDC depth of the near plane: −1 or 0 (the far plane's is 1).
+    #[must_use]
+    pub fn near_ndc(self) -> f64 {
+        match self {
+            Self::NegativeOneToOne => -1.0,
+            Self::ZeroToOne => 0.0,
+        }
+    }
+
+    /// The other range.
+    #[must_use]
+    pub fn other(self) -> Self {
+        match self {
+            Self::NegativeOneToOne => Self::ZeroToOne,
+            Self::ZeroToOne => Self::NegativeOneToOne,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -237,5 +336,76 @@ mod tests {
             assert!((near.z / near.w - near_ndc).abs() < 1e-12);
             assert!((far.z / far.w - 1.0).abs() < 1e-9);
         }
+    }
+
+    #[test]
+    fn the_symbols_have_the_matrix_zeros_and_ones() {
+        let projections = [
+            Projection::Perspective {
+                fovy_rad: 0.9,
+                aspect: 1.5,
+                near: 0.3,
+                far: 40.0,
+            },
+            Projection::Orthographic {
+                half_height: 2.5,
+                aspect: 0.75,
+                near: 0.3,
+                far: 40.0,
+            },
+        ];
+        for p in projections {
+            for depth in [DepthRange::NegativeOneToOne, DepthRange::ZeroToOne] {
+                let m = p.clip_from_view(depth).expect("valid");
+                let symbols = p.symbols(depth);
+                for (r, row) in symbols.iter().enumerate() {
+                    for (c, symbol) in row.iter().enumerate() {
+                        let value = m.row(r)[c];
+                        let constant = match *symbol {
+                            "0" => Some(0.0),
+                            "1" => Some(1.0),
+                            "−1" => Some(-1.0),
+                            _ => None,
+                        };
+                        match constant {
+                            Some(k) => assert_eq!(value, k, "{p:?} {depth:?} [{r}][{c}]"),
+                            None => assert!(value != 0.0, "{p:?} {depth:?} [{r}][{c}]"),
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_depth_curve_and_its_inverse_agree() {
+        let p = Projection::Perspective {
+            fovy_rad: 1.0,
+            aspect: 1.0,
+            near: 0.1,
+            far: 1000.0,
+        };
+        for depth in [DepthRange::NegativeOneToOne, DepthRange::ZeroToOne] {
+            assert!((p.ndc_depth(depth, 0.1).expect("front") - depth.near_ndc()).abs() < 1e-12);
+            assert!((p.ndc_depth(depth, 1000.0).expect("front") - 1.0).abs() < 1e-12);
+            for d in [0.2, 3.0, 250.0] {
+                let z = p.ndc_depth(depth, d).expect("front");
+                let back = p.distance_at_ndc_depth(depth, z).expect("in front");
+                assert!((back - d).abs() < 1e-9 * d, "{depth:?} {d} {back}");
+            }
+            // Behind the eye there is no depth.
+            assert_eq!(p.ndc_depth(depth, -1.0), None);
+        }
+        // Orthographic depth is linear: halfway in depth is halfway in distance.
+        let o = Projection::Orthographic {
+            half_height: 1.0,
+            aspect: 1.0,
+            near: 1.0,
+            far: 3.0,
+        };
+        let half = o
+            .distance_at_ndc_depth(DepthRange::ZeroToOne, 0.5)
+            .expect("inside");
+        assert!((half - 2.0).abs() < 1e-15);
     }
 }

@@ -129,13 +129,6 @@ pub fn show(ui: &mut egui::Ui, state: &State, live: &mut Live) {
     live.lessons.interp.plots = all;
 }
 
-/// A tick's number, with as many decimals as its step needs (egui_plot's
-/// rule), in the language's decimal mark.
-fn tick(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
-    let decimals = (-mark.step_size.log10().round()).max(0.0) as usize;
-    crate::words::numbers::fixed(mark.value, decimals)
-}
-
 /// What hovering a plot shows: the method and the point, as egui_plot
 /// writes it (three decimals), with the language's decimal mark.
 fn hover_label(position: &egui_plot::HoverPosition<'_>) -> Option<String> {
@@ -173,8 +166,8 @@ fn plot(ui: &mut egui::Ui, quantity: Quantity, all: &[Series], at: f64) {
         .allow_scroll(false)
         .allow_boxed_zoom(false)
         .allow_double_click_reset(false)
-        .x_axis_formatter(tick)
-        .y_axis_formatter(tick)
+        .x_axis_formatter(crate::widgets::plot_tick)
+        .y_axis_formatter(crate::widgets::plot_tick)
         .label_formatter(hover_label)
         .show(ui, |plot_ui| {
             for series in all.iter().filter(|s| s.quantity == quantity) {

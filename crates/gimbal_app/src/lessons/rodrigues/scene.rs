@@ -3,7 +3,7 @@
 //! circle p travels and the arc to the rotated point p′.
 
 use super::formula;
-use crate::lessons::{Label, View, base_scene, color32};
+use crate::lessons::{View, base_scene, label};
 use crate::link::state::State;
 use gimbal_render::{Arc, Ghost, Ring, SceneArrow, ScenePoint};
 use glam::{DMat4, DVec3};
@@ -26,15 +26,6 @@ fn frame(origin: DVec3, e1: DVec3, n: DVec3) -> DMat4 {
         n.extend(0.0),
         origin.extend(1.0),
     )
-}
-
-fn label(position_world: DVec3, text: &str, color: [f32; 4]) -> Label {
-    Label {
-        position_world,
-        text: text.to_owned(),
-        color: color32(color),
-        topmost_of: Vec::new(),
-    }
 }
 
 /// The lesson's one view.
