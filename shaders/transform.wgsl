@@ -12,7 +12,9 @@ struct Camera {
     light_dir_world: vec4<f32>,
 };
 
-// A point (w = 1): rotated, scaled, sheared and translated.
+// A point (w = 1): rotated, scaled, sheared and translated; or projected,
+// when `world_from_local` is projective (the view lesson draws its object in
+// NDC through `clip_from_world`), hence the divide by w.
 fn world_from_local_point(world_from_local: mat4x4<f32>, p_local: vec3<f32>) -> vec3<f32> {
     let p = world_from_local * vec4<f32>(p_local, 1.0);
     return p.xyz / p.w;

@@ -26,7 +26,7 @@ pub struct Target {
 }
 
 /// Every target, in the order of the report.
-pub const TARGETS: [Target; 13] = [
+pub const TARGETS: [Target; 14] = [
     Target {
         name: "rotation_spec",
         door: "the text format's rotations (`euler:ZYX:30,20,10`, …)",
@@ -56,6 +56,11 @@ pub const TARGETS: [Target; 13] = [
         name: "link",
         door: "a link's fragment, applied whole (`#lesson=euler&…`)",
         run: targets::link::fragment,
+    },
+    Target {
+        name: "view_lesson",
+        door: "the view lesson's keys in a link (`eye=…&fovy=…&near=…`)",
+        run: targets::link::view_lesson,
     },
     Target {
         name: "embed_set",

@@ -59,6 +59,7 @@ short_passes!(
     affine_stack,
     number,
     link,
+    view_lesson,
     embed_set,
     scene_file,
     answer,

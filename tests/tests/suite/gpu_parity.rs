@@ -2,6 +2,10 @@
 //! probe in `shaders/parity.wgsl`) run on the GPU agrees with gimbal_math in
 //! f64 for hundreds of random affine transforms.
 //!
+//! The same probe runs projective matrices, `clip_from_view · view_from_world
+//! · world_from_object` of random cameras and projections: the NDC view
+//! draws the object through them, and the vertex shader divides by w.
+//!
 //! Tolerance: each output component may differ from the f64 value by
 //! `8 · f32::EPSILON · Σ|terms|`, where the terms are the products summed to
 //! make that component (e.g. `|m₀₀ x| + |m₀₁ y| + |m₀₂ z| + |m₀₃|`). That is
@@ -244,11 +248,130 @@ fn gpu_transforms_match_gimbal_math() {
             }
         }
     }
+    report("parity", "values", &failures, 2 * COUNT, worst_ratio, &gpu);
+}
+
+/// `8 ε Σ|terms|` for all four components of `m · v`.
+fn tolerance4(m: &DMat4, v: glam::DVec4) -> glam::DVec4 {
+    let abs = DMat4::from_cols(
+        m.x_axis.abs(),
+        m.y_axis.abs(),
+        m.z_axis.abs(),
+        m.w_axis.abs(),
+    );
+    (abs * v.abs()) * (8.0 * f64::from(f32::EPSILON))
+}
+
+/// A random camera and projection, as the view lesson makes them.
+fn random_clip_from_world(rng: &mut Rng) -> DMat4 {
+    use gimbal_math::view::{Camera, DepthRange, Projection};
+    loop {
+        let camera = Camera::new(
+            rng.vec3(-8.0, 8.0),
+            rng.vec3(-2.0, 2.0),
+            rng.vec3(-1.0, 1.0),
+        );
+        let near = rng.range(0.05, 2.0);
+        let far = near + rng.range(0.5, 200.0);
+        let aspect = rng.range(0.5, 2.5);
+        let projection = if rng.next_f64() < 0.7 {
+            Projection::Perspective {
+                fovy_rad: rng.range(10.0, 150.0).to_radians(),
+                aspect,
+                near,
+                far,
+            }
+        } else {
+            Projection::Orthographic {
+                half_height: rng.range(0.5, 10.0),
+                aspect,
+                near,
+                far,
+            }
+        };
+        let depth = if rng.next_f64() < 0.5 {
+            DepthRange::NegativeOneToOne
+        } else {
+            DepthRange::ZeroToOne
+        };
+        if let (Ok(camera), Ok(p)) = (camera, projection.clip_from_view(depth)) {
+            return p * camera.view_from_world();
+        }
+    }
+}
+
+#[test]
+fn gpu_projections_match_gimbal_math() {
+    let gpu = gimbal_tests::gpu();
+    let mut rng = Rng(0x0050_1EC7);
+    let mut vertices = Vec::with_capacity(COUNT);
+    let mut cases = Vec::with_capacity(COUNT);
+    while cases.len() < COUNT {
+        let m = random_clip_from_world(&mut rng) * random_transform(&mut rng);
+        for _ in 0..COUNT / TRANSFORMS {
+            // A point in front of the eye, as the NDC view draws only an
+            // object wholly in front (w > 0).
+            let p = rng.vec3(-3.0, 3.0);
+            let v = m * p.extend(1.0);
+            if v.w < 0.05 || cases.len() == COUNT {
+                continue;
+            }
+            vertices.push(ProbeVertex {
+                position_local: p.as_vec3().to_array(),
+                normal_local: [0.0, 0.0, 1.0],
+                world_from_local: m.as_mat4().to_cols_array_2d(),
+                normal_world_from_local: normal_matrix(m).as_mat3().to_cols_array_2d(),
+            });
+            cases.push((m, p));
+        }
+    }
+    let (positions, _) = run_probe(&gpu, &vertices);
+    let mut failures = Vec::new();
+    let mut worst_ratio = 0.0_f64;
+    for (i, (m, p)) in cases.iter().enumerate() {
+        let v = *m * p.extend(1.0);
+        let expected = v.truncate() / v.w;
+        // d(x/w) = (dx − (x/w) dw) / w, and the division's own rounding.
+        let t = tolerance4(m, p.extend(1.0));
+        let eps = f64::from(f32::EPSILON);
+        let tol = (t.truncate() + expected.abs() * t.w) / v.w.abs() + expected.abs() * (2.0 * eps);
+        let got = DVec3::new(
+            positions[i][0].into(),
+            positions[i][1].into(),
+            positions[i][2].into(),
+        );
+        let err = (got - expected).abs();
+        worst_ratio =
+            worst_ratio.max((err / tol.max(DVec3::splat(f64::MIN_POSITIVE))).max_element());
+        if !err.cmple(tol).all() {
+            failures.push(format!(
+                "case {i}: gpu {got}, f64 {expected}, error {err}, allowed {tol}"
+            ));
+        }
+    }
+    report(
+        "projective parity",
+        "projected points",
+        &failures,
+        COUNT,
+        worst_ratio,
+        &gpu,
+    );
+}
+
+/// Fails with the first failures, if any; says how close the worst came.
+fn report(
+    test: &str,
+    what: &str,
+    failures: &[String],
+    total: usize,
+    worst_ratio: f64,
+    gpu: &gimbal_render::headless::HeadlessGpu,
+) {
     assert!(
         failures.is_empty(),
-        "{} of {} values outside tolerance on {}:\n{}",
+        "{} of {total} {what} outside tolerance on {}:\n{}",
         failures.len(),
-        2 * COUNT,
         gpu.adapter_info.name,
         failures
             .iter()
@@ -262,9 +385,5 @@ fn gpu_transforms_match_gimbal_math() {
         worst_ratio > 0.0,
         "every value exact: the probe did not run"
     );
-    eprintln!(
-        "parity: {} values, worst error {:.3} of the bound",
-        2 * COUNT,
-        worst_ratio
-    );
+    eprintln!("{test}: {total} {what}, worst error {worst_ratio:.3} of the bound");
 }

@@ -140,6 +140,12 @@ pub trait Lesson: Sync {
     fn view_notes(&self, _state: &State, _view_id: &str) -> Vec<String> {
         Vec::new()
     }
+    /// Called once a link's keys are all applied: what the lesson's keys,
+    /// each good alone, do not give together, by key, with the lesson's
+    /// settings put back to what it can keep (defaults, where it must).
+    fn settle_link_keys(&self, _state: &mut State) -> Vec<(&'static str, String)> {
+        Vec::new()
+    }
     /// The view's handle was dragged: it now points along `direction` (unit).
     fn drag_handle(&self, _state: &mut State, _view_id: &str, _direction: DVec3) {}
     /// Applies one of the lesson's own link keys; `None` if `key` is not one.

@@ -270,29 +270,21 @@ impl Lesson for ViewLesson {
                 .ok()
                 .filter(|x| x.is_finite() && *x > 0.0)
         };
-        // Links apply keys in the order above: the target is checked with
-        // the eye, up with both, far with near.
-        let camera_with = |s: &Settings| {
-            Camera::new(
-                DVec3::from_array(s.eye),
-                DVec3::from_array(s.target),
-                DVec3::from_array(s.up),
-            )
-            .map(|_| ())
-            .map_err(|e| crate::words::math::camera_error(&e))
-        };
+        // Links apply keys in the order above: far is checked with near, and
+        // `settle_link_keys` checks the camera and the pair once all are in.
         Some(match key {
             "eye" => vector_key(value).map(|v| s.eye = v),
             "target" => vector_key(value).and_then(|v| {
-                let mut next = s.clone();
-                next.target = v;
-                camera_with(&next).map(|()| s.target = v)
+                if v == s.eye {
+                    Err(crate::words::math::camera_error(
+                        &gimbal_math::view::CameraError::EyeAtTarget,
+                    ))
+                } else {
+                    s.target = v;
+                    Ok(())
+                }
             }),
-            "up" => vector_key(value).and_then(|v| {
-                let mut next = s.clone();
-                next.up = v;
-                camera_with(&next).map(|()| s.up = v)
-            }),
+            "up" => vector_key(value).map(|v| s.up = v),
             "proj" => match value {
                 "perspective" => Ok(Kind::Perspective),
                 "ortho" => Ok(Kind::Orthographic),
@@ -325,6 +317,40 @@ impl Lesson for ViewLesson {
             "trace" => vector_key(value).map(|v| s.point = v),
             _ => return None,
         })
+    }
+
+    fn settle_link_keys(&self, state: &mut State) -> Vec<(&'static str, String)> {
+        use gimbal_math::view::CameraError;
+        let s = &mut state.lessons.view;
+        let d = Settings::default();
+        let mut problems = Vec::new();
+        if let Err(e) = Camera::new(
+            DVec3::from_array(s.eye),
+            DVec3::from_array(s.target),
+            DVec3::from_array(s.up),
+        ) {
+            let key = if e == CameraError::UpAlongView {
+                "up"
+            } else {
+                "eye"
+            };
+            problems.push((key, crate::words::math::camera_error(&e)));
+            (s.eye, s.target, s.up) = (d.eye, d.target, d.up);
+        }
+        if let Err(e) = projection(s).clip_from_view(s.depth.range()) {
+            use gimbal_math::view::ProjectionError;
+            let key = match (e, s.kind) {
+                (ProjectionError::Near, _) => "near",
+                (ProjectionError::Far, _) => "far",
+                (ProjectionError::HalfHeight, _) | (_, Kind::Orthographic) => "ortho",
+                _ => "fovy",
+            };
+            problems.push((key, crate::words::math::projection_error(&e)));
+            // The projection as it was before the link: its default.
+            (s.kind, s.fovy_deg, s.half_height, s.near, s.far) =
+                (d.kind, d.fovy_deg, d.half_height, d.near, d.far);
+        }
+        problems
     }
 
     fn panel(&self, ui: &mut egui::Ui, state: &mut State, _live: &mut Live) {

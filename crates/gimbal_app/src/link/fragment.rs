@@ -229,6 +229,17 @@ pub fn apply(state: &mut State, fragment: &str) -> Vec<LinkIssue> {
             });
         }
     }
+    // Keys that are good one by one may still name no view together (the
+    // view lesson's eye with the default target): each lesson says so and
+    // puts back what it cannot keep.
+    for lesson in crate::lessons::LESSONS {
+        for (key, message) in lesson.settle_link_keys(state) {
+            issues.push(LinkIssue {
+                key: key.to_owned(),
+                message,
+            });
+        }
+    }
     issues
 }
 

@@ -229,6 +229,9 @@ pub fn projection_error(error: &gimbal_math::view::ProjectionError) -> String {
             "near muss positiv sein: die nahe Ebene liegt vor dem Auge".into()
         }
         (Lang::De, ProjectionError::Far) => "far muss größer als near sein".into(),
+        (Lang::De, ProjectionError::Overflow) => {
+            "die Matrix läuft über: Öffnungswinkel, halbe Höhe oder der Abstand von near zu far ist zu klein".into()
+        }
     }
 }
 

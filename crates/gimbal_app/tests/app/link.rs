@@ -687,6 +687,12 @@ mod view {
             ("far=0.1", "far", "greater than near"),
             ("depth=reversed", "depth", "none of"),
             ("trace=NaN,0,0", "trace", "three finite numbers"),
+            // Good alone, bad together: checked once all keys are in.
+            ("eye=0,0,0", "eye", "the eye is at the target"),
+            ("eye=0,0,5", "up", "along the view direction"),
+            ("near=5", "far", "greater than near"),
+            ("fovy=180e-320", "fovy", "overflows"),
+            ("proj=ortho&ortho=1e-320", "ortho", "overflows"),
         ] {
             let link = format!("lesson=view&{fragment}");
             let (state, issues) = state_from_fragment(&State::default(), &link);

@@ -57,6 +57,29 @@ fn a_link_renders_the_views_the_app_shows() {
     );
 }
 
+/// The view lesson's two views: the world with the camera's view volume,
+/// and NDC, where the object is drawn through the projective matrix (the
+/// vertex shader's divide by w) inside the box of the [0, 1] range.
+#[test]
+fn the_view_lesson_renders_the_world_and_ndc() {
+    let (report, image) = render(
+        &[
+            "--state",
+            "lesson=view&depth=zero&theme=light&rotation=axis:0,0,1,20",
+            "--size",
+            "800x400",
+        ],
+        "view.png",
+    );
+    assert_eq!(report["lesson"], "view");
+    assert_eq!(image.dimensions(), (800, 400));
+    egui_kittest::image_snapshot_options(
+        &image,
+        "render_view_800x400",
+        &common::snapshot_options(),
+    );
+}
+
 #[test]
 fn a_transparent_figure_has_no_background_but_keeps_the_object() {
     let (report, image) = render(

@@ -63,3 +63,45 @@ pub fn scene_file(data: &[u8]) {
         assert_eq!(to_fragment(&again), to_fragment(&state), "{text:?}");
     }
 }
+
+/// Any keys on the view lesson: the link reopens as written, and whatever
+/// camera and projection it names, its views draw only finite numbers (a
+/// degenerate camera draws no frustum; a point at w ≤ 0 has no NDC).
+pub fn view_lesson(data: &[u8]) {
+    let text = format!("lesson=view&{}", text(data));
+    let (state, _issues) = state_from_fragment(&State::default(), &text);
+    reopens(&to_fragment(&state), &text);
+    let lesson = gimbal_app::lessons::by_id("view");
+    for view in lesson.views(&state, &gimbal_app::lessons::Live::default(), false) {
+        let scene = &view.scene;
+        let finite = |p: gimbal_math::DVec3| p.is_finite();
+        assert!(scene.world_from_object.is_finite(), "{text:?}: {}", view.id);
+        assert!(
+            scene.points.iter().all(|p| finite(p.position_world)),
+            "{text:?}"
+        );
+        assert!(
+            scene
+                .arrows
+                .iter()
+                .all(|a| finite(a.tail_world) && finite(a.vector_world)),
+            "{text:?}"
+        );
+        assert!(
+            scene
+                .trails
+                .iter()
+                .all(|t| t.points_world.iter().all(|p| finite(*p))),
+            "{text:?}"
+        );
+        assert!(
+            scene.planes.iter().all(|p| p.world_from_plane.is_finite()),
+            "{text:?}"
+        );
+        assert!(
+            view.labels.iter().all(|l| finite(l.position_world)),
+            "{text:?}"
+        );
+        let _ = lesson.view_notes(&state, view.id);
+    }
+}

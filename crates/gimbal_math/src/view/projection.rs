@@ -55,6 +55,9 @@ pub enum ProjectionError {
     Near,
     /// The far plane is not beyond the near one (far ≤ near).
     Far,
+    /// The matrix has an entry too large for f64: a field of view, a
+    /// half-height or a gap between near and far too small to represent.
+    Overflow,
 }
 
 impl std::fmt::Display for ProjectionError {
@@ -66,6 +69,9 @@ impl std::fmt::Display for ProjectionError {
             Self::HalfHeight => "the half-height must be positive",
             Self::Near => "near must be positive: the near plane lies in front of the eye",
             Self::Far => "far must be greater than near",
+            Self::Overflow => {
+                "the matrix overflows: the field of view, the half-height or the gap between near and far is too small"
+            }
         })
     }
 }
@@ -136,7 +142,7 @@ impl Projection {
     /// The projection's [`ProjectionError`].
     pub fn clip_from_view(&self, depth: DepthRange) -> Result<DMat4, ProjectionError> {
         self.check()?;
-        Ok(match *self {
+        let m = match *self {
             Self::Perspective {
                 fovy_rad,
                 aspect,
@@ -178,7 +184,12 @@ impl Projection {
                     DVec4::new(0.0, 0.0, wz, 1.0),
                 )
             }
-        })
+        };
+        if m.is_finite() {
+            Ok(m)
+        } else {
+            Err(ProjectionError::Overflow)
+        }
     }
 }
 
@@ -301,6 +312,7 @@ mod tests {
             (p(60.0, 1.0, 0.0, 2.0), ProjectionError::Near),
             (p(60.0, 1.0, 2.0, 2.0), ProjectionError::Far),
             (p(60.0, f64::NAN, 1.0, 2.0), ProjectionError::NotFinite),
+            (p(1.8e-318, 1.0, 1.0, 2.0), ProjectionError::Overflow),
         ];
         for (projection, error) in cases {
             assert_eq!(
