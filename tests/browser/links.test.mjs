@@ -15,7 +15,7 @@ const server = servedDuringSuite();
 
 for (const mode of Object.keys(MODES)) {
   describe(`links, ${mode}`, () => {
-    // One browser for the six lessons, each opened in a page of its own.
+    // One browser for the seven lessons, each opened in a page of its own.
     let browser;
     before(async () => {
       browser = await launch(mode, { width: 1280, height: 800 }, { hasTouch: true });
@@ -23,7 +23,7 @@ for (const mode of Object.keys(MODES)) {
     after(async () => {
       await browser?.close();
     });
-    for (const lesson of ['affine', 'matrix', 'euler', 'rodrigues', 'quat', 'interp']) {
+    for (const lesson of ['affine', 'matrix', 'euler', 'rodrigues', 'quat', 'interp', 'view']) {
       test(`lesson ${lesson} opens from a link and draws`, async () => {
         // The affine lesson draws its own stack, here a turn that shows the F's front.
         const own = lesson === 'affine' ? '&stack=rotz:30' : '';

@@ -31,7 +31,7 @@ if (!dist || !(minutes > 0)) {
 }
 
 const GOAL = 0.10;
-const LESSONS = ['affine', 'matrix', 'euler', 'rodrigues', 'quat', 'interp'];
+const LESSONS = ['affine', 'matrix', 'euler', 'rodrigues', 'quat', 'interp', 'view'];
 const EXERCISES = ['quat-of', 'euler-angles', 'affine-point', 'interp-slerp'];
 
 /// Resident memory (bytes) of this browser's GPU process: the process whose

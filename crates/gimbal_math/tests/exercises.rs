@@ -394,6 +394,75 @@ fn mistakes(e: &Exercise) -> Vec<(&'static str, Answer)> {
                 .expect("a quaternion");
             m.push(("method", numbers(&quat_numbers(euler))));
         }
+        ExerciseId::ViewMatrixOf => {
+            let (eye, target, up) = (vector(e, "eye"), vector(e, "target"), vector(e, "up"));
+            let f = (target - eye).try_normalize().expect("a view");
+            let s = f.cross(up).try_normalize().expect("up across the view");
+            let u = s.cross(f);
+            // The camera's world matrix: columns s, u, −f and the eye.
+            let mut world = Vec::new();
+            for r in 0..3 {
+                world.extend([s[r], u[r], -f[r], eye[r]]);
+            }
+            world.extend([0.0, 0.0, 0.0, 1.0]);
+            m.push(("camera_matrix", numbers(&world)));
+            // Looking down +z: rows s' = up × f, u' = f × s', f.
+            let s2 = up.cross(f).try_normalize().expect("across");
+            let u2 = f.cross(s2);
+            let mut left = Vec::new();
+            for row in [s2, u2, f] {
+                left.extend([row.x, row.y, row.z, -row.dot(eye)]);
+            }
+            left.extend([0.0, 0.0, 0.0, 1.0]);
+            m.push(("forward", numbers(&left)));
+        }
+        ExerciseId::ProjectPoint | ExerciseId::NdcDepth => {
+            let number = |name| match given(e, name) {
+                GivenValue::Number(x) => x,
+                other => panic!("`{name}` is {other:?}"),
+            };
+            let GivenValue::Depth(depth) = given(e, "depth") else {
+                panic!("a depth range")
+            };
+            let (n, f) = (number("near"), number("far"));
+            let (p, t, a) = if e.id() == ExerciseId::ProjectPoint {
+                let fovy = number("fovy");
+                (
+                    vector(e, "p"),
+                    (fovy.to_radians() / 2.0).tan(),
+                    number("aspect"),
+                )
+            } else {
+                (DVec3::new(0.0, 0.0, number("z")), 1.0, 1.0)
+            };
+            // The z row of perspectiveRH: OpenGL's or [0, 1]'s.
+            let z_row = |zero: bool| {
+                if zero {
+                    (f / (n - f), -f * n / (f - n))
+                } else {
+                    (-(f + n) / (f - n), -2.0 * f * n / (f - n))
+                }
+            };
+            let zero = depth == gimbal_math::view::DepthRange::ZeroToOne;
+            // Right-handed: w = −z; left-handed (looking down +z): z's sign
+            // flipped before the same matrix.
+            let clip = |zero: bool, looking_down_minus_z: bool| {
+                let z = if looking_down_minus_z { p.z } else { -p.z };
+                let (zz, wz) = z_row(zero);
+                DVec4::new(p.x / (a * t), p.y / t, zz * z + wz, -z)
+            };
+            let answer = |c: DVec4, divide: bool| {
+                let k = if divide { c.w } else { 1.0 };
+                if e.id() == ExerciseId::ProjectPoint {
+                    numbers(&[c.x, c.y, c.z, c.w, c.x / k, c.y / k, c.z / k])
+                } else {
+                    numbers(&[c.z / k])
+                }
+            };
+            m.push(("no_divide", answer(clip(zero, true), false)));
+            m.push(("depth_range", answer(clip(!zero, true), true)));
+            m.push(("forward", answer(clip(zero, false), true)));
+        }
         ExerciseId::MatchGhost => {
             let target = e.target().expect("a target").inverse();
             m.push((

@@ -4,7 +4,13 @@
 //! orthogonal, narrow and wide fields of view, a far plane at 10⁶, both
 //! projections and both depth ranges, and points inside, outside and
 //! behind the eye. Every number agrees to 10⁻¹² relative.
+//!
+//! The view lesson's exercises too: for their first seeds, glm works the
+//! right answer out from the given data, and the mistakes that are other
+//! libraries' conventions (`lookAtLH`, `perspectiveLH_…`, the other depth
+//! range, the camera's own matrix as `inverse(lookAtRH)`).
 
+use gimbal_math::exercise::{Exercise, ExerciseId, GivenValue};
 use gimbal_math::view::{Camera, DepthRange, Projection, trace};
 use glam::DVec3;
 use std::process::Command;
@@ -102,10 +108,12 @@ fn program() -> String {
     )
 }
 
-fn glm_numbers() -> Vec<f64> {
-    let dir = std::env::temp_dir().join(format!("gimbal-view-glm-{}", std::process::id()));
+/// The numbers `program` prints, built with g++ in a scratch folder of
+/// its own (`name`).
+fn glm_numbers(name: &str, program: &str) -> Vec<f64> {
+    let dir = std::env::temp_dir().join(format!("gimbal-{name}-glm-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("a scratch folder");
-    std::fs::write(dir.join("view.cpp"), program()).expect("written");
+    std::fs::write(dir.join("view.cpp"), program).expect("written");
     let built = Command::new("g++")
         .current_dir(&dir)
         .args(["-std=c++17", "view.cpp", "-o", "view"])
@@ -134,7 +142,7 @@ fn assert_close(ours: f64, glm: f64, what: &str) {
 
 #[test]
 fn view_and_projection_agree_with_glm() {
-    let glm = glm_numbers();
+    let glm = glm_numbers("view", &program());
     let mut at = 0;
     let mut next = |n: usize| {
         let taken = glm[at..at + n].to_vec();
@@ -169,6 +177,136 @@ fn view_and_projection_agree_with_glm() {
                         }
                     }
                 }
+            }
+        }
+    }
+    assert_eq!(at, glm.len(), "every number glm printed was compared");
+}
+
+/// The C++ header every program here starts with: glm, and printers of a
+/// matrix row by row (as the exercises write it) and of vectors.
+const PRELUDE: &str = "#include <cstdio>\n#include <glm/glm.hpp>\n#include <glm/gtc/matrix_transform.hpp>\n\
+    static void rows(const glm::dmat4& m) { for (int r = 0; r < 4; ++r) for (int c = 0; c < 4; ++c) std::printf(\"%.17g\\n\", m[c][r]); }\n\
+    static void put(double x) { std::printf(\"%.17g\\n\", x); }\n";
+
+fn given_vector(e: &Exercise, name: &str) -> String {
+    match given(e, name) {
+        GivenValue::Vector(v) => format!("glm::dvec3({:?}, {:?}, {:?})", v.x, v.y, v.z),
+        other => panic!("{name} is {other:?}"),
+    }
+}
+
+fn given_number(e: &Exercise, name: &str) -> f64 {
+    match given(e, name) {
+        GivenValue::Number(x) => x,
+        other => panic!("{name} is {other:?}"),
+    }
+}
+
+fn given(e: &Exercise, name: &str) -> GivenValue {
+    e.given()
+        .into_iter()
+        .find(|g| g.name == name)
+        .unwrap_or_else(|| panic!("{} gives no {name}", e.id()))
+        .value
+}
+
+/// glm's `perspective{RH,LH}_{NO,ZO}` of the exercise's given data.
+fn perspective(e: &Exercise, handed: &str, zero: bool) -> String {
+    let suffix = if zero { "ZO" } else { "NO" };
+    let (fovy, aspect) = if e.id() == ExerciseId::ProjectPoint {
+        (given_number(e, "fovy"), given_number(e, "aspect"))
+    } else {
+        (90.0, 1.0)
+    };
+    format!(
+        "glm::perspective{handed}_{suffix}(glm::radians({fovy:?}), {aspect:?}, {:?}, {:?})",
+        given_number(e, "near"),
+        given_number(e, "far")
+    )
+}
+
+/// What glm prints for one exercise: the right answer, then each mistake
+/// that is another convention, in the order of [`Exercise::mistakes`]
+/// (`no_divide` is worked by hand: it is no library's).
+fn exercise_program(e: &Exercise) -> String {
+    match e.id() {
+        ExerciseId::ViewMatrixOf => {
+            let look = format!(
+                "({}, {}, {})",
+                given_vector(e, "eye"),
+                given_vector(e, "target"),
+                given_vector(e, "up")
+            );
+            format!(
+                "  rows(glm::lookAtRH{look}); rows(glm::inverse(glm::lookAtRH{look})); rows(glm::lookAtLH{look});\n"
+            )
+        }
+        ExerciseId::ProjectPoint | ExerciseId::NdcDepth => {
+            let p = if e.id() == ExerciseId::ProjectPoint {
+                given_vector(e, "p")
+            } else {
+                format!("glm::dvec3(0, 0, {:?})", given_number(e, "z"))
+            };
+            let zero = matches!(given(e, "depth"), GivenValue::Depth(DepthRange::ZeroToOne));
+            let mut body = String::new();
+            for (handed, zero) in [("RH", zero), ("RH", !zero), ("LH", zero)] {
+                let projection = perspective(e, handed, zero);
+                let put = if e.id() == ExerciseId::ProjectPoint {
+                    "for (int i = 0; i < 4; ++i) put(c[i]); for (int i = 0; i < 3; ++i) put(c[i] / c.w);"
+                } else {
+                    "put(c.z / c.w);"
+                };
+                body.push_str(&format!(
+                    "  {{ glm::dvec4 c = {projection} * glm::dvec4({p}, 1.0); {put} }}\n"
+                ));
+            }
+            body
+        }
+        other => panic!("{other} is no view exercise"),
+    }
+}
+
+#[test]
+fn the_view_exercises_agree_with_glm() {
+    let ids = [
+        ExerciseId::ViewMatrixOf,
+        ExerciseId::ProjectPoint,
+        ExerciseId::NdcDepth,
+    ];
+    let exercises: Vec<Exercise> = ids
+        .iter()
+        .flat_map(|&id| (0..40).map(move |seed| Exercise::new(id, seed)))
+        .collect();
+    let body: String = exercises.iter().map(exercise_program).collect();
+    let glm = glm_numbers("exercises", &format!("{PRELUDE}int main() {{\n{body}}}\n"));
+    let mut at = 0;
+    for e in &exercises {
+        let mistakes = e.mistakes();
+        let by_code = |code: &str| {
+            mistakes
+                .iter()
+                .find(|(d, _)| d.code() == code)
+                .map(|(_, a)| a.numbers().to_vec())
+                .unwrap_or_else(|| panic!("{} has no {code}", e.id()))
+        };
+        let compared: Vec<(&str, Vec<f64>)> = match e.id() {
+            ExerciseId::ViewMatrixOf => vec![
+                ("answer", e.expected().numbers().to_vec()),
+                ("camera_matrix", by_code("camera_matrix")),
+                ("forward", by_code("forward")),
+            ],
+            _ => vec![
+                ("answer", e.expected().numbers().to_vec()),
+                ("depth_range", by_code("depth_range")),
+                ("forward", by_code("forward")),
+            ],
+        };
+        for (what, ours) in compared {
+            let theirs = &glm[at..at + ours.len()];
+            at += ours.len();
+            for (o, g) in ours.iter().zip(theirs) {
+                assert_close(*o, *g, &format!("{} {} {what}", e.id(), e.seed()));
             }
         }
     }

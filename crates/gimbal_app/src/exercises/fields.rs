@@ -35,6 +35,14 @@ pub fn layout(form: NumbersForm) -> (Vec<String>, usize) {
         }
         NumbersForm::AxisAngle => (names(&["nx", "ny", "nz", "ω"]), 4),
         NumbersForm::Quat => (names(&["w", "x", "y", "z"]), 4),
+        // Clip's four on the first row, NDC's three under them.
+        NumbersForm::ClipNdc => (
+            names(&[
+                "clip x", "clip y", "clip z", "clip w", "NDC x", "NDC y", "NDC z",
+            ]),
+            4,
+        ),
+        NumbersForm::Scalar => (names(&["NDC z"]), 1),
     }
 }
 

@@ -23,6 +23,13 @@ fn symbol(name: &str, value: &GivenValue) -> String {
         ("to", _) => t.ex_given_to.into(),
         ("convention", _) => t.ex_given_convention.into(),
         ("origin", _) => t.ex_given_origin.into(),
+        ("eye", _) => t.viewing_eye_name.into(),
+        ("target", _) => t.viewing_target_name.into(),
+        ("up", _) => t.viewing_up_name.into(),
+        ("fovy", _) => "θ".into(),
+        ("aspect", _) => "a".into(),
+        ("near", _) => "n".into(),
+        ("far", _) => "f".into(),
         (other, _) => other.into(),
     }
 }
@@ -88,19 +95,51 @@ fn given_row(ui: &mut egui::Ui, given: &Given, state: &State) {
             ui.label(format!("{name}{joiner}{}", state.tuple(&v.to_array())));
         }
         GivenValue::Number(x) => {
-            ui.label(format!("{name} = {}", state.number(*x)));
+            ui.label(number_text(given, *x, state));
         }
         GivenValue::Path(_) => {
             ui.label(tr().ex_given_path);
         }
+        GivenValue::Depth(depth) => {
+            let range = match depth {
+                gimbal_math::view::DepthRange::NegativeOneToOne => tr().viewing_depth_gl,
+                gimbal_math::view::DepthRange::ZeroToOne => tr().viewing_depth_zero,
+            };
+            ui.label(format!("{}: {range}", tr().viewing_depth_range));
+        }
     }
 }
 
-/// Every given value, one row each; a placed object's picture is named too.
+/// `θ = 90°`, `n = 0.5`: a number and its unit, if it has one.
+fn number_text(given: &Given, x: f64, state: &State) -> String {
+    let unit = if given.name == "fovy" { "°" } else { "" };
+    format!(
+        "{} = {}{unit}",
+        symbol(given.name, &given.value),
+        state.number(x)
+    )
+}
+
+/// Every given value, one row each, but numbers that follow one another
+/// on one row (a projection's θ, a, n and f); a placed object's picture is
+/// named too.
 pub fn given_ui(ui: &mut egui::Ui, given: &[Given], state: &State, has_picture: bool) {
+    let mut numbers: Vec<String> = Vec::new();
+    let flush = |ui: &mut egui::Ui, numbers: &mut Vec<String>| {
+        if !numbers.is_empty() {
+            ui.label(numbers.join(",  "));
+            numbers.clear();
+        }
+    };
     for g in given {
-        given_row(ui, g, state);
+        if let GivenValue::Number(x) = g.value {
+            numbers.push(number_text(g, x, state));
+        } else {
+            flush(ui, &mut numbers);
+            given_row(ui, g, state);
+        }
     }
+    flush(ui, &mut numbers);
     if has_picture && !given.iter().any(|g| matches!(g.value, GivenValue::Path(_))) {
         ui.label(tr().ex_given_picture);
     }

@@ -154,5 +154,63 @@ pub fn apply(state: &mut State, exercise: &Exercise) {
                 _ => vec![Method::Slerp],
             };
         }
+        ExerciseId::ViewMatrixOf => {
+            if let (Some(eye), Some(target), Some(up)) = (
+                vector(exercise, "eye"),
+                vector(exercise, "target"),
+                vector(exercise, "up"),
+            ) {
+                let view = &mut state.lessons.view;
+                (view.eye, view.target, view.up) = (eye, target, up);
+            }
+        }
+        ExerciseId::ProjectPoint | ExerciseId::NdcDepth => view_projection(state, exercise),
+    }
+}
+
+fn number(exercise: &Exercise, name: &str) -> Option<f64> {
+    match given(exercise, name)? {
+        GivenValue::Number(x) => Some(x),
+        _ => None,
+    }
+}
+
+/// The projection of `project-point` or `ndc-depth` in the view lesson,
+/// and its point, given in the camera's space, traced: placed in the world
+/// where the lesson's camera sees it at those eye coordinates.
+fn view_projection(state: &mut State, exercise: &Exercise) {
+    use crate::lessons::view::{Depth, Kind, Settings, Setup, world_from_object};
+    let view = &mut state.lessons.view;
+    view.kind = Kind::Perspective;
+    if let Some(fovy) = number(exercise, "fovy") {
+        view.fovy_deg = fovy;
+    }
+    if let (Some(near), Some(far)) = (number(exercise, "near"), number(exercise, "far")) {
+        (view.near, view.far) = (near, far);
+    }
+    if let Some(GivenValue::Depth(depth)) = given(exercise, "depth") {
+        view.depth = match depth {
+            gimbal_math::view::DepthRange::NegativeOneToOne => Depth::Gl,
+            gimbal_math::view::DepthRange::ZeroToOne => Depth::Zero,
+        };
+    }
+    let eye_point = vector(exercise, "p")
+        .map(glam::DVec3::from_array)
+        .or_else(|| number(exercise, "z").map(|z| glam::DVec3::new(0.0, 0.0, z)));
+    let camera = match Setup::of(view) {
+        Ok(setup) => setup.camera,
+        Err(_) => {
+            let d = Settings::default();
+            (view.eye, view.target, view.up) = (d.eye, d.target, d.up);
+            match Setup::of(view) {
+                Ok(setup) => setup.camera,
+                Err(_) => return,
+            }
+        }
+    };
+    if let Some(p) = eye_point {
+        let world = camera.world_from_view().transform_point3(p);
+        let object = world_from_object(state).inverse().transform_point3(world);
+        state.lessons.view.point = object.to_array();
     }
 }

@@ -37,7 +37,7 @@ const fn t(title: &'static str, prompt: &'static str, hint: &'static str) -> Exe
 }
 
 /// English.
-static EN: [ExerciseText; 17] = [
+static EN: [ExerciseText; 20] = [
     t(
         "The matrix of a stack",
         "Multiply out the stack: write its homogeneous 4 × 4 matrix, 16 numbers row by row, the bottom row too.",
@@ -123,10 +123,25 @@ static EN: [ExerciseText; 17] = [
         "Turn the object with this lesson's controls until it covers the ghost, then check.",
         "Line up one of the object's axes with the ghost's first, then turn about it to bring a second one into place.",
     ),
+    t(
+        "The view matrix of a camera",
+        "A camera sits at the eye and looks at the target, with up as given. Write its view matrix V, 16 numbers row by row.",
+        "f = (target − eye) made unit, s = f × up made unit, u = s × f. V's rows are sᵀ, uᵀ and −fᵀ, each with its translation −s · eye, −u · eye and f · eye, and 0, 0, 0, 1 last. It is the inverse of the camera's world matrix.",
+    ),
+    t(
+        "A point through the projection",
+        "The point p is given in the camera's space (the camera looks down −z). Project it with the perspective of field of view θ, aspect a, near n and far f in the given depth range: write its clip coordinates x, y, z, w, then its NDC x, y, z.",
+        "With t = tan(θ/2): clip x = x/(a·t), clip y = y/t, clip w = −z, and clip z from the matrix's third row (OpenGL's −(f+n)/(f−n) · z − 2fn/(f−n), or [0, 1]'s f/(n−f) · z − fn/(f−n)). NDC are clip x, y, z divided by w.",
+    ),
+    t(
+        "Depth in NDC",
+        "A point lies at depth z in the camera's space (z < 0 in front of the eye). Write its NDC depth for near n and far f, in the given depth range.",
+        "Clip z is the third row of the projection applied to (0, 0, z, 1), and clip w = −z; divide. The near plane lands at −1 or 0, the far plane at 1.",
+    ),
 ];
 
 /// German.
-static DE: [ExerciseText; 17] = [
+static DE: [ExerciseText; 20] = [
     t(
         "Die Matrix eines Stapels",
         "Multiplizieren Sie den Stapel aus: Geben Sie seine homogene 4 × 4-Matrix an, 16 Zahlen zeilenweise, auch die unterste Zeile.",
@@ -211,5 +226,20 @@ static DE: [ExerciseText; 17] = [
         "Das Geisterbild treffen",
         "Drehen Sie das Objekt mit der Steuerung dieser Lektion, bis es das Geisterbild deckt, und prüfen Sie dann.",
         "Bringen Sie zuerst eine Achse des Objekts auf die des Geisterbilds, dann drehen Sie um sie, bis eine zweite passt.",
+    ),
+    t(
+        "Die Sichtmatrix einer Kamera",
+        "Eine Kamera steht im Auge und blickt auf das Ziel, „oben“ wie angegeben. Geben Sie ihre Sichtmatrix V an, 16 Zahlen zeilenweise.",
+        "f = (Ziel − Auge) normiert, s = f × oben normiert, u = s × f. Die Zeilen von V sind sᵀ, uᵀ und −fᵀ, jeweils mit der Verschiebung −s · Auge, −u · Auge und f · Auge, zuletzt 0, 0, 0, 1. Sie ist die Inverse der Weltmatrix der Kamera.",
+    ),
+    t(
+        "Ein Punkt durch die Projektion",
+        "Der Punkt p ist im Raum der Kamera gegeben (die Kamera blickt entlang −z). Projizieren Sie ihn mit der Perspektive mit Öffnungswinkel θ, Seitenverhältnis a, near n und far f im angegebenen Tiefenbereich: Geben Sie seine Clip-Koordinaten x, y, z, w an, dann seine NDC x, y, z.",
+        "Mit t = tan(θ/2): Clip-x = x/(a·t), Clip-y = y/t, Clip-w = −z, und Clip-z aus der dritten Zeile der Matrix (bei OpenGL −(f+n)/(f−n) · z − 2fn/(f−n), bei [0, 1] f/(n−f) · z − fn/(f−n)). NDC sind Clip-x, -y, -z geteilt durch w.",
+    ),
+    t(
+        "Tiefe in NDC",
+        "Ein Punkt liegt im Raum der Kamera in der Tiefe z (z < 0 vor dem Auge). Geben Sie seine NDC-Tiefe für near n und far f im angegebenen Tiefenbereich an.",
+        "Clip-z ist die dritte Zeile der Projektion angewandt auf (0, 0, z, 1), und Clip-w = −z; teilen Sie. Die nahe Ebene landet bei −1 oder 0, die ferne bei 1.",
     ),
 ];

@@ -156,7 +156,7 @@ fn a_bad_value_names_the_option_and_exits_2() {
 #[test]
 fn exercise_show_and_check_agree_and_every_exit_path_is_taken() {
     let list = json(&gimbal(&["exercise", "list", "--json"], ""));
-    assert_eq!(list.as_array().map(Vec::len), Some(17));
+    assert_eq!(list.as_array().map(Vec::len), Some(20));
     let shown = json(&gimbal(
         &["exercise", "show", "quat-of", "--seed", "12", "--json"],
         "",

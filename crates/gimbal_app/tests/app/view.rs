@@ -183,3 +183,72 @@ fn snapshot_view_on_a_projector() {
         "view_present_1920x1080",
     );
 }
+
+/// Types `values` into the answer fields named `answer NAME`.
+fn type_answer(h: &mut egui_kittest::Harness<'_, GimbalApp>, names: &[&str], values: &[f64]) {
+    for (name, value) in names.iter().zip(values) {
+        let label = format!("answer {name}");
+        h.get_by_label(&label).scroll_to_me();
+        h.run();
+        h.get_by_label(&label).click();
+        h.run();
+        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+        h.run();
+        h.get_by_label(&label).type_text(&value.to_string());
+        h.run();
+    }
+}
+
+#[test]
+fn clip_coordinates_for_ndc_are_told_and_the_solution_traces_the_point() {
+    use gimbal_math::exercise::{Exercise, ExerciseId, GivenValue};
+    let names = [
+        "clip x", "clip y", "clip z", "clip w", "NDC x", "NDC y", "NDC z",
+    ];
+    let mut h = laptop("exercise=project-point&seed=4");
+    assert_eq!(
+        h.state().state().lesson,
+        "view",
+        "the exercise opens its lesson"
+    );
+    let exercise = Exercise::new(ExerciseId::ProjectPoint, 4);
+    let right = exercise.expected().numbers().to_vec();
+    // The clip coordinates written twice: no divide by w.
+    let undivided = [&right[..4], &right[..3]].concat();
+    type_answer(&mut h, &names, &undivided);
+    h.get_by_label("Check").click();
+    h.run();
+    let verdict = h.state().exercise().verdict().copied().expect("judged");
+    assert_eq!(verdict.diagnosis.map(|d| d.code()), Some("no_divide"));
+    assert!(says(&h, "These are clip coordinates"));
+    type_answer(&mut h, &names, &right);
+    h.get_by_label("Check").click();
+    h.run();
+    assert!(h.state().exercise().verdict().is_some_and(|v| v.correct));
+    // The solution puts the projection and the point into the lesson: its
+    // trace shows the given eye coordinates and the answer's numbers.
+    h.get_by_label("Show solution").scroll_to_me();
+    h.run();
+    h.get_by_label("Show solution").click();
+    h.run();
+    let state = h.state().state();
+    let setup = Setup::of(&state.lessons.view).expect("valid");
+    let world = gimbal_app::lessons::view::world_from_object(state)
+        .transform_point3(DVec3::from_array(state.lessons.view.point));
+    let traced = setup.trace(world);
+    let Some(GivenValue::Vector(p)) = exercise
+        .given()
+        .into_iter()
+        .find(|g| g.name == "p")
+        .map(|g| g.value)
+    else {
+        panic!("a point")
+    };
+    assert!(
+        (traced.eye.truncate() - p).length() < 1e-12,
+        "{}",
+        traced.eye
+    );
+    let ndc = traced.ndc.expect("in front");
+    assert!((ndc - DVec3::from_slice(&right[4..])).length() < 1e-12);
+}

@@ -26,6 +26,11 @@ pub enum NumbersForm {
     RotVec,
     /// A quaternion w, x, y, z (or a `quat:` spec).
     Quat,
+    /// A point's clip coordinates x, y, z, w and then its NDC x, y, z:
+    /// 7 numbers.
+    ClipNdc,
+    /// One number.
+    Scalar,
 }
 
 impl NumbersForm {
@@ -38,6 +43,8 @@ impl NumbersForm {
             Self::Vector | Self::Euler(_) | Self::RotVec => 3,
             Self::EulerPair(_) => 6,
             Self::AxisAngle | Self::Quat => 4,
+            Self::ClipNdc => 7,
+            Self::Scalar => 1,
         }
     }
 
@@ -50,7 +57,9 @@ impl NumbersForm {
             Self::AxisAngle => Some("axis"),
             Self::RotVec => Some("rotvec"),
             Self::Quat => Some("quat"),
-            Self::Matrix4 | Self::Vector | Self::EulerPair(_) => None,
+            Self::Matrix4 | Self::Vector | Self::EulerPair(_) | Self::ClipNdc | Self::Scalar => {
+                None
+            }
         }
     }
 }
@@ -166,6 +175,8 @@ pub fn form_words(form: AnswerForm) -> String {
             NumbersForm::AxisAngle => "an axis and an angle: nx, ny, nz, ω in degrees".into(),
             NumbersForm::RotVec => "a rotation vector, 3 numbers in radians".into(),
             NumbersForm::Quat => "a quaternion, 4 numbers w, x, y, z".into(),
+            NumbersForm::ClipNdc => "clip x, y, z, w and NDC x, y, z: 7 numbers".into(),
+            NumbersForm::Scalar => "one number".into(),
         },
         AnswerForm::Choice(choices) => format!(
             "one of {}",

@@ -56,6 +56,18 @@ pub enum Diagnosis {
         /// The method the exercise is about.
         right: Method,
     },
+    /// The camera's world matrix where its inverse, the view matrix, was asked.
+    CameraMatrix,
+    /// Clip coordinates where NDC were asked: no divide by w.
+    NoDivide,
+    /// The other depth range's numbers.
+    DepthRange {
+        /// The range asked for.
+        asked: crate::view::DepthRange,
+    },
+    /// A camera looking down +z (a left-handed view or projection, as
+    /// glm's `…LH`), where Gimbal's and OpenGL's look down −z.
+    Forward,
     /// Wrong, for no known reason.
     None,
 }
@@ -63,7 +75,8 @@ pub enum Diagnosis {
 impl Diagnosis {
     /// The stable code: `inverse`, `extrinsic`, `angle_order`, `convention`,
     /// `radians`, `degrees`, `scalar_last`, `half_angle`, `not_unit`,
-    /// `order`, `w`, `long_way`, `method` or `none`.
+    /// `order`, `w`, `long_way`, `method`, `camera_matrix`, `no_divide`,
+    /// `depth_range`, `forward` or `none`.
     #[must_use]
     pub fn code(&self) -> &'static str {
         match self {
@@ -80,12 +93,16 @@ impl Diagnosis {
             Self::W { .. } => "w",
             Self::LongWay => "long_way",
             Self::Method { .. } => "method",
+            Self::CameraMatrix => "camera_matrix",
+            Self::NoDivide => "no_divide",
+            Self::DepthRange { .. } => "depth_range",
+            Self::Forward => "forward",
             Self::None => "none",
         }
     }
 
     /// Every code, in the order the mistakes are tried.
-    pub const CODES: [&'static str; 14] = [
+    pub const CODES: [&'static str; 18] = [
         "inverse",
         "extrinsic",
         "angle_order",
@@ -99,8 +116,20 @@ impl Diagnosis {
         "w",
         "long_way",
         "method",
+        "camera_matrix",
+        "no_divide",
+        "depth_range",
+        "forward",
         "none",
     ];
+}
+
+/// `[−1, 1]` or `[0, 1]`.
+fn range_text(depth: crate::view::DepthRange) -> &'static str {
+    match depth {
+        crate::view::DepthRange::NegativeOneToOne => "[−1, 1]",
+        crate::view::DepthRange::ZeroToOne => "[0, 1]",
+    }
 }
 
 /// What makes each method's path recognisable, for [`Diagnosis::Method`].
@@ -188,6 +217,21 @@ impl fmt::Display for Diagnosis {
                 "This is {answered}'s result, not {right}'s: {}; {}. The interpolation lesson draws both.",
                 method_trait(*right),
                 method_trait(*answered)
+            ),
+            Self::CameraMatrix => f.write_str(
+                "This is the camera's world matrix (columns s, u, −f and the eye); the view matrix is its inverse: rows sᵀ, uᵀ, −fᵀ and −Rᵀ · eye as the translation. The view lesson shows both.",
+            ),
+            Self::NoDivide => f.write_str(
+                "These are clip coordinates: NDC are clip x, y and z divided by clip w. The view lesson traces a point through both.",
+            ),
+            Self::DepthRange { asked } => write!(
+                f,
+                "This depth is in the range {}, and {} was asked: OpenGL maps near and far to −1 and 1, WebGPU, Vulkan, Direct3D and Metal to 0 and 1. The view lesson switches between them.",
+                range_text(asked.other()),
+                range_text(*asked)
+            ),
+            Self::Forward => f.write_str(
+                "This camera looks down +z (a left-handed view, as glm's lookAtLH and perspectiveLH); Gimbal's and OpenGL's look down −z, so the third row is −f and points in front have z < 0. See the view lesson's camera axes.",
             ),
             Self::None => f.write_str("This is not the answer, and not one of the mistakes Gimbal knows."),
         }

@@ -27,6 +27,9 @@ pub enum GivenValue {
     Number(f64),
     /// Matrices along a path, `matrix:…;matrix:…`.
     Path(Vec<DMat3>),
+    /// A depth range, `gl` ([−1, 1]) or `zero` ([0, 1]), as `gimbal view
+    /// --depth` and links write it.
+    Depth(crate::view::DepthRange),
 }
 
 /// A given value and its name (`rotation`, `convention`, `stack`, `p`, …).
@@ -78,6 +81,8 @@ impl fmt::Display for GivenValue {
                     .collect();
                 f.write_str(&parts.join(";"))
             }
+            Self::Depth(crate::view::DepthRange::NegativeOneToOne) => f.write_str("gl"),
+            Self::Depth(crate::view::DepthRange::ZeroToOne) => f.write_str("zero"),
         }
     }
 }

@@ -77,11 +77,17 @@ pub enum ExerciseId {
     InterpMethod,
     /// `match-ghost`: turn the object onto a ghost.
     MatchGhost,
+    /// `view-matrix-of`: the view matrix of a camera.
+    ViewMatrixOf,
+    /// `project-point`: a point's clip and NDC coordinates.
+    ProjectPoint,
+    /// `ndc-depth`: a point's depth in NDC, in one depth range.
+    NdcDepth,
 }
 
 impl ExerciseId {
     /// All of them, lesson by lesson in the lecture's order.
-    pub const ALL: [Self; 17] = [
+    pub const ALL: [Self; 20] = [
         Self::AffineMatrix,
         Self::AffinePoint,
         Self::AffineOrder,
@@ -99,6 +105,9 @@ impl ExerciseId {
         Self::InterpSlerp,
         Self::InterpMethod,
         Self::MatchGhost,
+        Self::ViewMatrixOf,
+        Self::ProjectPoint,
+        Self::NdcDepth,
     ];
 
     /// The id as links, the CLI and the JSON write it.
@@ -122,6 +131,9 @@ impl ExerciseId {
             Self::InterpSlerp => "interp-slerp",
             Self::InterpMethod => "interp-method",
             Self::MatchGhost => "match-ghost",
+            Self::ViewMatrixOf => "view-matrix-of",
+            Self::ProjectPoint => "project-point",
+            Self::NdcDepth => "ndc-depth",
         }
     }
 
@@ -147,6 +159,7 @@ impl ExerciseId {
             Self::QuatOf | Self::QuatProduct | Self::QuatRotate => &["quat"],
             Self::InterpSlerp | Self::InterpMethod => &["interp"],
             Self::MatchGhost => &["matrix", "euler", "rodrigues", "quat"],
+            Self::ViewMatrixOf | Self::ProjectPoint | Self::NdcDepth => &["view"],
         }
     }
 
@@ -176,6 +189,8 @@ impl ExerciseId {
             Self::QuatRotate => &["inverse", "scalar_last", "half_angle"],
             Self::InterpSlerp => &["scalar_last", "not_unit", "long_way", "method"],
             Self::InterpMethod => &["method"],
+            Self::ViewMatrixOf => &["camera_matrix", "forward"],
+            Self::ProjectPoint | Self::NdcDepth => &["no_divide", "depth_range", "forward"],
         }
     }
 
@@ -462,7 +477,15 @@ mod tests {
 
     #[test]
     fn every_lesson_offers_exercises() {
-        for lesson in ["affine", "matrix", "euler", "rodrigues", "quat", "interp"] {
+        for lesson in [
+            "affine",
+            "matrix",
+            "euler",
+            "rodrigues",
+            "quat",
+            "interp",
+            "view",
+        ] {
             assert!(ExerciseId::of_lesson(lesson).count() >= 2, "{lesson}");
         }
     }

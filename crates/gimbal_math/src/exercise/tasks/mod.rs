@@ -9,6 +9,7 @@ mod interp;
 mod matrix;
 mod quat;
 mod rodrigues;
+mod view;
 
 use super::trig::cos_sin_deg;
 use super::{Answer, AnswerForm, Detail, Diagnosis, ExerciseId, Given, Off, SplitMix64, Tolerance};
@@ -88,6 +89,9 @@ pub(crate) fn drawer(id: ExerciseId) -> Draw {
         ExerciseId::InterpSlerp => |r| boxed(interp::InterpSlerp::draw(r)),
         ExerciseId::InterpMethod => |r| boxed(interp::InterpMethod::draw(r)),
         ExerciseId::MatchGhost => |r| boxed(ghost::MatchGhost::draw(r)),
+        ExerciseId::ViewMatrixOf => |r| boxed(view::ViewMatrixOf::draw(r)),
+        ExerciseId::ProjectPoint => |r| boxed(view::ProjectPoint::draw(r)),
+        ExerciseId::NdcDepth => |r| boxed(view::NdcDepth::draw(r)),
     }
 }
 
