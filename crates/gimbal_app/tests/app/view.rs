@@ -252,3 +252,12 @@ fn clip_coordinates_for_ndc_are_told_and_the_solution_traces_the_point() {
     let ndc = traced.ndc.expect("in front");
     assert!((ndc - DVec3::from_slice(&right[4..])).length() < 1e-12);
 }
+
+#[test]
+fn a_linked_field_of_view_beyond_the_sliders_rail_is_kept() {
+    let mut h = laptop("lesson=view&fovy=0.5");
+    h.run();
+    h.run();
+    assert_eq!(h.state().state().lessons.view.fovy_deg, 0.5);
+    assert!(h.state().link().contains("fovy=0.5"));
+}

@@ -60,6 +60,18 @@ pub fn show(ui: &mut egui::Ui, state: &State) {
     let strong = ui.visuals().strong_text_color();
     let weak = ui.visuals().weak_text_color();
     let marker = crate::lessons::color32([0.95, 0.55, 0.10, 1.0]);
+    // The key in words above the plot, in the lines' colours: a legend
+    // and point markers would bring in egui_plot code that no other plot
+    // uses (2.2 KB of the bundle, gzip).
+    let name = |depth: DepthRange| match depth {
+        DepthRange::NegativeOneToOne => t.viewing_depth_gl_short,
+        DepthRange::ZeroToOne => t.viewing_depth_zero_short,
+    };
+    ui.horizontal_wrapped(|ui| {
+        ui.colored_label(strong, name(chosen));
+        ui.colored_label(weak, name(chosen.other()));
+        ui.colored_label(marker, t.viewing_point_label);
+    });
     egui_plot::Plot::new("view-depth-plot")
         .height(150.0)
         .include_y(-1.0)
@@ -73,31 +85,25 @@ pub fn show(ui: &mut egui::Ui, state: &State) {
         .y_axis_label(t.viewing_depth_y)
         .x_axis_formatter(crate::widgets::plot_tick)
         .y_axis_formatter(crate::widgets::plot_tick)
-        .legend(egui_plot::Legend::default().position(egui_plot::Corner::RightBottom))
         .show(ui, |plot_ui| {
             for depth in [chosen, chosen.other()] {
-                let name = match depth {
-                    DepthRange::NegativeOneToOne => t.viewing_depth_gl_short,
-                    DepthRange::ZeroToOne => t.viewing_depth_zero_short,
-                };
                 let (color, width) = if depth == chosen {
                     (strong, 2.5)
                 } else {
                     (weak, 1.5)
                 };
                 plot_ui.line(
-                    egui_plot::Line::new(name, curve(&projection, depth))
+                    egui_plot::Line::new(name(depth), curve(&projection, depth))
                         .color(color)
                         .width(width),
                 );
             }
-            if let Some(ndc) = traced.ndc
-                && distance > 0.0
-            {
-                plot_ui.points(
-                    egui_plot::Points::new(t.viewing_point_label, vec![[distance, ndc.z]])
-                        .radius(4.0)
-                        .color(marker),
+            // The traced point's distance, where it is in front of the eye.
+            if traced.ndc.is_some() && distance > 0.0 {
+                plot_ui.vline(
+                    egui_plot::VLine::new(t.viewing_point_label, distance)
+                        .color(marker)
+                        .width(1.5),
                 );
             }
         });

@@ -103,9 +103,12 @@ fn projection_section(ui: &mut egui::Ui, state: &mut State) {
     match edited.kind {
         Kind::Perspective => {
             let response = ui.add(
+                // A link may hold any angle strictly between 0° and 180°:
+                // the rail spans 1° to 179°, but the value is never clamped.
                 egui::Slider::new(&mut edited.fovy_deg, 1.0..=179.0)
                     .text(t.viewing_fovy)
                     .suffix("°")
+                    .clamping(egui::SliderClamping::Never)
                     .custom_formatter(move |v, _| crate::words::numbers::fixed(v, decimals))
                     .custom_parser(crate::words::numbers::parse),
             );
