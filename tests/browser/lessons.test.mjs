@@ -83,7 +83,7 @@ describe('exercises, webgpu', () => {
       await waitForFirstFrame(session.page);
       // Two seeds of each exercise, opened as a pasted link would be.
       const draws = nativeDraws.filter((draw) => draw.seed === 0 || draw.seed === 7);
-      assert.equal(draws.length, 34);
+      assert.equal(draws.length, 40);
       for (const draw of draws) {
         await session.page.evaluate((link) => { window.location.hash = link; }, `exercise=${draw.id}&seed=${draw.seed}`);
         await session.page.waitForFunction(

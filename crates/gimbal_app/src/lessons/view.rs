@@ -307,7 +307,10 @@ impl Lesson for ViewLesson {
             "far" => positive(value)
                 .filter(|f| *f > s.near)
                 .map(|f| s.far = f)
-                .ok_or_else(|| fill(t.viewing_link_far, &[value, &s.near.to_string()])),
+                .ok_or_else(|| {
+                    let near = crate::words::numbers::localized(s.near.to_string());
+                    fill(t.viewing_link_far, &[value, &near])
+                }),
             "depth" => match value {
                 "gl" => Ok(Depth::Gl),
                 "zero" => Ok(Depth::Zero),
