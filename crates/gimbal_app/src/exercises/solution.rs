@@ -189,10 +189,7 @@ fn view_projection(state: &mut State, exercise: &Exercise) {
         (view.near, view.far) = (near, far);
     }
     if let Some(GivenValue::Depth(depth)) = given(exercise, "depth") {
-        view.depth = match depth {
-            gimbal_math::view::DepthRange::NegativeOneToOne => Depth::Gl,
-            gimbal_math::view::DepthRange::ZeroToOne => Depth::Zero,
-        };
+        view.depth = Depth::of(depth);
     }
     let eye_point = vector(exercise, "p")
         .map(glam::DVec3::from_array)

@@ -46,6 +46,15 @@ impl Depth {
         }
     }
 
+    /// The setting of gimbal_math's `range`.
+    #[must_use]
+    pub fn of(range: DepthRange) -> Self {
+        match range {
+            DepthRange::NegativeOneToOne => Self::Gl,
+            DepthRange::ZeroToOne => Self::Zero,
+        }
+    }
+
     /// The name in links: `gl` or `zero`.
     #[must_use]
     pub fn name(self) -> &'static str {

@@ -518,8 +518,6 @@ pub static DE: Catalog = Catalog {
     viewing_depth_heading: "Tiefengenauigkeit",
     viewing_depth_x: "Abstand vor dem Auge",
     viewing_depth_y: "NDC-Tiefe",
-    viewing_depth_gl_short: "[−1, 1]",
-    viewing_depth_zero_short: "[0, 1]",
     viewing_depth_half: "Die Hälfte der Tiefenwerte ist vor dem Abstand {} verbraucht: auf den ersten {} % des Weges von near bis far.",
     viewing_eye_label: "Auge",
     viewing_target_label: "Ziel",

@@ -511,8 +511,6 @@ catalog! {
     viewing_depth_heading: "Depth precision",
     viewing_depth_x: "distance in front of the eye",
     viewing_depth_y: "NDC depth",
-    viewing_depth_gl_short: "[−1, 1]",
-    viewing_depth_zero_short: "[0, 1]",
     viewing_depth_half: "Half of the depth values are spent before the distance {}: on the first {} % of the way from near to far.",
     viewing_eye_label: "eye",
     viewing_target_label: "target",

@@ -123,17 +123,11 @@ pub fn diagnosis(diagnosis: &Diagnosis) -> String {
         ),
         Diagnosis::CameraMatrix => "Das ist die Weltmatrix der Kamera (Spalten s, u, −f und das Auge); die Sichtmatrix ist ihre Inverse: Zeilen sᵀ, uᵀ, −fᵀ und −Rᵀ · Auge als Verschiebung. Die Kamera-Lektion zeigt beide.".into(),
         Diagnosis::NoDivide => "Das sind Clip-Koordinaten: NDC sind Clip-x, -y und -z geteilt durch Clip-w. Die Kamera-Lektion verfolgt einen Punkt durch beide.".into(),
-        Diagnosis::DepthRange { asked } => {
-            let range = |d: gimbal_math::view::DepthRange| match d {
-                gimbal_math::view::DepthRange::NegativeOneToOne => "[−1, 1]",
-                gimbal_math::view::DepthRange::ZeroToOne => "[0, 1]",
-            };
-            format!(
-                "Diese Tiefe liegt im Bereich {}, gefragt war {}: OpenGL bildet near und far auf −1 und 1 ab, WebGPU, Vulkan, Direct3D und Metal auf 0 und 1. Die Kamera-Lektion schaltet zwischen beiden um.",
-                range(asked.other()),
-                range(asked)
-            )
-        }
+        Diagnosis::DepthRange { asked } => format!(
+            "Diese Tiefe liegt im Bereich {}, gefragt war {}: OpenGL bildet near und far auf −1 und 1 ab, WebGPU, Vulkan, Direct3D und Metal auf 0 und 1. Die Kamera-Lektion schaltet zwischen beiden um.",
+            asked.other().interval(),
+            asked.interval()
+        ),
         Diagnosis::Forward => "Diese Kamera blickt entlang +z (eine linkshändige Sicht wie glms lookAtLH und perspectiveLH); bei Gimbal und OpenGL blickt sie entlang −z, die dritte Zeile ist also −f, und Punkte vor der Kamera haben z < 0. Siehe die Kamera-Achsen in der Kamera-Lektion.".into(),
         Diagnosis::None => "Das ist nicht die Antwort und auch keiner der Fehler, die Gimbal kennt.".into(),
     }

@@ -124,14 +124,6 @@ impl Diagnosis {
     ];
 }
 
-/// `[−1, 1]` or `[0, 1]`.
-fn range_text(depth: crate::view::DepthRange) -> &'static str {
-    match depth {
-        crate::view::DepthRange::NegativeOneToOne => "[−1, 1]",
-        crate::view::DepthRange::ZeroToOne => "[0, 1]",
-    }
-}
-
 /// What makes each method's path recognisable, for [`Diagnosis::Method`].
 #[must_use]
 pub fn method_trait(method: Method) -> &'static str {
@@ -227,8 +219,8 @@ impl fmt::Display for Diagnosis {
             Self::DepthRange { asked } => write!(
                 f,
                 "This depth is in the range {}, and {} was asked: OpenGL maps near and far to −1 and 1, WebGPU, Vulkan, Direct3D and Metal to 0 and 1. The view lesson switches between them.",
-                range_text(asked.other()),
-                range_text(*asked)
+                asked.other().interval(),
+                asked.interval()
             ),
             Self::Forward => f.write_str(
                 "This camera looks down +z (a left-handed view, as glm's lookAtLH and perspectiveLH); Gimbal's and OpenGL's look down −z, so the third row is −f and points in front have z < 0. See the view lesson's camera axes.",

@@ -282,6 +282,15 @@ impl DepthRange {
         }
     }
 
+    /// The range as an interval: `[−1, 1]` or `[0, 1]`.
+    #[must_use]
+    pub fn interval(self) -> &'static str {
+        match self {
+            Self::NegativeOneToOne => "[−1, 1]",
+            Self::ZeroToOne => "[0, 1]",
+        }
+    }
+
     /// The other range.
     #[must_use]
     pub fn other(self) -> Self {

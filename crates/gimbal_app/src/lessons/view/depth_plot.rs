@@ -63,10 +63,7 @@ pub fn show(ui: &mut egui::Ui, state: &State) {
     // The key in words above the plot, in the lines' colours: a legend
     // and point markers would bring in egui_plot code that no other plot
     // uses (2.2 KB of the bundle, gzip).
-    let name = |depth: DepthRange| match depth {
-        DepthRange::NegativeOneToOne => t.viewing_depth_gl_short,
-        DepthRange::ZeroToOne => t.viewing_depth_zero_short,
-    };
+    let name = DepthRange::interval;
     ui.horizontal_wrapped(|ui| {
         ui.colored_label(strong, name(chosen));
         ui.colored_label(weak, name(chosen.other()));

@@ -314,19 +314,10 @@ pub fn ndc_view(state: &State, dark_mode: bool) -> View {
     }
     View {
         id: NDC_VIEW,
-        caption: Some(fill(t.viewing_ndc_caption, &[range_text(s.depth)])),
+        caption: Some(fill(t.viewing_ndc_caption, &[s.depth.range().interval()])),
         scene,
         labels,
         handle: None,
-    }
-}
-
-/// `[−1, 1]` or `[0, 1]`.
-#[must_use]
-pub fn range_text(depth: super::Depth) -> &'static str {
-    match depth {
-        super::Depth::Gl => "[−1, 1]",
-        super::Depth::Zero => "[0, 1]",
     }
 }
 
